@@ -86,3 +86,48 @@ TEST(Rational, PrimitiveIntegerVector) {
 
 }  // namespace
 }  // namespace tsep::detail
+
+namespace tsep::detail {
+namespace {
+
+TEST(Rational, LargeSystemsByDixonLifting) {
+  // A 40 x 40 system (above the Dixon threshold) with fractional entries: exact solution.
+  const int k = 40;
+  QMatrix m(k, QVector(k));
+  QVector rhs(k);
+  unsigned s = 12345;
+  auto next = [&s] {
+    s = s * 1103515245u + 12345u;
+    return static_cast<int>((s >> 16) % 19) - 9;
+  };
+  for (int i = 0; i < k; ++i) {
+    for (int j = 0; j < k; ++j) {
+      m[i][j] = Q(next(), 4);
+      m[i][j].canonicalize();
+    }
+    m[i][i] += 50;  // diagonally dominant: non-singular
+    rhs[i] = Q(next(), 8);
+    rhs[i].canonicalize();
+  }
+  auto x = solve_any(m, rhs, k);
+  ASSERT_TRUE(x);
+  for (int i = 0; i < k; ++i) EXPECT_EQ(dot(m[i], *x), rhs[i]);
+  // A null vector of a rank-deficient 39 x 40 system, also above the threshold.
+  QMatrix n(m.begin(), m.begin() + 39);
+  auto u = nullspace_vector(n, k);
+  ASSERT_TRUE(u);
+  bool nonzero = false;
+  for (const Q& v : *u) nonzero = nonzero || sgn(v) != 0;
+  EXPECT_TRUE(nonzero);
+  for (const QVector& row : n) EXPECT_EQ(sgn(dot(row, *u)), 0);
+  // Dependent rows: row 39 = row 0 + row 1; full column count, still a null vector exists.
+  QMatrix dep = n;
+  dep.push_back(QVector(k));
+  for (int j = 0; j < k; ++j) dep.back()[j] = n[0][j] + n[1][j];
+  auto w = nullspace_vector(dep, k);
+  ASSERT_TRUE(w);
+  for (const QVector& row : dep) EXPECT_EQ(sgn(dot(row, *w)), 0);
+}
+
+}  // namespace
+}  // namespace tsep::detail

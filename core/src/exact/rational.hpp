@@ -33,7 +33,9 @@ Q dot(std::span<const double> a, std::span<const Q> x);
 // Any solution x of M x = rhs (free variables are set to 0), or nullopt when the system is
 // inconsistent. M is k x n (k may be 0), rhs has k entries. Fraction-free Gaussian elimination
 // (Bareiss) on the rows scaled to integers, then exact back-substitution.
+// Square systems of at least kDixonThreshold unknowns are first tried by Dixon's p-adic lifting.
 std::optional<QVector> solve_any(const QMatrix& m, const QVector& rhs, int num_cols);
+inline constexpr int kDixonThreshold = 24;
 
 // A non-zero x with M x = 0, or nullopt when M has full column rank (num_cols columns).
 std::optional<QVector> nullspace_vector(const QMatrix& m, int num_cols);
