@@ -56,7 +56,13 @@ TEST(CellIo, BadInputIsNamed) {
 }
 
 TEST(CellIo, MissingFileIsAnIoError) {
-  EXPECT_THROW(read_cell_file("/nonexistent/cell.json"), IoError);
+  try {
+    read_cell_file("/nonexistent/cell.json");
+    ADD_FAILURE() << "no error";
+  } catch (const IoError& e) {
+    EXPECT_NE(std::string(e.what()).find("No such file"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(read_cell_file("/tmp"), IoError);  // a directory is not a readable file
 }
 
 TEST(CellIo, ResultDocumentFields) {

@@ -8,7 +8,8 @@
  * negative TSEP_ERROR_*), never a verdict; output parameters come first; objects the caller gets
  * through `T** out` are owned by the caller and freed with the matching _destroy (destroy(NULL)
  * is a no-op); variable-length data is count-then-fill; options structs start with struct_size
- * and are filled by their _init function; the last error message is thread-local.
+ * and are filled by their _init function (which takes the caller's sizeof); the last error
+ * message is thread-local.
  *
  * SPDX-License-Identifier: GPL-3.0-or-later
  */
@@ -97,11 +98,14 @@ TSEP_API int32_t tsep_cell_dimension(int32_t* out, const tsep_cell* cell);
 TSEP_API int32_t tsep_cell_row_count(int32_t* out, const tsep_cell* cell);
 
 typedef struct tsep_cell_options {
-  size_t struct_size; /* sizeof(tsep_cell_options), set by tsep_cell_options_init */
+  size_t struct_size; /* the caller's sizeof(tsep_cell_options), set by tsep_cell_options_init */
   int32_t method;     /* TSEP_METHOD_NEW (default) or TSEP_METHOD_SIMPLE */
 } tsep_cell_options;
 
-TSEP_API int32_t tsep_cell_options_init(tsep_cell_options* options);
+/* Fills *options with the defaults. struct_size is the caller's sizeof(tsep_cell_options): the
+ * library writes only the fields that fit in it, so a client compiled against an older, shorter
+ * struct stays safe when fields are appended. */
+TSEP_API int32_t tsep_cell_options_init(tsep_cell_options* options, size_t struct_size);
 
 /* The answer of a cell test, with its exactly re-checked certificate. */
 typedef struct tsep_cell_result tsep_cell_result;

@@ -37,7 +37,7 @@ struct UnboundedOptions {
 };
 
 struct UnboundedStats {
-  int lp_solves = 0;           // LPs solved by the method (the feasibility test of S included)
+  int lp_solves = 0;           // LPs solved (emptiness test and certificate LPs included)
   int feasibility_tests = 0;   // feasibility tests of the homogeneous system (simple: up to 2d)
   int decided_by_step = 0;     // new: 1 (rank), 2 (a_sum = 0) or 3 (feasibility); simple: 0
   int rank = -1;               // rank of the homogeneous system, when computed

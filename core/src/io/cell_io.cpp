@@ -1,6 +1,9 @@
 #include "tsep/cell_io.hpp"
 
+#include <cerrno>
 #include <cmath>
+#include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -125,8 +128,15 @@ Cell parse_cell_json(const std::string& text) {
 }
 
 Cell read_cell_file(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw IoError("cannot read " + path + ": is a directory");
+  errno = 0;
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw IoError("cannot open " + path);
+  if (!in) {
+    const int err = errno;
+    throw IoError("cannot open " + path + (err ? std::string(": ") + std::strerror(err) : ""));
+  }
   std::ostringstream ss;
   ss << in.rdbuf();
   if (in.bad()) throw IoError("cannot read " + path);

@@ -35,9 +35,16 @@ int glpk_bound_type(double lo, double hi) {
 
 // GLPK reports a failure to solve through return codes and, for hopeless input, through an
 // abort hook; the hook turns the latter into an exception instead of a process abort.
+// GLPK keeps one environment per thread; it is freed when the thread ends (a host that starts
+// many threads would otherwise leak one per thread).
+struct GlpkEnvironment {
+  ~GlpkEnvironment() { glp_free_env(); }
+};
+
 void install_error_hook() {
   thread_local bool installed = false;
   if (installed) return;
+  thread_local GlpkEnvironment environment;
   glp_error_hook(
       [](void*) {
         // GLPK calls this on a violated precondition (a bug on our side: input is validated

@@ -1,0 +1,63 @@
+// Internals of libtsep: the handle types behind tsep.h and the one guard every extern "C" body
+// runs in (Embree's RTC_CATCH_BEGIN/END): no exception crosses the C boundary.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <string_view>
+
+#include "tsep/cell.hpp"
+#include "tsep/tsep.h"
+
+struct tsep_context {
+  // Shared settings and caches arrive with the assembly queries; a context is already required
+  // so that clients are written against the final ownership rules.
+  int32_t reserved = 0;
+};
+
+struct tsep_cell {
+  tsep_context* context = nullptr;
+  tsep::Cell cell;
+};
+
+struct tsep_cell_result {
+  tsep::UnboundedResult result;
+  tsep::UnboundedMethod method = tsep::UnboundedMethod::kNew;
+  // Built once by tsep_cell_test, so the const getter only copies bytes and cannot fail.
+  std::string json;
+};
+
+namespace tsep::capi {
+
+// Records the message of a failing call for tsep_last_error_message (thread-local). Never throws:
+// without memory for the text a static message is kept instead.
+void set_last_error(std::string_view message) noexcept;
+
+// Records message and returns status, for failures detected without an exception.
+int32_t fail(int32_t status, std::string_view message) noexcept;
+
+// Maps the exception in flight to a status code and records its message. Call only inside a
+// catch block (the "Lippincott function": the one place that knows the exception types).
+int32_t status_from_current_exception() noexcept;
+
+// Runs body (returning int32_t) and turns any exception into a status code.
+template <class Body>
+int32_t guard(Body&& body) noexcept {
+  try {
+    return body();
+  } catch (...) {
+    return status_from_current_exception();
+  }
+}
+
+// Argument checks inside a guard: throws std::invalid_argument ("<function>: <what>"), which the
+// guard maps to TSEP_ERROR_INVALID_ARGUMENT.
+void require(bool condition, const char* function, const char* what);
+
+// Count-then-fill on bytes (tsep_cell_result_json, tsep_cell_result_direction_exact): stores the
+// length, and copies text plus NUL when buffer is not NULL and capacity suffices.
+int32_t copy_text(size_t* length, char* buffer, size_t capacity, std::string_view text,
+                  const char* function);
+
+}  // namespace tsep::capi
