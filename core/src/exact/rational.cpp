@@ -119,7 +119,18 @@ namespace {
 using u64d = std::uint64_t;
 __extension__ typedef unsigned __int128 u128d;
 
-u64d mulmod_d(u64d a, u64d b, u64d p) { return static_cast<u64d>((static_cast<u128d>(a) * b) % p); }
+// t mod p; for the Mersenne prime 2^61 - 1 by folding (2^61 = 1 mod p) instead of a 128-bit
+// division, which dominated the lifting loop.
+u64d reduce_d(u128d t, u64d p) {
+  if (p == kRankPrime) {
+    const u128d r = (t & kRankPrime) + (t >> 61);
+    u64d r2 = static_cast<u64d>(r & kRankPrime) + static_cast<u64d>(r >> 61);
+    while (r2 >= p) r2 -= p;
+    return r2;
+  }
+  return static_cast<u64d>(t % p);
+}
+u64d mulmod_d(u64d a, u64d b, u64d p) { return reduce_d(static_cast<u128d>(a) * b, p); }
 u64d powmod_d(u64d a, u64d e, u64d p) {
   u64d r = 1;
   while (e) {
@@ -200,8 +211,7 @@ bool rational_reconstruct(const Z& x, const Z& m, const Z& bound, Z& n, Z& d) {
 std::optional<QVector> solve_dixon(const std::vector<std::vector<Z>>& a, const std::vector<Z>& b) {
   const int k = static_cast<int>(a.size());
   // Primes below 2^62 (p^2 must fit the 128-bit products; mpz_*_ui take 64-bit operands).
-  constexpr u64d kPrimes[] = {4611686018427387847ULL, 4611686018427387817ULL,
-                              4611686018427387787ULL};
+  constexpr u64d kPrimes[] = {kRankPrime, 4611686018427387847ULL, 4611686018427387817ULL};
   u64d p = 0;
   std::vector<std::vector<u64d>> inv;
   for (u64d cand : kPrimes) {
@@ -239,9 +249,9 @@ std::optional<QVector> solve_dixon(const std::vector<std::vector<Z>>& a, const s
       for (int j = 0; j < k; ++j) {
         s += static_cast<u128d>(inv[i][j]) * rm[j];
         // Reduce before the 128-bit sum can overflow (each product < 2^124).
-        if ((j & 7) == 7) s %= p;
+        if ((j & 7) == 7) s = reduce_d(s, p);
       }
-      xi[i] = static_cast<u64d>(s % p);
+      xi[i] = reduce_d(s, p);
     }
     for (int i = 0; i < k; ++i) {
       for (int j = 0; j < k; ++j) {
@@ -370,7 +380,7 @@ std::optional<QVector> nullspace_vector(const QMatrix& m, int num_cols) {
     // Large systems: pivots modulo p, then one square solve by Dixon lifting for the free
     // column set to 1; the candidate is accepted only if it annihilates every row exactly.
     std::vector<int> prow, pcol;
-    pivots_mod_p(rows, num_cols, 4611686018427387847ULL, prow, pcol);
+    pivots_mod_p(rows, num_cols, kRankPrime, prow, pcol);
     const int r = static_cast<int>(pcol.size());
     if (r < num_cols) {
       std::vector<char> is_p(num_cols, 0);
@@ -490,6 +500,82 @@ QVector primitive_integer_vector(const QVector& x) {
   QVector out(x.size());
   for (std::size_t i = 0; i < x.size(); ++i) out[i] = Q(Z(n[i] / g));
   return out;
+}
+
+ScaledVector to_scaled(const QVector& x) {
+  ScaledVector s;
+  s.den = 1;
+  for (const Q& v : x) {
+    if (v.get_den() != s.den) mpz_lcm(s.den.get_mpz_t(), s.den.get_mpz_t(), v.get_den_mpz_t());
+  }
+  s.num.resize(x.size());
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    if (x[i].get_den() == s.den) {
+      s.num[i] = x[i].get_num();
+    } else {
+      mpz_divexact(s.num[i].get_mpz_t(), s.den.get_mpz_t(), x[i].get_den_mpz_t());
+      s.num[i] *= x[i].get_num();
+    }
+  }
+  return s;
+}
+
+void DyadicAccumulator::add(double c, const Z& n) {
+  if (c == 0.0 || sgn(n) == 0) return;
+  int e = 0;
+  const double f = std::frexp(c, &e);                   // c = f * 2^e, 0.5 <= |f| < 1
+  const long m = static_cast<long>(std::ldexp(f, 53));  // exact: 53-bit mantissa
+  const long ex = static_cast<long>(e) - 53;
+  Z t;
+  mpz_mul_si(t.get_mpz_t(), n.get_mpz_t(), m);
+  if (empty_) {
+    sum_ = std::move(t);
+    exponent_ = ex;
+    empty_ = false;
+  } else if (ex >= exponent_) {
+    mpz_mul_2exp(t.get_mpz_t(), t.get_mpz_t(), static_cast<mp_bitcnt_t>(ex - exponent_));
+    sum_ += t;
+  } else {
+    mpz_mul_2exp(sum_.get_mpz_t(), sum_.get_mpz_t(), static_cast<mp_bitcnt_t>(exponent_ - ex));
+    sum_ += t;
+    exponent_ = ex;
+  }
+}
+
+void DyadicAccumulator::add(const DyadicAccumulator& o) {
+  if (o.empty_) return;
+  if (empty_) {
+    *this = o;
+    return;
+  }
+  Z t = o.sum_;
+  if (o.exponent_ >= exponent_) {
+    mpz_mul_2exp(t.get_mpz_t(), t.get_mpz_t(), static_cast<mp_bitcnt_t>(o.exponent_ - exponent_));
+    sum_ += t;
+  } else {
+    mpz_mul_2exp(sum_.get_mpz_t(), sum_.get_mpz_t(),
+                 static_cast<mp_bitcnt_t>(exponent_ - o.exponent_));
+    sum_ += t;
+    exponent_ = o.exponent_;
+  }
+}
+
+Q DyadicAccumulator::value(const Z& den) const {
+  if (empty_ || sgn(sum_) == 0) return Q(0);
+  Q q(sum_, den);
+  q.canonicalize();  // mpq_*_2exp keep a canonical value canonical
+  if (exponent_ >= 0) {
+    mpq_mul_2exp(q.get_mpq_t(), q.get_mpq_t(), static_cast<mp_bitcnt_t>(exponent_));
+  } else {
+    mpq_div_2exp(q.get_mpq_t(), q.get_mpq_t(), static_cast<mp_bitcnt_t>(-exponent_));
+  }
+  return q;
+}
+
+Q dot(std::span<const double> a, const ScaledVector& x) {
+  DyadicAccumulator acc;
+  for (std::size_t i = 0; i < a.size(); ++i) acc.add(a[i], x.num[i]);
+  return acc.value(x.den);
 }
 
 std::string to_string(const Q& q) { return q.get_str(); }

@@ -51,6 +51,33 @@ inline constexpr std::uint64_t kRankPrime = (std::uint64_t{1} << 61) - 1;
 // entries); the zero vector is returned unchanged. Direction vectors are reported this way.
 QVector primitive_integer_vector(const QVector& x);
 
+// x = num / den with one positive common denominator: exact dot products with double
+// coefficients then need no gcd per term (the cost of plain mpq sums on long vectors).
+struct ScaledVector {
+  std::vector<Z> num;
+  Z den = 1;
+};
+ScaledVector to_scaled(const QVector& x);
+
+// Exact sum of c_k * n_k for double c_k and integers n_k, kept as an integer times a power of
+// two (a double is m * 2^e with an integer m), so adding a term is a multiply and a shift.
+class DyadicAccumulator {
+ public:
+  void add(double c, const Z& n);
+  void add(const DyadicAccumulator& other);
+  int sign() const { return sgn(sum_); }
+  // The sum divided by den, as a canonical rational.
+  Q value(const Z& den) const;
+
+ private:
+  Z sum_ = 0;
+  long exponent_ = 0;
+  bool empty_ = true;
+};
+
+// sum_k a_k x_k exactly for double a (dense) and a scaled x.
+Q dot(std::span<const double> a, const ScaledVector& x);
+
 // Decimal text of an exact value: "p" or "p/q".
 std::string to_string(const Q& q);
 

@@ -196,10 +196,11 @@ struct LinearProgram::Impl {
       if (std::isfinite(bounds[j].lower) && x[j] < to_rational(bounds[j].lower)) return false;
       if (std::isfinite(bounds[j].upper) && x[j] > to_rational(bounds[j].upper)) return false;
     }
+    const ScaledVector sx = to_scaled(x);
     for (const StoredRow& r : rows) {
-      Q v = 0;
-      for (const LpRowEntry& e : r.entries) v += to_rational(e.value) * x[e.index];
-      const int c = cmp(v, r.rhs);
+      DyadicAccumulator acc;
+      for (const LpRowEntry& e : r.entries) acc.add(e.value, sx.num[e.index]);
+      const int c = cmp(acc.value(sx.den), r.rhs);
       if (r.sense == LpSense::kGreaterEqual && c < 0) return false;
       if (r.sense == LpSense::kLessEqual && c > 0) return false;
       if (r.sense == LpSense::kEqual && c != 0) return false;
@@ -428,7 +429,8 @@ std::optional<QVector> LinearProgram::exact_witness() {
 bool LinearProgram::is_farkas_certificate(const FarkasCertificate& f) const {
   const Impl& m = *impl_;
   if (f.multipliers.size() != m.rows.size()) return false;
-  QVector combo(m.n, Q(0));
+  const ScaledVector sz = to_scaled(f.multipliers);
+  std::vector<DyadicAccumulator> combo(m.n);
   Q rhs = 0;
   for (std::size_t i = 0; i < m.rows.size(); ++i) {
     const Q& z = f.multipliers[i];
@@ -436,11 +438,11 @@ bool LinearProgram::is_farkas_certificate(const FarkasCertificate& f) const {
     if (r.sense == LpSense::kGreaterEqual && sgn(z) < 0) return false;
     if (r.sense == LpSense::kLessEqual && sgn(z) > 0) return false;
     if (sgn(z) == 0) continue;
-    for (const LpRowEntry& e : r.entries) combo[e.index] += z * to_rational(e.value);
+    for (const LpRowEntry& e : r.entries) combo[e.index].add(e.value, sz.num[i]);
     rhs += z * r.rhs;
   }
-  for (const Q& c : combo) {
-    if (sgn(c) != 0) return false;
+  for (const DyadicAccumulator& c : combo) {
+    if (c.sign() != 0) return false;
   }
   // sum z_i a_i = 0 but sum z_i b_i > 0: any x would give 0 = z.(A x) >= z.b > 0.
   return sgn(rhs) > 0;

@@ -51,8 +51,9 @@ bool is_unbounded_direction(const Cell& cell, const QVector& u) {
   bool nonzero = false;
   for (const Q& v : u) nonzero = nonzero || sgn(v) != 0;
   if (!nonzero) return false;
+  const detail::ScaledVector su = detail::to_scaled(u);
   for (const CellRow& r : cell.rows) {
-    const int s = sgn(detail::dot(r.a, u));
+    const int s = sgn(detail::dot(r.a, su));
     if (s < 0 || (r.type == RowType::kEqual && s != 0)) return false;
   }
   return true;
@@ -145,15 +146,14 @@ bool certify_bounded_multipliers(const Cell& cell, UnboundedStats& stats) {
   }
   if (!z) return false;
   // Independent re-check of the multipliers against the cell rows.
-  QVector combo(d, Q(0));
+  const detail::ScaledVector sz = detail::to_scaled(*z);
+  std::vector<detail::DyadicAccumulator> combo(d);
   for (int i = 0; i < n; ++i) {
     if (cell.rows[i].type == RowType::kGreaterEqual && (*z)[i] < 1) return false;
-    for (int k = 0; k < d; ++k) {
-      if (cell.rows[i].a[k] != 0.0) combo[k] += (*z)[i] * detail::to_rational(cell.rows[i].a[k]);
-    }
+    for (int k = 0; k < d; ++k) combo[k].add(cell.rows[i].a[k], sz.num[i]);
   }
-  for (const Q& c : combo) {
-    if (sgn(c) != 0) return false;
+  for (const detail::DyadicAccumulator& c : combo) {
+    if (c.sign() != 0) return false;
   }
   return true;
 }
