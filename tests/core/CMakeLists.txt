@@ -8,4 +8,7 @@ add_executable(tsep_core_tests
 target_link_libraries(tsep_core_tests PRIVATE tsep_core_internal GTest::gtest_main
                       nlohmann_json::nlohmann_json)
 tsep_set_warnings(tsep_core_tests)
+include(${CMAKE_CURRENT_SOURCE_DIR}/assembly_tests.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/geometry_tests.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/queries_tests.cmake)
 gtest_discover_tests(tsep_core_tests DISCOVERY_TIMEOUT 60)

@@ -192,3 +192,28 @@ TEST(ExactSimplex, InfeasibleAndBounds) {
 
 }  // namespace
 }  // namespace tsep::detail
+
+namespace tsep::detail {
+namespace {
+
+TEST(LinearProgram, RationalRowsAreExact) {
+  // x/3 + y/5 = 1, x - y = 0: x = y = 15/8 exactly, although 1/3 and 1/5 are no doubles.
+  LinearProgram lp(2);
+  lp.add_row_q(std::vector<std::pair<int, Q>>{{0, Q(1, 3)}, {1, Q(1, 5)}}, LpSense::kEqual, Q(1));
+  lp.add_row_q(std::vector<std::pair<int, Q>>{{0, Q(1)}, {1, Q(-1)}, {1, Q(0)}}, LpSense::kEqual,
+               Q(0));
+  ASSERT_EQ(lp.solve(), LpStatus::kOptimal);
+  auto x = lp.exact_witness();
+  ASSERT_TRUE(x);
+  EXPECT_EQ((*x)[0], Q(15, 8));
+  EXPECT_EQ((*x)[1], Q(15, 8));
+  // Add x >= 2: infeasible, with a Farkas certificate over the rational rows.
+  lp.add_row_q(std::vector<std::pair<int, Q>>{{0, Q(1)}}, LpSense::kGreaterEqual, Q(2));
+  ASSERT_EQ(lp.solve(), LpStatus::kInfeasible);
+  auto f = lp.exact_farkas();
+  ASSERT_TRUE(f);
+  EXPECT_TRUE(lp.is_farkas_certificate(*f));
+}
+
+}  // namespace
+}  // namespace tsep::detail

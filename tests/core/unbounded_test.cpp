@@ -195,3 +195,49 @@ TEST(Unbounded, FloatOnlyModeStillAnswers) {
 
 }  // namespace
 }  // namespace tsep
+
+#include "unbounded/exact_cell.hpp"
+
+namespace tsep::detail {
+namespace {
+
+ExactCellRow qrow(std::vector<std::pair<int, Q>> e, RowType t = RowType::kGreaterEqual, Q b = 0) {
+  return {std::move(e), t, std::move(b)};
+}
+
+TEST(UnboundedExact, RationalCoefficientsThatAreNotDoubles) {
+  // x/3 - y >= 0, -x/3 + y/7 >= 0 and y >= 0 give y <= x/3 and y >= 7x/3 with y >= 0, so the
+  // cone is {0}: bounded.
+  ExactCell bounded{
+      2,
+      {qrow({{0, Q(1, 3)}, {1, Q(-1)}}), qrow({{0, Q(-1, 3)}, {1, Q(1, 7)}}), qrow({{1, Q(1)}})}};
+  for (auto method : {UnboundedMethod::kNew, UnboundedMethod::kSimple}) {
+    auto r = test_unboundedness_exact(bounded, {method, true});
+    EXPECT_EQ(r.verdict, CellVerdict::kBounded) << to_string(method);
+    EXPECT_TRUE(r.verified);
+  }
+  // x/3 - y = 0 only: the exact direction is (3, 1) up to sign, not representable by rounding
+  // 1/3 to a double.
+  ExactCell line{2, {qrow({{0, Q(1, 3)}, {1, Q(-1)}}, RowType::kEqual)}};
+  for (auto method : {UnboundedMethod::kNew, UnboundedMethod::kSimple}) {
+    auto r = test_unboundedness_exact(line, {method, true});
+    ASSERT_EQ(r.verdict, CellVerdict::kUnbounded);
+    ASSERT_EQ(r.direction_exact.size(), 2u);
+    Q u0(r.direction_exact[0]), u1(r.direction_exact[1]);
+    EXPECT_EQ(u0, 3 * u1);
+    EXPECT_NE(sgn(u1), 0);
+  }
+  // Non-homogeneous with a rational right-hand side: x >= 1/3 and -x >= -1/3 is one point.
+  ExactCell point{1,
+                  {qrow({{0, Q(1)}}, RowType::kGreaterEqual, Q(1, 3)),
+                   qrow({{0, Q(-1)}}, RowType::kGreaterEqual, Q(-1, 3))}};
+  auto r = test_unboundedness_exact(point, {});
+  EXPECT_EQ(r.verdict, CellVerdict::kBounded);
+  ExactCell empty{1,
+                  {qrow({{0, Q(1)}}, RowType::kGreaterEqual, Q(1, 3)),
+                   qrow({{0, Q(-1)}}, RowType::kGreaterEqual, Q(-1, 5))}};
+  EXPECT_EQ(test_unboundedness_exact(empty, {}).verdict, CellVerdict::kEmpty);
+}
+
+}  // namespace
+}  // namespace tsep::detail

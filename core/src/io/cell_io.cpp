@@ -1,27 +1,17 @@
 #include "tsep/cell_io.hpp"
 
-#include <cerrno>
-#include <cmath>
-#include <cstring>
-#include <filesystem>
-#include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
+#include "io/io_util.hpp"
+#include "io/json_util.hpp"
 #include "tsep/error.hpp"
 
 namespace tsep {
 
 namespace {
 
+using detail::finite_number;
 using nlohmann::json;
-
-double finite_number(const json& v, const std::string& what) {
-  if (!v.is_number()) throw BadInputError(what + " is not a number");
-  const double x = v.get<double>();
-  if (!std::isfinite(x)) throw BadInputError(what + " is not a finite number");
-  return x;
-}
 
 std::vector<double> parse_coefficients(const json& a, int d, const std::string& where) {
   std::vector<double> out(d, 0.0);
@@ -128,20 +118,9 @@ Cell parse_cell_json(const std::string& text) {
 }
 
 Cell read_cell_file(const std::string& path) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec))
-    throw IoError("cannot read " + path + ": is a directory");
-  errno = 0;
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    const int err = errno;
-    throw IoError("cannot open " + path + (err ? std::string(": ") + std::strerror(err) : ""));
-  }
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  if (in.bad()) throw IoError("cannot read " + path);
+  const std::string text = detail::read_text_file(path);
   try {
-    return parse_cell_json(ss.str());
+    return parse_cell_json(text);
   } catch (const BadInputError& e) {
     throw BadInputError(path + ": " + e.what());
   }

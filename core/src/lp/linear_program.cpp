@@ -14,10 +14,13 @@ namespace tsep::detail {
 
 namespace {
 
+// A row as the exact checks see it: the given row times a positive scale that makes every
+// coefficient an integer (same half-space), so exact dot products are integer multiply-adds.
 struct StoredRow {
-  std::vector<LpRowEntry> entries;
+  std::vector<int> index;  // sorted, distinct, non-zero coefficients only
+  std::vector<Z> coef;     // integer coefficients
   LpSense sense;
-  Q rhs;
+  Q rhs;  // the right-hand side times the same scale
 };
 
 struct Bounds {
@@ -118,7 +121,8 @@ struct LinearProgram::Impl {
     er.reserve(rows.size());
     for (const StoredRow& r : rows) {
       ExactRow x;
-      for (const LpRowEntry& e : r.entries) x.entries.emplace_back(e.index, to_rational(e.value));
+      for (std::size_t k = 0; k < r.index.size(); ++k)
+        x.entries.emplace_back(r.index[k], Q(r.coef[k]));
       x.sense = r.sense == LpSense::kGreaterEqual ? ExactSense::kGreaterEqual
                 : r.sense == LpSense::kEqual      ? ExactSense::kEqual
                                                   : ExactSense::kLessEqual;
@@ -174,11 +178,12 @@ struct LinearProgram::Impl {
       if (st == GLP_BS) continue;
       QVector row(k, Q(0));
       Q r = rows[i].rhs;
-      for (const LpRowEntry& e : rows[i].entries) {
-        if (col_pos[e.index] >= 0) {
-          row[col_pos[e.index]] += to_rational(e.value);
-        } else if (sgn(x[e.index]) != 0) {
-          r -= to_rational(e.value) * x[e.index];
+      for (std::size_t t = 0; t < rows[i].index.size(); ++t) {
+        const int v = rows[i].index[t];
+        if (col_pos[v] >= 0) {
+          row[col_pos[v]] += Q(rows[i].coef[t]);
+        } else if (sgn(x[v]) != 0) {
+          r -= Q(rows[i].coef[t]) * x[v];
         }
       }
       m.push_back(std::move(row));
@@ -197,10 +202,14 @@ struct LinearProgram::Impl {
       if (std::isfinite(bounds[j].upper) && x[j] > to_rational(bounds[j].upper)) return false;
     }
     const ScaledVector sx = to_scaled(x);
+    Z acc;
     for (const StoredRow& r : rows) {
-      DyadicAccumulator acc;
-      for (const LpRowEntry& e : r.entries) acc.add(e.value, sx.num[e.index]);
-      const int c = cmp(acc.value(sx.den), r.rhs);
+      acc = 0;
+      for (std::size_t t = 0; t < r.index.size(); ++t) {
+        mpz_addmul(acc.get_mpz_t(), r.coef[t].get_mpz_t(), sx.num[r.index[t]].get_mpz_t());
+      }
+      // a.x = acc / den against rhs: compare acc with rhs * den (den > 0).
+      const int c = cmp(Q(acc), r.rhs * Q(sx.den));
       if (r.sense == LpSense::kGreaterEqual && c < 0) return false;
       if (r.sense == LpSense::kLessEqual && c > 0) return false;
       if (r.sense == LpSense::kEqual && c != 0) return false;
@@ -231,42 +240,57 @@ void LinearProgram::set_bounds(int j, double lower, double upper) {
                    std::isfinite(lower) ? lower : 0.0, std::isfinite(upper) ? upper : 0.0);
 }
 
-int LinearProgram::add_row_exact_rhs(std::span<const LpRowEntry> entries, LpSense sense,
-                                     const Q& rhs) {
+int LinearProgram::add_row_q(std::span<const std::pair<int, Q>> entries, LpSense sense,
+                             const Q& rhs) {
   Impl& m = *impl_;
-  std::vector<LpRowEntry> merged;
-  merged.reserve(entries.size());
-  {
-    // GLPK rejects duplicate indices; coefficients of the same variable are added (exactly
-    // when they are: the merged double must equal the exact sum, else the row is refused).
-    std::vector<LpRowEntry> sorted(entries.begin(), entries.end());
-    std::sort(sorted.begin(), sorted.end(),
-              [](const LpRowEntry& a, const LpRowEntry& b) { return a.index < b.index; });
-    for (const LpRowEntry& e : sorted) {
-      if (e.index < 0 || e.index >= m.n) throw std::invalid_argument("add_row: index out of range");
-      if (!std::isfinite(e.value)) throw std::invalid_argument("add_row: coefficient not finite");
-      if (!merged.empty() && merged.back().index == e.index) {
-        const double s = merged.back().value + e.value;
-        if (to_rational(s) != to_rational(merged.back().value) + to_rational(e.value)) {
-          throw std::invalid_argument("add_row: duplicate index whose sum is not exact");
-        }
-        merged.back().value = s;
-      } else {
-        merged.push_back(e);
-      }
+  std::vector<std::pair<int, Q>> sorted(entries.begin(), entries.end());
+  std::sort(sorted.begin(), sorted.end(),
+            [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::vector<std::pair<int, Q>> merged;
+  for (auto& e : sorted) {
+    if (e.first < 0 || e.first >= m.n) throw std::invalid_argument("add_row: index out of range");
+    if (!merged.empty() && merged.back().first == e.first) {
+      merged.back().second += e.second;  // repeated variables add up, exactly
+    } else {
+      merged.push_back(std::move(e));
     }
-    std::erase_if(merged, [](const LpRowEntry& e) { return e.value == 0.0; });
   }
-  const double r = to_double(rhs);
+  std::erase_if(merged, [](const auto& e) { return sgn(e.second) == 0; });
+  // Integer form: times the lcm of the denominators, divided by the gcd of the numerators.
+  StoredRow row;
+  row.sense = sense;
+  Z l = 1, g = 0;
+  for (const auto& e : merged) mpz_lcm(l.get_mpz_t(), l.get_mpz_t(), e.second.get_den_mpz_t());
+  for (const auto& e : merged) {
+    row.index.push_back(e.first);
+    row.coef.push_back(e.second.get_num() * (l / e.second.get_den()));
+    mpz_gcd(g.get_mpz_t(), g.get_mpz_t(), row.coef.back().get_mpz_t());
+  }
+  Q scale(l);
+  if (sgn(g) != 0) {
+    for (Z& c : row.coef) mpz_divexact(c.get_mpz_t(), c.get_mpz_t(), g.get_mpz_t());
+    scale /= Q(g);
+  }
+  row.rhs = rhs * scale;
+  // GLPK sees the integer row divided by a power of two near its largest entry: exact doubles
+  // whenever the integers fit in 53 bits (always for rows given as doubles of similar size),
+  // well scaled otherwise.
+  long shift = 0;
+  for (const Z& c : row.coef) {
+    shift = std::max<long>(shift, static_cast<long>(mpz_sizeinbase(c.get_mpz_t(), 2)));
+  }
+  Q down = 1;
+  mpq_div_2exp(down.get_mpq_t(), down.get_mpq_t(), static_cast<mp_bitcnt_t>(shift));
+  std::vector<int> ind(row.index.size() + 1);
+  std::vector<double> val(row.index.size() + 1);
+  for (std::size_t k = 0; k < row.index.size(); ++k) {
+    ind[k + 1] = row.index[k] + 1;
+    val[k + 1] = to_double(Q(row.coef[k]) * down);
+  }
+  const double r = to_double(row.rhs * down);
   if (!std::isfinite(r)) throw std::invalid_argument("add_row: right-hand side not finite");
   const int i = glp_add_rows(m.lp, 1);
-  std::vector<int> ind(merged.size() + 1);
-  std::vector<double> val(merged.size() + 1);
-  for (std::size_t k = 0; k < merged.size(); ++k) {
-    ind[k + 1] = merged[k].index + 1;
-    val[k + 1] = merged[k].value;
-  }
-  glp_set_mat_row(m.lp, i, static_cast<int>(merged.size()), ind.data(), val.data());
+  glp_set_mat_row(m.lp, i, static_cast<int>(row.index.size()), ind.data(), val.data());
   switch (sense) {
     case LpSense::kGreaterEqual:
       glp_set_row_bnds(m.lp, i, GLP_LO, r, 0.0);
@@ -278,8 +302,19 @@ int LinearProgram::add_row_exact_rhs(std::span<const LpRowEntry> entries, LpSens
       glp_set_row_bnds(m.lp, i, GLP_FX, r, r);
       break;
   }
-  m.rows.push_back({std::move(merged), sense, rhs});
+  m.rows.push_back(std::move(row));
   return i - 1;
+}
+
+int LinearProgram::add_row_exact_rhs(std::span<const LpRowEntry> entries, LpSense sense,
+                                     const Q& rhs) {
+  std::vector<std::pair<int, Q>> q;
+  q.reserve(entries.size());
+  for (const LpRowEntry& e : entries) {
+    if (!std::isfinite(e.value)) throw std::invalid_argument("add_row: coefficient not finite");
+    q.emplace_back(e.index, to_rational(e.value));
+  }
+  return add_row_q(q, sense, rhs);
 }
 
 int LinearProgram::add_row(std::span<const LpRowEntry> entries, LpSense sense, double rhs) {
@@ -430,7 +465,7 @@ bool LinearProgram::is_farkas_certificate(const FarkasCertificate& f) const {
   const Impl& m = *impl_;
   if (f.multipliers.size() != m.rows.size()) return false;
   const ScaledVector sz = to_scaled(f.multipliers);
-  std::vector<DyadicAccumulator> combo(m.n);
+  std::vector<Z> combo(m.n);
   Q rhs = 0;
   for (std::size_t i = 0; i < m.rows.size(); ++i) {
     const Q& z = f.multipliers[i];
@@ -438,11 +473,13 @@ bool LinearProgram::is_farkas_certificate(const FarkasCertificate& f) const {
     if (r.sense == LpSense::kGreaterEqual && sgn(z) < 0) return false;
     if (r.sense == LpSense::kLessEqual && sgn(z) > 0) return false;
     if (sgn(z) == 0) continue;
-    for (const LpRowEntry& e : r.entries) combo[e.index].add(e.value, sz.num[i]);
+    for (std::size_t t = 0; t < r.index.size(); ++t) {
+      mpz_addmul(combo[r.index[t]].get_mpz_t(), r.coef[t].get_mpz_t(), sz.num[i].get_mpz_t());
+    }
     rhs += z * r.rhs;
   }
-  for (const DyadicAccumulator& c : combo) {
-    if (c.sign() != 0) return false;
+  for (const Z& c : combo) {
+    if (sgn(c) != 0) return false;
   }
   // sum z_i a_i = 0 but sum z_i b_i > 0: any x would give 0 = z.(A x) >= z.b > 0.
   return sgn(rhs) > 0;
@@ -472,25 +509,20 @@ std::optional<FarkasCertificate> LinearProgram::exact_farkas() {
         break;
     }
   }
-  std::vector<std::vector<LpRowEntry>> cols(m.n);
+  std::vector<std::vector<std::pair<int, Q>>> cols(m.n);
   for (int i = 0; i < k; ++i) {
-    for (const LpRowEntry& e : m.rows[i].entries) cols[e.index].push_back({i, e.value});
+    const StoredRow& r = m.rows[i];
+    for (std::size_t t = 0; t < r.index.size(); ++t) cols[r.index[t]].emplace_back(i, Q(r.coef[t]));
   }
   for (int j = 0; j < m.n; ++j) {
-    if (!cols[j].empty()) aux.add_row(cols[j], LpSense::kEqual, 0.0);
+    if (!cols[j].empty()) aux.add_row_q(cols[j], LpSense::kEqual, Q(0));
   }
-  std::vector<LpRowEntry> brow;
-  bool rhs_exact = true;
+  std::vector<std::pair<int, Q>> brow;
   for (int i = 0; i < k; ++i) {
-    const double b = to_double(m.rows[i].rhs);
-    if (to_rational(b) != m.rows[i].rhs) rhs_exact = false;
-    if (b != 0.0) brow.push_back({i, b});
-  }
-  if (!rhs_exact) {
-    throw InternalError("exact_farkas: rows with inexact right-hand sides are not supported");
+    if (sgn(m.rows[i].rhs) != 0) brow.emplace_back(i, m.rows[i].rhs);
   }
   if (brow.empty()) return std::nullopt;  // b = 0: the origin is feasible
-  aux.add_row(brow, LpSense::kEqual, 1.0);
+  aux.add_row_q(brow, LpSense::kEqual, Q(1));
   std::optional<QVector> z;
   if (aux.solve() == LpStatus::kOptimal) z = aux.exact_witness();
   if (!z && aux.solve_exact() == LpStatus::kOptimal) z = aux.exact_witness();

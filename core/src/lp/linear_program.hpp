@@ -37,6 +37,7 @@ struct LpCounters {
 
 // An exact Farkas certificate of infeasibility: multipliers z, one per row, z_i >= 0 for >=
 // rows, z_i <= 0 for <= rows, free for = rows, with sum z_i a_i = 0 and sum z_i b_i = 1 > 0.
+// The rows are those stored: each given row times a positive scale (its integer form).
 struct FarkasCertificate {
   QVector multipliers;
 };
@@ -62,6 +63,9 @@ class LinearProgram {
   // The same with an exact right-hand side: the simplex sees its nearest double, the exact
   // witness and the exact checks use the rational value.
   int add_row_exact_rhs(std::span<const LpRowEntry> entries, LpSense sense, const Q& rhs);
+  // A row with exact rational coefficients (repeated indices add up). The simplex sees the
+  // nearest doubles of a power-of-two rescaling; every exact answer uses the rational row.
+  int add_row_q(std::span<const std::pair<int, Q>> entries, LpSense sense, const Q& rhs);
   // Removes rows (indices); later rows move down. The basis is repaired if it became invalid.
   void remove_rows(std::vector<int> rows);
 

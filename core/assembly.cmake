@@ -1,0 +1,1 @@
+# Sources of the assembly model and its JSON formats.

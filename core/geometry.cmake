@@ -1,0 +1,6 @@
+# Sources of the 2D/3D geometry and the pairwise configuration spaces (CGAL lives here).
+# convex_pieces_2d.cpp is the only CGAL translation unit of the 2D pipeline; pair_space_2d.cpp
+# works in exact rationals (GMP) and includes no CGAL.
+target_sources(tsep_core PRIVATE
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/geometry/convex_pieces_2d.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/cspace/pair_space_2d.cpp)

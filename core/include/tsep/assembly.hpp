@@ -1,0 +1,79 @@
+// Assemblies: named rigid parts in an overlap-free initial placement (CONTRACT.md section 1).
+// Plain data; the geometry modules turn it into configuration spaces.
+#pragma once
+
+#include <array>
+#include <string>
+#include <vector>
+
+namespace tsep {
+
+struct Vec2 {
+  double x = 0.0, y = 0.0;
+};
+
+// A polygon with holes. Rings are closed implicitly (the last vertex connects to the first);
+// after normalize_assembly the outer ring is counterclockwise and the holes clockwise.
+struct Polygon2 {
+  std::vector<Vec2> outer;
+  std::vector<std::vector<Vec2>> holes;
+};
+
+struct Vec3 {
+  double x = 0.0, y = 0.0, z = 0.0;
+};
+
+struct Mesh3 {
+  std::vector<Vec3> vertices;
+  std::vector<std::array<int, 3>> triangles;  // indices into vertices, outward orientation
+};
+
+struct Box3 {
+  Vec3 min, max;
+};
+
+struct ConvexPiece3 {
+  std::vector<Vec3> vertices;  // the piece is their convex hull
+};
+
+enum class GeometryKind { kPolygons, kBoxes, kMesh, kConvexPieces };
+
+// One rigid part. In 2D its set is the union of `regions` (from "polygon", "polygons" or
+// "boxes": a box becomes a rectangle region). In 3D exactly one of mesh / boxes3 /
+// convex_pieces is used, as `kind` says.
+struct Part {
+  std::string name;
+  bool fixed = false;
+  GeometryKind kind = GeometryKind::kPolygons;
+  std::vector<Polygon2> regions;
+  Mesh3 mesh;
+  std::vector<Box3> boxes3;
+  std::vector<ConvexPiece3> convex_pieces;
+};
+
+struct Assembly {
+  int dimension = 2;
+  std::string units = "mm";
+  double tolerance = 0.0;  // contact tolerance, in units
+  std::vector<Part> parts;
+};
+
+// Parses a tsep-assembly JSON document (format, version 1, dimension 2 or 3, units, tolerance,
+// parts with unique non-empty names, optional fixed, exactly one geometry key). Throws
+// BadInputError with a one-line message naming the part and the problem.
+Assembly parse_assembly_json(const std::string& text);
+
+// Reads and parses a file; IoError when it cannot be read.
+Assembly read_assembly_file(const std::string& path);
+
+// Checks the geometry and brings it to normal form, in place: 2D rings with at least 3
+// vertices, finite coordinates, no repeated consecutive vertices (removed), simple (no self
+// intersection, exact predicates), non-zero area; holes strictly inside their outer ring and
+// disjoint from each other; outer rings made counterclockwise, holes clockwise. Boxes with
+// min < max. Throws BadInputError naming the part. (3D meshes: checked by the 3D issue.)
+void normalize_assembly(Assembly& assembly);
+
+// Index of the part with that name, or -1.
+int find_part(const Assembly& assembly, const std::string& name);
+
+}  // namespace tsep

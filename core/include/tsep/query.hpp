@@ -1,0 +1,67 @@
+// Queries on assemblies and their results (CONTRACT.md sections 3 and 4).
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "tsep/assembly.hpp"
+
+namespace tsep {
+
+enum class Query { kSingle, kOneshot, kSequence, kDisassemble, kExpand, kOverlap };
+enum class Verdict { kSeparable, kNotSeparable, kUndecided };
+
+struct Move {
+  int part = -1;                     // index into Assembly::parts
+  std::vector<double> translation;   // dimension entries
+};
+
+// One straight simultaneous motion: every listed part translates by its vector, the others
+// rest.
+struct PlanStep {
+  std::vector<Move> moves;
+};
+
+struct Plan {
+  std::vector<PlanStep> steps;
+};
+
+struct QueryStats {
+  long cells = 0;                // D-nodes in the search tree (T)
+  long door_tests = 0;           // D
+  long visited = 0;              // V
+  long unboundedness_tests = 0;
+  long lp_solves = 0;
+  double seconds = 0.0;
+};
+
+struct QueryOptions {
+  Query query = Query::kDisassemble;
+  double tolerance = -1.0;              // < 0: the assembly's own
+  double time_limit = 0.0;              // seconds; 0 = none
+  long max_cells = 0;                   // 0 = none
+  std::vector<int> extra_fixed;         // parts held still in addition to the file's
+  int target = -1;                      // --target: only this part must come free
+  bool min_hands = false;               // oneshot: fewest distinct non-zero velocities
+};
+
+struct QueryResult {
+  Query query = Query::kDisassemble;
+  Verdict verdict = Verdict::kUndecided;
+  std::string reason;                          // "" or time_limit / cell_limit / cancelled
+  std::vector<std::vector<int>> groups;        // part indices
+  Plan plan;
+  std::vector<std::vector<double>> velocities; // oneshot/single: one per part (else empty)
+  int hands = -1;                              // -1: none
+  bool verified = false;
+  QueryStats stats;
+};
+
+const char* to_string(Query q);
+const char* to_string(Verdict v);
+
+// The tsep-result document of CONTRACT.md section 4 (one line; doubles round-trip).
+std::string result_json(const Assembly& assembly, const QueryResult& result);
+
+}  // namespace tsep

@@ -1,0 +1,22 @@
+// Helpers shared by the readers and writers of io/ and by the geometry checks that name parts in
+// their messages. No nlohmann here, so that geometry/ can name parts without parsing JSON.
+#pragma once
+
+#include <cstddef>
+#include <string>
+
+namespace tsep::detail {
+
+// The whole file as bytes. IoError when it is a directory, cannot be opened (with the errno
+// text) or cannot be read.
+std::string read_text_file(const std::string& path);
+
+// s as a JSON string literal: in double quotes, escaped, always one line; invalid UTF-8 (names
+// from CAD files need not be UTF-8) is replaced instead of throwing.
+std::string quoted(const std::string& s);
+
+// How messages name a part: `part "frame"`, or `part 3` (its index, from 0) when it has no
+// usable name.
+std::string part_label(const std::string& name, std::size_t index);
+
+}  // namespace tsep::detail

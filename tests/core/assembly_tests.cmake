@@ -1,0 +1,1 @@
+# Tests of the assembly model and its JSON formats.

@@ -1,0 +1,1 @@
+# Tests of the geometry and the pairwise configuration spaces.
