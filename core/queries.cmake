@@ -1,1 +1,5 @@
 # Sources of the queries: one-shot (Chapter 2), plans and their verification.
+target_sources(tsep_core PRIVATE
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/query.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/oneshot/oneshot_2d.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/plan/verify_2d.cpp)

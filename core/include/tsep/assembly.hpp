@@ -39,8 +39,8 @@ struct ConvexPiece3 {
 enum class GeometryKind { kPolygons, kBoxes, kMesh, kConvexPieces };
 
 // One rigid part. In 2D its set is the union of `regions` (from "polygon", "polygons" or
-// "boxes": a box becomes a rectangle region). In 3D exactly one of mesh / boxes3 /
-// convex_pieces is used, as `kind` says.
+// "boxes": a box becomes a rectangle region) and the reader sets `kind` to kPolygons. In 3D
+// exactly one of mesh / boxes3 / convex_pieces is used, as `kind` says.
 struct Part {
   std::string name;
   bool fixed = false;
@@ -70,7 +70,8 @@ Assembly read_assembly_file(const std::string& path);
 // vertices, finite coordinates, no repeated consecutive vertices (removed), simple (no self
 // intersection, exact predicates), non-zero area; holes strictly inside their outer ring and
 // disjoint from each other; outer rings made counterclockwise, holes clockwise. Boxes with
-// min < max. Throws BadInputError naming the part. (3D meshes: checked by the 3D issue.)
+// min < max. Throws BadInputError naming the part, and then leaves the assembly unchanged.
+// (3D meshes: only sizes and indices here; closedness is checked by the 3D geometry.)
 void normalize_assembly(Assembly& assembly);
 
 // Index of the part with that name, or -1.

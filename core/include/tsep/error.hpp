@@ -19,6 +19,13 @@ class IoError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// The request is valid but not available in this version (a query or dimension that a later
+// release adds): exit code 64 in the CLI, TSEP_ERROR_UNSUPPORTED in the C ABI.
+class UnsupportedError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 // An internal invariant failed: a bug, never an answer (exit code 70 in the CLI).
 class InternalError : public std::logic_error {
  public:

@@ -13,8 +13,8 @@ enum class Query { kSingle, kOneshot, kSequence, kDisassemble, kExpand, kOverlap
 enum class Verdict { kSeparable, kNotSeparable, kUndecided };
 
 struct Move {
-  int part = -1;                     // index into Assembly::parts
-  std::vector<double> translation;   // dimension entries
+  int part = -1;                    // index into Assembly::parts
+  std::vector<double> translation;  // dimension entries
 };
 
 // One straight simultaneous motion: every listed part translates by its vector, the others
@@ -28,9 +28,9 @@ struct Plan {
 };
 
 struct QueryStats {
-  long cells = 0;                // D-nodes in the search tree (T)
-  long door_tests = 0;           // D
-  long visited = 0;              // V
+  long cells = 0;       // D-nodes in the search tree (T)
+  long door_tests = 0;  // D
+  long visited = 0;     // V
   long unboundedness_tests = 0;
   long lp_solves = 0;
   double seconds = 0.0;
@@ -38,28 +38,34 @@ struct QueryStats {
 
 struct QueryOptions {
   Query query = Query::kDisassemble;
-  double tolerance = -1.0;              // < 0: the assembly's own
-  double time_limit = 0.0;              // seconds; 0 = none
-  long max_cells = 0;                   // 0 = none
-  std::vector<int> extra_fixed;         // parts held still in addition to the file's
-  int target = -1;                      // --target: only this part must come free
-  bool min_hands = false;               // oneshot: fewest distinct non-zero velocities
+  double tolerance = -1.0;       // < 0: the assembly's own
+  double time_limit = 0.0;       // seconds; 0 = none
+  long max_cells = 0;            // 0 = none
+  std::vector<int> extra_fixed;  // parts held still in addition to the file's
+  int target = -1;               // --target: only this part must come free
+  bool min_hands = false;        // oneshot: fewest distinct non-zero velocities
 };
 
 struct QueryResult {
   Query query = Query::kDisassemble;
   Verdict verdict = Verdict::kUndecided;
-  std::string reason;                          // "" or time_limit / cell_limit / cancelled
-  std::vector<std::vector<int>> groups;        // part indices
+  std::string reason;                    // "" or time_limit / cell_limit / cancelled
+  std::vector<std::vector<int>> groups;  // part indices
   Plan plan;
-  std::vector<std::vector<double>> velocities; // oneshot/single: one per part (else empty)
-  int hands = -1;                              // -1: none
+  std::vector<std::vector<double>> velocities;  // oneshot/single: one per part (else empty)
+  int hands = -1;                               // -1: none
   bool verified = false;
   QueryStats stats;
 };
 
 const char* to_string(Query q);
 const char* to_string(Verdict v);
+
+// Runs the query on the assembly (normalized first). Every plan returned has passed an
+// independent exact verification (verified = true). Throws BadInputError for invalid geometry
+// or an overlapping initial placement, UnsupportedError for a query or dimension not yet
+// available, std::invalid_argument for option values out of range.
+QueryResult check_assembly(const Assembly& assembly, const QueryOptions& options);
 
 // The tsep-result document of CONTRACT.md section 4 (one line; doubles round-trip).
 std::string result_json(const Assembly& assembly, const QueryResult& result);

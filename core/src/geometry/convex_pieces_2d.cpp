@@ -146,7 +146,8 @@ class Merger {
 void decompose_region(const Polygon2& region, std::vector<ConvexPolygon2>& out) {
   Cdt cdt;
   std::vector<Point> points;  // by vertex info
-  auto insert_ring = [&](const std::vector<Vec2>& ring) {
+  std::vector<bool> reflex;   // by vertex info: the region's angle there exceeds pi
+  auto insert_ring = [&](const std::vector<Vec2>& ring, bool hole) {
     std::vector<Cdt::Vertex_handle> handles;
     handles.reserve(ring.size());
     for (const Vec2& p : ring) {
@@ -155,8 +156,22 @@ void decompose_region(const Polygon2& region, std::vector<ConvexPolygon2>& out) 
       if (cdt.number_of_vertices() > before) {  // new vertex (a repeated point is merged)
         vh->info() = static_cast<int>(points.size());
         points.push_back(vh->point());
+        reflex.push_back(false);
       }
       handles.push_back(vh);
+    }
+    // The ring's orientation is the turn at its lexicographically smallest vertex (a strictly
+    // convex corner of any simple ring); the region lies inside the outer ring and outside
+    // the holes, so a turn against the outer ring's orientation, or with a hole's, is reflex.
+    const std::size_t n = handles.size();
+    auto pt = [&](std::size_t k) -> const Point& { return handles[k % n]->point(); };
+    std::size_t low = 0;
+    for (std::size_t k = 1; k < n; ++k)
+      if (pt(k) < pt(low)) low = k;
+    const CGAL::Orientation ring_turn = CGAL::orientation(pt(low + n - 1), pt(low), pt(low + 1));
+    for (std::size_t k = 0; k < n; ++k) {
+      const CGAL::Orientation turn = CGAL::orientation(pt(k + n - 1), pt(k), pt(k + 1));
+      if (turn != CGAL::COLLINEAR && (turn == ring_turn) == hole) reflex[handles[k]->info()] = true;
     }
     for (std::size_t k = 0; k < handles.size(); ++k) {
       Cdt::Vertex_handle a = handles[k], b = handles[(k + 1) % handles.size()];
@@ -164,8 +179,8 @@ void decompose_region(const Polygon2& region, std::vector<ConvexPolygon2>& out) 
     }
   };
   try {
-    insert_ring(region.outer);
-    for (const auto& hole : region.holes) insert_ring(hole);
+    insert_ring(region.outer, false);
+    for (const auto& hole : region.holes) insert_ring(hole, true);
   } catch (const Cdt::Intersection_of_constraints_exception&) {
     throw BadInputError("polygon region is not simple (crossing rings)");
   }
@@ -184,11 +199,12 @@ void decompose_region(const Polygon2& region, std::vector<ConvexPolygon2>& out) 
   }
   Merger merger(points, std::move(start));
 
-  // Diagonals: unconstrained edges between two in-domain faces, each once. Longest first:
-  // long diagonals tend to split the region badly, so they go before the short ones.
+  // Diagonals: unconstrained edges between two in-domain faces, each once. A diagonal at two
+  // reflex vertices can be the one that resolves both, so those are removed last, after the
+  // ones at one reflex vertex; diagonals between convex corners always go (the union's angle
+  // there stays below pi).
   struct Diagonal {
-    int e, twin;
-    double length2;
+    int e, twin, reflex_ends;
   };
   std::vector<Diagonal> diagonals;
   for (std::size_t f = 0; f < faces.size(); ++f) {
@@ -199,14 +215,14 @@ void decompose_region(const Polygon2& region, std::vector<ConvexPolygon2>& out) 
         continue;
       const int e = 3 * static_cast<int>(f) + k;
       const int twin = 3 * n->info().id + n->index(faces[f]);
-      const Point& a = faces[f]->vertex((k + 1) % 3)->point();
-      const Point& b = faces[f]->vertex((k + 2) % 3)->point();
-      const double dx = a.x() - b.x(), dy = a.y() - b.y();
-      diagonals.push_back({e, twin, dx * dx + dy * dy});
+      const int u = faces[f]->vertex((k + 1) % 3)->info(),
+                v = faces[f]->vertex((k + 2) % 3)->info();
+      diagonals.push_back({e, twin, int{reflex[u]} + int{reflex[v]}});
     }
   }
-  std::stable_sort(diagonals.begin(), diagonals.end(),
-                   [](const Diagonal& a, const Diagonal& b) { return a.length2 > b.length2; });
+  std::stable_sort(diagonals.begin(), diagonals.end(), [](const Diagonal& a, const Diagonal& b) {
+    return a.reflex_ends < b.reflex_ends;
+  });
   for (const Diagonal& d : diagonals) merger.try_remove(d.e, d.twin);
 
   for (const std::vector<int>& cycle : merger.cycles()) {

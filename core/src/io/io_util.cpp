@@ -1,6 +1,8 @@
 #include "io/io_util.hpp"
 
+#include <array>
 #include <cerrno>
+#include <charconv>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -29,13 +31,19 @@ std::string read_text_file(const std::string& path) {
   return ss.str();
 }
 
-std::string quoted(const std::string& s) {
+std::string quote(const std::string& s) {
   return nlohmann::json(s).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
 }
 
 std::string part_label(const std::string& name, std::size_t index) {
   if (name.empty()) return "part " + std::to_string(index);
-  return "part " + quoted(name);
+  return "part " + quote(name);
+}
+
+std::string number_text(double v) {
+  std::array<char, 32> buf{};
+  const auto res = std::to_chars(buf.data(), buf.data() + buf.size(), v);
+  return std::string(buf.data(), res.ptr);
 }
 
 double finite_number(const nlohmann::json& v, const std::string& what) {

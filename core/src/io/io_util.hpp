@@ -13,10 +13,13 @@ std::string read_text_file(const std::string& path);
 
 // s as a JSON string literal: in double quotes, escaped, always one line; invalid UTF-8 (names
 // from CAD files need not be UTF-8) is replaced instead of throwing.
-std::string quoted(const std::string& s);
+std::string quote(const std::string& s);
 
 // How messages name a part: `part "frame"`, or `part 3` (its index, from 0) when it has no
 // usable name.
 std::string part_label(const std::string& name, std::size_t index);
+
+// The shortest decimal text that reads back as exactly v (what JSON output uses).
+std::string number_text(double v);
 
 }  // namespace tsep::detail

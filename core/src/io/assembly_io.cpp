@@ -1,0 +1,497 @@
+// The tsep-assembly reader (CONTRACT.md section 1; the format as implemented is in
+// docs/assembly-format.md). Only the form of the document is checked here; the geometry is
+// checked exactly by normalize_assembly (geometry/polygon_validate.cpp).
+#include <climits>
+#include <cmath>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <string>
+#include <unordered_map>
+#include <utility>
+#include <vector>
+
+#include "io/io_util.hpp"
+#include "io/json_util.hpp"
+#include "tsep/assembly.hpp"
+#include "tsep/error.hpp"
+
+namespace tsep {
+
+namespace {
+
+using detail::brief_json;
+using detail::finite_number;
+using detail::quote;
+using nlohmann::json;
+
+// Builds the same DOM as json::parse, but knows where it is. json::parse reports neither the
+// JSON path of a syntax error nor the part a number that overflows a double (1e400) belongs to,
+// and it silently keeps the last of two equal keys: a part with two "boxes" would lose one.
+class LocatingBuilder final : public nlohmann::json_sax<json> {
+ public:
+  json root;
+  std::string error;  // the one-line message when parsing stopped
+
+  bool null() override { return put(json(nullptr)); }
+  bool boolean(bool v) override { return put(json(v)); }
+  bool number_integer(number_integer_t v) override { return put(json(v)); }
+  bool number_unsigned(number_unsigned_t v) override { return put(json(v)); }
+  bool number_float(number_float_t v, const string_t& /*text*/) override { return put(json(v)); }
+  bool string(string_t& v) override {
+    capture_name(v);
+    return put(json(std::move(v)));
+  }
+  bool binary(binary_t& v) override { return put(json::binary(std::move(v))); }
+  bool start_object(std::size_t /*elements*/) override { return open(json::object(), false); }
+  bool key(string_t& k) override {
+    Frame& f = frames_.back();
+    if (!f.keys.insert(k).second) {
+      f.key = k;
+      error = prefix() + "key " + quote(k) + " appears twice in one object (at " + path() + ")";
+      return false;
+    }
+    f.key = k;
+    return true;
+  }
+  bool end_object() override { return close(); }
+  bool start_array(std::size_t /*elements*/) override { return open(json::array(), true); }
+  bool end_array() override { return close(); }
+  bool parse_error(std::size_t /*position*/, const std::string& /*last_token*/,
+                   const nlohmann::detail::exception& ex) override {
+    const std::string where = path();
+    const std::string at = where.empty() ? "" : " at " + where;
+    if (dynamic_cast<const json::out_of_range*>(&ex) != nullptr) {
+      // The only out_of_range of the parser: a number beyond the range of a double.
+      error = prefix() + "number" + at + " does not fit a double (" + ex.what() + ")";
+    } else {
+      error = prefix() + "malformed JSON" + at + " (" + ex.what() + ")";
+    }
+    return false;
+  }
+
+ private:
+  struct Frame {
+    json* value = nullptr;
+    bool is_array = false;
+    std::size_t index = 0;  // arrays: the element being read
+    std::string key;        // objects: the key whose value is being read
+    std::set<std::string> keys;
+  };
+
+  // Element pointers stay valid: a container only grows while it is the innermost open one.
+  json* insert(json&& v) {
+    if (frames_.empty()) {
+      root = std::move(v);
+      return &root;
+    }
+    Frame& f = frames_.back();
+    if (f.is_array) {
+      f.value->push_back(std::move(v));
+      return &f.value->back();
+    }
+    json& slot = (*f.value)[f.key];
+    slot = std::move(v);
+    return &slot;
+  }
+  bool put(json&& v) {
+    insert(std::move(v));
+    if (!frames_.empty() && frames_.back().is_array) ++frames_.back().index;
+    return true;
+  }
+  bool open(json&& container, bool is_array) {
+    json* p = insert(std::move(container));
+    Frame f;
+    f.value = p;
+    f.is_array = is_array;
+    frames_.push_back(std::move(f));
+    return true;
+  }
+  bool close() {
+    frames_.pop_back();
+    if (!frames_.empty() && frames_.back().is_array) ++frames_.back().index;
+    return true;
+  }
+  bool in_parts() const {
+    return frames_.size() >= 2 && !frames_[0].is_array && frames_[0].key == "parts" &&
+           frames_[1].is_array;
+  }
+  void capture_name(const std::string& v) {
+    if (frames_.size() == 3 && in_parts() && !frames_[2].is_array && frames_[2].key == "name") {
+      names_[frames_[1].index] = v;
+    }
+  }
+  // `part "frame": ` or `part 3: ` when the position lies inside parts[i], else "".
+  std::string prefix() const {
+    if (!in_parts()) return "";
+    const std::size_t i = frames_[1].index;
+    const auto it = names_.find(i);
+    return detail::part_label(it == names_.end() ? "" : it->second, i) + ": ";
+  }
+  std::string path() const {
+    std::string p;
+    for (const Frame& f : frames_) {
+      if (f.is_array) {
+        p += '[';  // not "[" + s: GCC 12 warns falsely (-Wrestrict) on that form
+        p += std::to_string(f.index);
+        p += ']';
+      } else if (!f.key.empty()) {
+        if (!p.empty()) p += '.';
+        p += f.key;
+      }
+    }
+    return p;
+  }
+
+  std::vector<Frame> frames_;
+  std::unordered_map<std::size_t, std::string> names_;  // parts[i].name, when already read
+};
+
+json parse_document(const std::string& text) {
+  LocatingBuilder builder;
+  bool ok = false;
+  try {
+    ok = json::sax_parse(text, &builder);
+  } catch (const json::exception& e) {
+    throw BadInputError(std::string("unreadable JSON (") + e.what() + ")");
+  }
+  if (!ok) throw BadInputError(builder.error.empty() ? "malformed JSON" : builder.error);
+  return std::move(builder.root);
+}
+
+const json* member(const json& object, const char* key) {
+  const auto it = object.find(key);
+  return it == object.end() ? nullptr : &*it;
+}
+
+// Geometry objects are read strictly: an unknown key there is most likely a misspelling
+// ("hole" for "holes") that would silently change the part's shape.
+void check_keys(const json& object, std::initializer_list<const char*> allowed,
+                const std::string& what) {
+  for (const auto& item : object.items()) {
+    bool known = false;
+    std::string list;
+    for (const char* a : allowed) {
+      known = known || item.key() == a;
+      if (!list.empty()) list += ", ";
+      list += quote(a);
+    }
+    if (!known) {
+      throw BadInputError(what + " has an unknown key " + quote(item.key()) + " (expected " + list +
+                          ")");
+    }
+  }
+}
+
+const json& array_member(const json& object, const char* key, const std::string& what) {
+  const json* v = member(object, key);
+  if (v == nullptr) throw BadInputError(what + " has no " + quote(key));
+  if (!v->is_array()) {
+    throw BadInputError(what + ": " + quote(key) + " must be an array (got " + brief_json(*v) +
+                        ")");
+  }
+  return *v;
+}
+
+const char* const kAxes[3] = {"x", "y", "z"};
+
+Vec2 parse_vertex2(const json& v, const std::string& what) {
+  if (!v.is_array() || v.size() != 2) {
+    throw BadInputError(what + " must be [x, y] (got " + brief_json(v) + ")");
+  }
+  return {finite_number(v[0], "x of " + what), finite_number(v[1], "y of " + what)};
+}
+
+Vec3 parse_vertex3(const json& v, const std::string& what) {
+  if (!v.is_array() || v.size() != 3) {
+    throw BadInputError(what + " must be [x, y, z] (got " + brief_json(v) + ")");
+  }
+  return {finite_number(v[0], "x of " + what), finite_number(v[1], "y of " + what),
+          finite_number(v[2], "z of " + what)};
+}
+
+std::vector<Vec2> parse_ring(const json& v, const std::string& what) {
+  if (!v.is_array()) {
+    throw BadInputError(what + " must be an array of [x, y] vertices (got " + brief_json(v) + ")");
+  }
+  std::vector<Vec2> ring;
+  ring.reserve(v.size());
+  for (std::size_t k = 0; k < v.size(); ++k)
+    ring.push_back(parse_vertex2(v[k], what + " vertex " + std::to_string(k)));
+  return ring;
+}
+
+// {"outer": ring, "holes": [ring, ...]}; `what` names the object in messages.
+Polygon2 parse_polygon(const json& v, const std::string& what) {
+  if (!v.is_object()) {
+    throw BadInputError(what + " must be an object {\"outer\": [...], \"holes\": [...]} (got " +
+                        brief_json(v) + ")");
+  }
+  check_keys(v, {"outer", "holes"}, what);
+  const json* outer = member(v, "outer");
+  if (outer == nullptr) throw BadInputError(what + " has no \"outer\" ring");
+  Polygon2 polygon;
+  polygon.outer = parse_ring(*outer, "outer ring");
+  if (const json* holes = member(v, "holes")) {
+    if (!holes->is_array()) {
+      throw BadInputError("\"holes\" must be an array of rings (got " + brief_json(*holes) + ")");
+    }
+    for (std::size_t h = 0; h < holes->size(); ++h)
+      polygon.holes.push_back(parse_ring((*holes)[h], "hole " + std::to_string(h)));
+  }
+  return polygon;
+}
+
+const json& nonempty_list(const json& v, const char* key) {
+  if (!v.is_array()) {
+    throw BadInputError(quote(key) + " must be an array (got " + brief_json(v) + ")");
+  }
+  if (v.empty()) throw BadInputError(quote(key) + " is empty");
+  return v;
+}
+
+// [min..., max...] with `d` entries each; min < max is checked here for 2D boxes because they
+// become rectangles (normalize_assembly checks it again for 3D boxes, which stay boxes).
+std::vector<double> parse_box(const json& v, int d, const std::string& what) {
+  static const char* const kNames2[4] = {"xmin", "ymin", "xmax", "ymax"};
+  static const char* const kNames3[6] = {"xmin", "ymin", "zmin", "xmax", "ymax", "zmax"};
+  const char* const* names = d == 2 ? kNames2 : kNames3;
+  if (!v.is_array() || static_cast<int>(v.size()) != 2 * d) {
+    std::string form;
+    for (int k = 0; k < 2 * d; ++k) {
+      if (k) form += ", ";
+      form += names[k];
+    }
+    throw BadInputError(what + " must be [" + form + "] (got " + brief_json(v) + ")");
+  }
+  std::vector<double> c(2 * d);
+  for (int k = 0; k < 2 * d; ++k) c[k] = finite_number(v[k], std::string(names[k]) + " of " + what);
+  return c;
+}
+
+void parse_geometry_2d(const json& p, const std::string& key, Part& part) {
+  part.kind = GeometryKind::kPolygons;  // 2D: the part is the union of its regions
+  const json& g = p.at(key);
+  if (key == "polygon") {
+    part.regions.push_back(parse_polygon(g, "\"polygon\""));
+  } else if (key == "polygons") {
+    nonempty_list(g, "polygons");
+    for (std::size_t r = 0; r < g.size(); ++r) {
+      try {
+        part.regions.push_back(parse_polygon(g[r], "the region"));
+      } catch (const BadInputError& e) {
+        throw BadInputError("region " + std::to_string(r) + ": " + e.what());
+      }
+    }
+  } else {  // boxes
+    nonempty_list(g, "boxes");
+    for (std::size_t b = 0; b < g.size(); ++b) {
+      const std::string what = "box " + std::to_string(b);
+      const std::vector<double> c = parse_box(g[b], 2, what);
+      for (int a = 0; a < 2; ++a) {
+        if (!(c[a] < c[a + 2])) {
+          throw BadInputError(what + ": " + kAxes[a] + "min must be less than " + kAxes[a] +
+                              "max (got " + brief_json(g[b][a]) + " and " +
+                              brief_json(g[b][a + 2]) + ")");
+        }
+      }
+      // Counterclockwise, as normalize_assembly leaves every outer ring.
+      part.regions.push_back({{{c[0], c[1]}, {c[2], c[1]}, {c[2], c[3]}, {c[0], c[3]}}, {}});
+    }
+  }
+}
+
+void parse_geometry_3d(const json& p, const std::string& key, Part& part) {
+  const json& g = p.at(key);
+  if (key == "mesh") {
+    part.kind = GeometryKind::kMesh;
+    if (!g.is_object()) {
+      throw BadInputError(
+          "\"mesh\" must be an object {\"vertices\": [...], \"triangles\": [...]} (got " +
+          brief_json(g) + ")");
+    }
+    check_keys(g, {"vertices", "triangles"}, "\"mesh\"");
+    const json& vs = array_member(g, "vertices", "\"mesh\"");
+    const json& ts = array_member(g, "triangles", "\"mesh\"");
+    part.mesh.vertices.reserve(vs.size());
+    for (std::size_t k = 0; k < vs.size(); ++k)
+      part.mesh.vertices.push_back(parse_vertex3(vs[k], "mesh vertex " + std::to_string(k)));
+    part.mesh.triangles.reserve(ts.size());
+    for (std::size_t t = 0; t < ts.size(); ++t) {
+      const std::string what = "triangle " + std::to_string(t);
+      const json& tri = ts[t];
+      if (!tri.is_array() || tri.size() != 3) {
+        throw BadInputError(what + " must be [a, b, c] vertex indices (got " + brief_json(tri) +
+                            ")");
+      }
+      std::array<int, 3> idx{};
+      for (int c = 0; c < 3; ++c) {
+        if (!tri[c].is_number_integer()) {
+          throw BadInputError(what + ": vertex index " + brief_json(tri[c]) + " is not an integer");
+        }
+        // Compare as signed 64 bit: uint64 values above INT64_MAX read as negative, also bad.
+        const long long i = tri[c].get<long long>();
+        if (i < 0 || i >= static_cast<long long>(vs.size())) {
+          throw BadInputError(what + " refers to vertex " + brief_json(tri[c]) +
+                              ", but the mesh has " + std::to_string(vs.size()) + " vertices");
+        }
+        idx[c] = static_cast<int>(i);
+      }
+      part.mesh.triangles.push_back(idx);
+    }
+  } else if (key == "boxes") {
+    part.kind = GeometryKind::kBoxes;
+    nonempty_list(g, "boxes");
+    for (std::size_t b = 0; b < g.size(); ++b) {
+      const std::vector<double> c = parse_box(g[b], 3, "box " + std::to_string(b));
+      part.boxes3.push_back({{c[0], c[1], c[2]}, {c[3], c[4], c[5]}});
+    }
+  } else {  // convex_pieces
+    part.kind = GeometryKind::kConvexPieces;
+    nonempty_list(g, "convex_pieces");
+    for (std::size_t k = 0; k < g.size(); ++k) {
+      const std::string what = "convex piece " + std::to_string(k);
+      if (!g[k].is_object()) {
+        throw BadInputError(what + " must be an object {\"vertices\": [...]} (got " +
+                            brief_json(g[k]) + ")");
+      }
+      check_keys(g[k], {"vertices"}, what);
+      const json& vs = array_member(g[k], "vertices", what);
+      ConvexPiece3 piece;
+      piece.vertices.reserve(vs.size());
+      for (std::size_t v = 0; v < vs.size(); ++v)
+        piece.vertices.push_back(parse_vertex3(vs[v], what + " vertex " + std::to_string(v)));
+      part.convex_pieces.push_back(std::move(piece));
+    }
+  }
+}
+
+// The part's geometry key: exactly one of those valid for the dimension.
+std::string geometry_key(const json& p, int dimension) {
+  static const char* const kKeys2[] = {"polygon", "polygons", "boxes"};
+  static const char* const kKeys3[] = {"mesh", "boxes", "convex_pieces"};
+  static const char* const kOnly2[] = {"polygon", "polygons"};
+  static const char* const kOnly3[] = {"mesh", "convex_pieces"};
+  for (const char* k : dimension == 2 ? kOnly3 : kOnly2) {
+    if (p.contains(k)) {
+      throw BadInputError(quote(k) + " is a " + (dimension == 2 ? "3D" : "2D") +
+                          " geometry key, but the dimension is " + std::to_string(dimension));
+    }
+  }
+  std::vector<std::string> found;
+  std::string list;
+  for (const char* k : dimension == 2 ? kKeys2 : kKeys3) {
+    if (p.contains(k)) found.emplace_back(k);
+    if (!list.empty()) list += ", ";
+    list += quote(k);
+  }
+  if (found.empty()) throw BadInputError("no geometry (expected one of " + list + ")");
+  if (found.size() > 1) {
+    throw BadInputError("more than one geometry key (" + quote(found[0]) + " and " +
+                        quote(found[1]) + "); a part has exactly one");
+  }
+  return found[0];
+}
+
+}  // namespace
+
+Assembly parse_assembly_json(const std::string& text) {
+  const json doc = parse_document(text);
+  if (!doc.is_object()) throw BadInputError("a tsep-assembly document must be a JSON object");
+  const json* format = member(doc, "format");
+  if (format == nullptr || *format != "tsep-assembly") {
+    throw BadInputError("not a tsep-assembly document (\"format\" must be \"tsep-assembly\")");
+  }
+  const json* version = member(doc, "version");
+  if (version == nullptr || !version->is_number_integer() || *version != 1) {
+    throw BadInputError("unsupported tsep-assembly version " +
+                        (version ? brief_json(*version) : std::string("(missing)")) +
+                        " (expected 1)");
+  }
+  Assembly assembly;
+  const json* dimension = member(doc, "dimension");
+  if (dimension == nullptr || !dimension->is_number_integer() ||
+      (*dimension != 2 && *dimension != 3)) {
+    throw BadInputError("\"dimension\" must be 2 or 3 (got " +
+                        (dimension ? brief_json(*dimension) : std::string("nothing")) + ")");
+  }
+  assembly.dimension = dimension->get<int>();
+  if (const json* units = member(doc, "units")) {
+    if (!units->is_string()) {
+      throw BadInputError("\"units\" must be a string (got " + brief_json(*units) + ")");
+    }
+    assembly.units = units->get<std::string>();
+  }
+  if (const json* tol = member(doc, "tolerance")) {
+    const double t = finite_number(*tol, "\"tolerance\"");
+    if (t < 0) throw BadInputError("\"tolerance\" must be >= 0 (got " + brief_json(*tol) + ")");
+    assembly.tolerance = t + 0.0;  // -0 becomes +0
+  }
+  const json* parts = member(doc, "parts");
+  if (parts == nullptr || !parts->is_array()) {
+    throw BadInputError("\"parts\" must be an array of parts (got " +
+                        (parts ? brief_json(*parts) : std::string("nothing")) + ")");
+  }
+  if (parts->empty()) throw BadInputError("\"parts\" is empty (an assembly needs a part)");
+
+  std::unordered_map<std::string, std::size_t> index_of;
+  assembly.parts.reserve(parts->size());
+  for (std::size_t i = 0; i < parts->size(); ++i) {
+    const json& p = (*parts)[i];
+    const json* name = p.is_object() ? member(p, "name") : nullptr;
+    const bool named =
+        name != nullptr && name->is_string() && !name->get_ref<const std::string&>().empty();
+    const std::string label =
+        detail::part_label(named ? name->get<std::string>() : std::string(), i);
+    if (!p.is_object()) {
+      throw BadInputError(label + " must be an object (got " + brief_json(p) + ")");
+    }
+    if (name == nullptr) throw BadInputError(label + " has no \"name\"");
+    if (!name->is_string()) {
+      throw BadInputError(label + ": \"name\" must be a string (got " + brief_json(*name) + ")");
+    }
+    if (!named) throw BadInputError(label + ": \"name\" is empty");
+    Part part;
+    part.name = name->get<std::string>();
+    const auto [it, fresh] = index_of.emplace(part.name, i);
+    if (!fresh) {
+      throw BadInputError(label + " (index " + std::to_string(i) +
+                          "): the name is already used by part " + std::to_string(it->second));
+    }
+    try {
+      if (const json* fixed = member(p, "fixed")) {
+        if (!fixed->is_boolean()) {
+          throw BadInputError("\"fixed\" must be true or false (got " + brief_json(*fixed) + ")");
+        }
+        part.fixed = fixed->get<bool>();
+      }
+      const std::string key = geometry_key(p, assembly.dimension);
+      if (assembly.dimension == 2) {
+        parse_geometry_2d(p, key, part);
+      } else {
+        parse_geometry_3d(p, key, part);
+      }
+    } catch (const BadInputError& e) {
+      throw BadInputError(label + ": " + e.what());
+    }
+    assembly.parts.push_back(std::move(part));
+  }
+  return assembly;
+}
+
+Assembly read_assembly_file(const std::string& path) {
+  const std::string text = detail::read_text_file(path);
+  try {
+    return parse_assembly_json(text);
+  } catch (const BadInputError& e) {
+    throw BadInputError(path + ": " + e.what());
+  }
+}
+
+int find_part(const Assembly& assembly, const std::string& name) {
+  for (std::size_t i = 0; i < assembly.parts.size(); ++i) {
+    if (assembly.parts[i].name == name) return static_cast<int>(i);
+  }
+  return -1;
+}
+
+}  // namespace tsep

@@ -1,0 +1,125 @@
+// The tsep-result document (CONTRACT.md section 4). Parts appear by name, never by index.
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "tsep/error.hpp"
+#include "tsep/query.hpp"
+#include "tsep/version.hpp"
+
+namespace tsep {
+
+const char* to_string(Query q) {
+  switch (q) {
+    case Query::kSingle:
+      return "single";
+    case Query::kOneshot:
+      return "oneshot";
+    case Query::kSequence:
+      return "sequence";
+    case Query::kDisassemble:
+      return "disassemble";
+    case Query::kExpand:
+      return "expand";
+    case Query::kOverlap:
+      return "overlap";
+  }
+  return "unknown";
+}
+
+const char* to_string(Verdict v) {
+  switch (v) {
+    case Verdict::kSeparable:
+      return "separable";
+    case Verdict::kNotSeparable:
+      return "not_separable";
+    case Verdict::kUndecided:
+      return "undecided";
+  }
+  return "unknown";
+}
+
+namespace {
+
+using ojson = nlohmann::ordered_json;
+
+// A result that refers to a part the assembly does not have is a bug of the query, not input.
+const std::string& part_name(const Assembly& assembly, int index) {
+  if (index < 0 || static_cast<std::size_t>(index) >= assembly.parts.size()) {
+    throw InternalError("result refers to part " + std::to_string(index) + " of " +
+                        std::to_string(assembly.parts.size()));
+  }
+  return assembly.parts[index].name;
+}
+
+}  // namespace
+
+std::string result_json(const Assembly& assembly, const QueryResult& result) {
+  ojson j;
+  j["schema"] = "tsep-result";
+  j["schema_version"] = 1;
+  j["tool_version"] = kVersionString;
+  j["query"] = to_string(result.query);
+  j["dimension"] = assembly.dimension;
+  ojson parts = ojson::array();
+  for (const Part& p : assembly.parts) parts.push_back(p.name);
+  j["parts"] = std::move(parts);
+  j["verdict"] = to_string(result.verdict);
+  j["reason"] = result.reason.empty() ? ojson(nullptr) : ojson(result.reason);
+  ojson groups = ojson::array();
+  for (const auto& g : result.groups) {
+    ojson names = ojson::array();
+    for (int i : g) names.push_back(part_name(assembly, i));
+    groups.push_back(std::move(names));
+  }
+  j["groups"] = std::move(groups);
+  // A separable answer always carries its plan, even an empty one (parts already apart); the
+  // other verdicts have none unless a query shows a partial motion (overlap).
+  if (result.plan.steps.empty() && result.verdict != Verdict::kSeparable) {
+    j["plan"] = nullptr;
+  } else {
+    ojson steps = ojson::array();
+    for (const PlanStep& step : result.plan.steps) {
+      ojson moves = ojson::array();
+      for (const Move& m : step.moves) {
+        ojson move;
+        move["part"] = part_name(assembly, m.part);
+        move["translation"] = m.translation;
+        moves.push_back(std::move(move));
+      }
+      ojson s;
+      s["moves"] = std::move(moves);
+      steps.push_back(std::move(s));
+    }
+    ojson plan;
+    plan["steps"] = std::move(steps);
+    j["plan"] = std::move(plan);
+  }
+  if (result.velocities.empty()) {
+    j["velocities"] = nullptr;
+  } else {
+    if (result.velocities.size() != assembly.parts.size()) {
+      throw InternalError("result has " + std::to_string(result.velocities.size()) +
+                          " velocities for " + std::to_string(assembly.parts.size()) + " parts");
+    }
+    ojson v = ojson::object();
+    for (std::size_t i = 0; i < assembly.parts.size(); ++i)
+      v[assembly.parts[i].name] = result.velocities[i];
+    j["velocities"] = std::move(v);
+  }
+  j["hands"] = result.hands < 0 ? ojson(nullptr) : ojson(result.hands);
+  j["disassembly"] = nullptr;
+  j["overlap"] = nullptr;
+  j["verified"] = result.verified;
+  ojson stats;
+  stats["cells"] = result.stats.cells;
+  stats["door_tests"] = result.stats.door_tests;
+  stats["visited"] = result.stats.visited;
+  stats["unboundedness_tests"] = result.stats.unboundedness_tests;
+  stats["lp_solves"] = result.stats.lp_solves;
+  stats["seconds"] = result.stats.seconds;
+  j["stats"] = std::move(stats);
+  // Part names from CAD files need not be valid UTF-8: replace bad bytes instead of throwing.
+  return j.dump(-1, ' ', false, ojson::error_handler_t::replace);
+}
+
+}  // namespace tsep

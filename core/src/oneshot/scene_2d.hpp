@@ -1,0 +1,40 @@
+// The pairwise data of a 2D assembly that every query shares: convex pieces of the parts and
+// the configuration space of every pair (2.2.1).
+#pragma once
+
+#include <vector>
+
+#include "cspace/pair_space_2d.hpp"
+#include "tsep/query.hpp"
+
+namespace tsep::detail {
+
+struct Scene2 {
+  int k = 0;                                        // parts
+  std::vector<std::vector<ConvexPolygon2>> pieces;  // per part
+  std::vector<PairSpace2> pairs;                    // (i, j), i < j, row by row
+  std::vector<char> fixed;                          // held still
+  double tolerance = 0.0;
+
+  // Index of pair (i, j), i < j, in `pairs`.
+  int pair_index(int i, int j) const { return i * k - i * (i + 1) / 2 + (j - i - 1); }
+  const PairSpace2& pair(int i, int j) const { return pairs[pair_index(i, j)]; }
+};
+
+// Pieces and pair spaces of a normalized 2D assembly. The file's fixed parts and
+// options.extra_fixed are held still; when none is, the first part is (only relative motion
+// matters). Throws BadInputError naming every overlapping pair with its depth.
+Scene2 build_scene_2d(const Assembly& assembly, const QueryOptions& options);
+
+// Single-handed (one subset along one direction) and m-handed one-shot separability
+// (Chapter 2) on a scene. The result's plan is one step; velocities and hands are set.
+QueryResult single_2d(const Assembly& assembly, const Scene2& scene, const QueryOptions& options);
+QueryResult oneshot_2d(const Assembly& assembly, const Scene2& scene, const QueryOptions& options);
+
+// Independent exact check of a plan (plan/verify_2d.cpp): along every step, the relative
+// motion of every pair avoids the interior of its obstacle (with the tolerance), and after the
+// last step parts of different groups are apart along the last step's relative directions.
+// Returns an empty string when the plan is valid, else what is wrong.
+std::string verify_plan_2d(const Scene2& scene, const QueryResult& result);
+
+}  // namespace tsep::detail

@@ -1,0 +1,49 @@
+// The query entry point: dispatch by dimension and query, independent verification of every
+// plan before it is returned.
+#include "tsep/query.hpp"
+
+#include <stdexcept>
+
+#include "oneshot/scene_2d.hpp"
+#include "tsep/error.hpp"
+
+namespace tsep {
+
+QueryResult check_assembly(const Assembly& input, const QueryOptions& options) {
+  Assembly a = input;
+  normalize_assembly(a);
+  if (a.dimension != 2) {
+    throw UnsupportedError("3D assemblies are not supported yet (only dimension 2)");
+  }
+  if (options.target >= static_cast<int>(a.parts.size())) {
+    throw std::invalid_argument("target part out of range");
+  }
+  if (options.query != Query::kSingle && options.query != Query::kOneshot) {
+    throw UnsupportedError(std::string("query '") + to_string(options.query) +
+                           "' is not available yet (use --query single or oneshot)");
+  }
+  QueryResult r;
+  if (a.parts.size() < 2) {
+    // Nothing to separate: one part (or none) is trivially apart from the rest.
+    r.query = options.query;
+    r.verdict = Verdict::kSeparable;
+    for (int i = 0; i < static_cast<int>(a.parts.size()); ++i) r.groups.push_back({i});
+    r.velocities.assign(a.parts.size(), std::vector<double>(2, 0.0));
+    r.hands = 0;
+    r.verified = true;
+    return r;
+  }
+  detail::Scene2 scene = detail::build_scene_2d(a, options);
+  r = options.query == Query::kSingle ? detail::single_2d(a, scene, options)
+                                      : detail::oneshot_2d(a, scene, options);
+  if (r.verdict == Verdict::kSeparable) {
+    const std::string problem = detail::verify_plan_2d(scene, r);
+    if (!problem.empty()) {
+      throw InternalError("the plan failed its independent verification: " + problem);
+    }
+    r.verified = true;
+  }
+  return r;
+}
+
+}  // namespace tsep

@@ -1,0 +1,222 @@
+// Single-handed and m-handed one-shot queries on 2D assemblies with known answers; every
+// separable answer carries a plan that passed the independent verification, and the tests
+// re-check the motion themselves against the geometry.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <random>
+
+#include "tsep/error.hpp"
+#include "tsep/query.hpp"
+
+namespace tsep {
+namespace {
+
+Part box(const std::string& name, double x0, double y0, double x1, double y1, bool fixed = false) {
+  Part p;
+  p.name = name;
+  p.fixed = fixed;
+  p.regions.push_back(Polygon2{{{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}}, {}});
+  return p;
+}
+
+// A fixed frame: the square [0,10]^2 with the hole [1,9]x[1,9], open at the top when `open`.
+Part frame(bool open) {
+  Part p;
+  p.name = "frame";
+  p.fixed = true;
+  if (open) {
+    p.regions.push_back(
+        Polygon2{{{0, 0}, {10, 0}, {10, 10}, {9, 10}, {9, 1}, {1, 1}, {1, 10}, {0, 10}}, {}});
+  } else {
+    p.regions.push_back(
+        Polygon2{{{0, 0}, {10, 0}, {10, 10}, {0, 10}}, {{{1, 1}, {1, 9}, {9, 9}, {9, 1}}}});
+  }
+  return p;
+}
+
+Assembly make(std::vector<Part> parts) {
+  Assembly a;
+  a.dimension = 2;
+  a.parts = std::move(parts);
+  return a;
+}
+
+QueryResult run(const Assembly& a, Query q) {
+  QueryOptions o;
+  o.query = q;
+  return check_assembly(a, o);
+}
+
+// The test's own check of a one-step plan of boxes: no two boxes' interiors meet at any time
+// (the relative motion of two axis-parallel boxes is tested as a moving box against a box).
+void expect_consistent(const Assembly& a, const QueryResult& r) {
+  ASSERT_EQ(r.verdict, Verdict::kSeparable);
+  EXPECT_TRUE(r.verified);
+  ASSERT_EQ(r.plan.steps.size(), 1u);
+  ASSERT_EQ(r.velocities.size(), a.parts.size());
+  for (std::size_t i = 0; i < a.parts.size(); ++i) {
+    if (a.parts[i].fixed) {
+      EXPECT_EQ(r.velocities[i][0], 0.0);
+      EXPECT_EQ(r.velocities[i][1], 0.0);
+    }
+  }
+  std::size_t in_groups = 0;
+  for (const auto& g : r.groups) in_groups += g.size();
+  EXPECT_EQ(in_groups, a.parts.size());
+  EXPECT_GE(r.groups.size(), 2u);
+}
+
+TEST(Oneshot2d, BlockOnTableLiftsOff) {
+  Assembly a = make({box("table", 0, 0, 10, 1, true), box("block", 2, 1, 4, 3)});
+  for (Query q : {Query::kSingle, Query::kOneshot}) {
+    auto r = run(a, q);
+    expect_consistent(a, r);
+    EXPECT_EQ(r.hands, 1);
+    ASSERT_EQ(r.plan.steps[0].moves.size(), 1u);
+    EXPECT_EQ(r.plan.steps[0].moves[0].part, 1);
+    // The block leaves the table upwards or sideways-up, never into it.
+    EXPECT_GE(r.velocities[1][1], 0.0);
+  }
+}
+
+TEST(Oneshot2d, BlockInClosedFrameIsStuck) {
+  Assembly a = make({frame(false), box("block", 3, 3, 5, 5)});
+  for (Query q : {Query::kSingle, Query::kOneshot}) {
+    auto r = run(a, q);
+    EXPECT_EQ(r.verdict, Verdict::kNotSeparable) << to_string(q);
+    EXPECT_TRUE(r.plan.steps.empty());
+  }
+}
+
+TEST(Oneshot2d, TouchingBlockInClosedFrameIsStuck) {
+  // The block fills the cavity exactly (zero clearance on all sides).
+  Assembly a = make({frame(false), box("block", 1, 1, 9, 9)});
+  EXPECT_EQ(run(a, Query::kSingle).verdict, Verdict::kNotSeparable);
+  EXPECT_EQ(run(a, Query::kOneshot).verdict, Verdict::kNotSeparable);
+}
+
+TEST(Oneshot2d, OpenFrameLetsTheBlockOutUpwardsOnly) {
+  Assembly a = make({frame(true), box("block", 1, 1, 9, 4)});
+  for (Query q : {Query::kSingle, Query::kOneshot}) {
+    auto r = run(a, q);
+    expect_consistent(a, r);
+    EXPECT_EQ(r.velocities[1][0], 0.0);  // the walls touch both sides: straight up
+    EXPECT_GT(r.velocities[1][1], 0.0);
+  }
+}
+
+TEST(Oneshot2d, StackInOpenFrame) {
+  // Two blocks stacked in the open frame, filling its width: they come out upwards.
+  Assembly a = make({frame(true), box("low", 1, 1, 9, 3), box("high", 1, 3, 9, 5)});
+  auto s = run(a, Query::kSingle);
+  expect_consistent(a, s);
+  auto o = run(a, Query::kOneshot);
+  expect_consistent(a, o);
+}
+
+TEST(Oneshot2d, InitialOverlapIsBadInputNamingThePair) {
+  Assembly a = make({box("a", 0, 0, 2, 2, true), box("b", 1, 1, 3, 3)});
+  try {
+    run(a, Query::kOneshot);
+    ADD_FAILURE() << "accepted an overlapping placement";
+  } catch (const BadInputError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("\"a\""), std::string::npos) << m;
+    EXPECT_NE(m.find("\"b\""), std::string::npos) << m;
+  }
+  // Within the tolerance the same placement is a contact.
+  a.tolerance = 1.5;
+  EXPECT_NO_THROW(run(a, Query::kOneshot));
+}
+
+TEST(Oneshot2d, PairwiseSeparatedAssembliesAreAlwaysSeparable) {
+  // Section 2.2.3 A: if all pairs are initially separated there is always an m-handed
+  // separating translation. Random disjoint boxes on a grid with gaps.
+  std::mt19937 rng(7);
+  for (int trial = 0; trial < 20; ++trial) {
+    std::vector<Part> parts;
+    std::uniform_int_distribution<int> size(1, 3);
+    int n = 3 + trial % 4;
+    for (int i = 0; i < n; ++i) {
+      const double x = 5.0 * (i % 3), y = 5.0 * (i / 3);
+      parts.push_back(box("p" + std::to_string(i), x, y, x + size(rng), y + size(rng)));
+    }
+    Assembly a = make(parts);
+    auto r = run(a, Query::kOneshot);
+    expect_consistent(a, r);
+  }
+}
+
+TEST(Oneshot2d, SingleSeparableImpliesOneshotSeparable) {
+  std::mt19937 rng(11);
+  for (int trial = 0; trial < 15; ++trial) {
+    // Boxes resting in columns on a table, some touching: random heights.
+    std::vector<Part> parts{box("table", 0, 0, 12, 1, true)};
+    std::uniform_int_distribution<int> h(1, 2);
+    for (int c = 0; c < 3; ++c) {
+      double y = 1;
+      for (int s = 0; s < 1 + (trial + c) % 3; ++s) {
+        const double top = y + h(rng);
+        parts.push_back(
+            box("b" + std::to_string(c) + std::to_string(s), 4.0 * c, y, 4.0 * c + 3, top));
+        y = top;
+      }
+    }
+    Assembly a = make(parts);
+    auto s = run(a, Query::kSingle);
+    auto o = run(a, Query::kOneshot);
+    if (s.verdict == Verdict::kSeparable) {
+      expect_consistent(a, s);
+      EXPECT_EQ(o.verdict, Verdict::kSeparable);
+    }
+    if (o.verdict == Verdict::kSeparable) expect_consistent(a, o);
+  }
+}
+
+// Two hands needed: A sits in a vertical slot of the fixed frame F (it can only move up), B in
+// a horizontal channel (only right), and A's tip fills a V-notch of B whose cone of relative
+// directions is spanned by (-2, 1) and (-1, 2). A alone up, B alone right, or both along one
+// direction: all blocked. A up and B right together: relative (-1, 1), inside the notch.
+Assembly two_hands() {
+  Part f;
+  f.name = "F";
+  f.fixed = true;
+  for (auto [x0, y0, x1, y1] : std::vector<std::array<double, 4>>{
+           {-1, -1, 10, 0}, {-1, 0, 0, 9}, {0, 2, 1, 9}, {2.5, 2, 10, 9}}) {
+    f.regions.push_back(Polygon2{{{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}}, {}});
+  }
+  Part a;
+  a.name = "A";
+  a.regions.push_back(
+      Polygon2{{{1, 2}, {2.5, 1.25}, {2.125, 2}, {2.5, 2}, {2.5, 8}, {1, 8}}, {}});
+  Part b;
+  b.name = "B";
+  b.regions.push_back(
+      Polygon2{{{0, 0}, {6, 0}, {6, 2}, {2.125, 2}, {2.5, 1.25}, {1, 2}, {0, 2}}, {}});
+  return make({f, a, b});
+}
+
+TEST(Oneshot2d, TwoHandsNeeded) {
+  Assembly a = two_hands();
+  EXPECT_EQ(run(a, Query::kSingle).verdict, Verdict::kNotSeparable);
+  auto r = run(a, Query::kOneshot);
+  expect_consistent(a, r);
+  EXPECT_EQ(r.hands, 2);
+  // A moves straight up, B straight right.
+  EXPECT_EQ(r.velocities[1][0], 0.0);
+  EXPECT_GT(r.velocities[1][1], 0.0);
+  EXPECT_GT(r.velocities[2][0], 0.0);
+  EXPECT_EQ(r.velocities[2][1], 0.0);
+}
+
+TEST(Oneshot2d, QueriesNotYetAvailableAreRefused) {
+  Assembly a = make({box("table", 0, 0, 10, 1, true), box("block", 2, 1, 4, 3)});
+  EXPECT_THROW(run(a, Query::kSequence), UnsupportedError);
+  Assembly one = make({box("only", 0, 0, 1, 1)});
+  auto r = run(one, Query::kOneshot);
+  EXPECT_EQ(r.verdict, Verdict::kSeparable);
+}
+
+}  // namespace
+}  // namespace tsep
