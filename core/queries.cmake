@@ -2,4 +2,5 @@
 target_sources(tsep_core PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/src/query.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/oneshot/oneshot_2d.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/src/plan/verify_2d.cpp)
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/plan/verify_2d.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/plan/svg_2d.cpp)

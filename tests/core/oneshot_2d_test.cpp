@@ -188,8 +188,7 @@ Assembly two_hands() {
   }
   Part a;
   a.name = "A";
-  a.regions.push_back(
-      Polygon2{{{1, 2}, {2.5, 1.25}, {2.125, 2}, {2.5, 2}, {2.5, 8}, {1, 8}}, {}});
+  a.regions.push_back(Polygon2{{{1, 2}, {2.5, 1.25}, {2.125, 2}, {2.5, 2}, {2.5, 8}, {1, 8}}, {}});
   Part b;
   b.name = "B";
   b.regions.push_back(
@@ -216,6 +215,32 @@ TEST(Oneshot2d, QueriesNotYetAvailableAreRefused) {
   Assembly one = make({box("only", 0, 0, 1, 1)});
   auto r = run(one, Query::kOneshot);
   EXPECT_EQ(r.verdict, Verdict::kSeparable);
+}
+
+}  // namespace
+}  // namespace tsep
+
+namespace tsep {
+namespace {
+
+TEST(PlanSvg2d, DrawsEveryPartInEveryFrameWithArrows) {
+  Assembly a = two_hands();
+  QueryOptions o;
+  o.query = Query::kOneshot;
+  auto r = check_assembly(a, o);
+  const std::string svg = plan_svg_2d(a, r);
+  EXPECT_EQ(svg.rfind("<svg", 0), 0u);
+  EXPECT_NE(svg.find("</svg>"), std::string::npos);
+  auto count = [&](const std::string& what) {
+    std::size_t n = 0;
+    for (std::size_t p = svg.find(what); p != std::string::npos; p = svg.find(what, p + 1)) ++n;
+    return n;
+  };
+  // 3 parts in 2 frames, plus the arrow marker's own path; one arrow per moving part.
+  EXPECT_EQ(count("<path d="), 3u * 2u + 1u);
+  EXPECT_EQ(count("<line "), 2u);
+  EXPECT_NE(svg.find("2 hands"), std::string::npos);
+  for (const char* name : {">F<", ">A<", ">B<"}) EXPECT_NE(svg.find(name), std::string::npos);
 }
 
 }  // namespace

@@ -67,6 +67,10 @@ const char* to_string(Verdict v);
 // available, std::invalid_argument for option values out of range.
 QueryResult check_assembly(const Assembly& assembly, const QueryOptions& options);
 
+// An SVG picture of a 2D assembly and its plan: the initial placement with a velocity arrow per
+// moving part, then a snapshot after each step (the last one part-way along its motion).
+std::string plan_svg_2d(const Assembly& assembly, const QueryResult& result);
+
 // The tsep-result document of CONTRACT.md section 4 (one line; doubles round-trip).
 std::string result_json(const Assembly& assembly, const QueryResult& result);
 
