@@ -483,3 +483,42 @@ TEST(PairSpace2d, ScaledRandomPairsAndTiming) {
 
 }  // namespace
 }  // namespace tsep::detail
+
+namespace tsep::detail {
+namespace {
+
+// Scaling by a power of two changes no decision (norm_up scales exactly too), but moves the
+// coordinates in and out of the range where the double filters apply: tiny and huge parts
+// take the exact fallbacks and must give the same arcs.
+TEST(PairSpace2d, PowerOfTwoScalingChangesNothing) {
+  std::mt19937 rng(5);
+  auto scaled = [](const std::vector<ConvexPolygon2>& pieces, int e) {
+    std::vector<ConvexPolygon2> out = pieces;
+    const Q f = to_rational(std::ldexp(1.0, e));
+    for (auto& c : out)
+      for (auto& v : c.vertices) v = {v.x * f, v.y * f};
+    return out;
+  };
+  for (int iter = 0; iter < 40 && !HasFailure(); ++iter) {
+    const auto cj = convex_pieces_2d(random_part(rng)), ci = convex_pieces_2d(random_part(rng));
+    const double tol = iter % 2 ? 0.25 : 0.0;
+    const PairSpace2 ref = build_pair_space_2d(0, 1, ci, cj, tol);
+    for (int e : {-520, -60, 300, 480}) {
+      const PairSpace2 ps =
+          build_pair_space_2d(0, 1, scaled(ci, e), scaled(cj, e), std::ldexp(tol, e));
+      EXPECT_EQ(ps.overlapping, ref.overlapping) << iter << " " << e;
+      EXPECT_EQ(ps.convex, ref.convex) << iter << " " << e;
+      ASSERT_EQ(ps.separating.size(), ref.separating.size()) << iter << " " << e;
+      for (std::size_t k = 0; k < ps.separating.size(); ++k) {
+        EXPECT_EQ(ps.separating[k].full, ref.separating[k].full);
+        EXPECT_EQ(ps.separating[k].from.x, ref.separating[k].from.x) << iter << " " << e;
+        EXPECT_EQ(ps.separating[k].from.y, ref.separating[k].from.y) << iter << " " << e;
+        EXPECT_EQ(ps.separating[k].to.x, ref.separating[k].to.x) << iter << " " << e;
+        EXPECT_EQ(ps.separating[k].to.y, ref.separating[k].to.y) << iter << " " << e;
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace tsep::detail

@@ -8,6 +8,7 @@
 #include <map>
 #include <sstream>
 
+#include "lp/linear_program.hpp"
 #include "oneshot/scene_2d.hpp"
 #include "tsep/error.hpp"
 #include "unbounded/exact_cell.hpp"
@@ -347,6 +348,75 @@ double pair_distance(const PairSpace2& pr) {
 
 }  // namespace
 
+namespace {
+
+// A vector g with g.w > 0 for every non-zero w of a pointed cone (n1 + n2 for a sector below
+// pi, the direction itself for a ray); nullopt for a cone that is not pointed.
+std::optional<QPoint2> pointed_normal(const Cone& c) {
+  if (!c.eq.empty()) {
+    if (c.eq.size() == 1 && c.ge.size() == 1) return c.ge[0];  // a ray
+    return std::nullopt;                                       // {0}
+  }
+  if (c.ge.size() != 2) return std::nullopt;
+  if (sgn(cross(c.ge[0], c.ge[1])) == 0) return std::nullopt;  // a half-plane
+  return add(c.ge[0], c.ge[1]);
+}
+
+// Splits half-planes into two quarter-planes so that every cone is pointed (or {0}).
+std::vector<Cone> pointed_cones(std::vector<Cone> cones) {
+  std::vector<Cone> out;
+  for (Cone& c : cones) {
+    if (c.eq.empty() && c.ge.size() == 2 && sgn(cross(c.ge[0], c.ge[1])) == 0 &&
+        sgn(dotp(c.ge[0], c.ge[1])) > 0) {
+      // {n.w >= 0}: the quarter-planes on either side of n.
+      const QPoint2 n = c.ge[0];
+      const QPoint2 t{-n.y, n.x};  // along the boundary line
+      out.push_back(Cone{{n, t}, {}});
+      out.push_back(Cone{{n, neg(t)}, {}});
+    } else {
+      out.push_back(std::move(c));
+    }
+  }
+  return out;
+}
+
+enum class Compat { kCompatible, kIncompatible, kUnknown };
+
+// Whether the base cell allows the pair a non-zero relative velocity inside the cone: the
+// feasibility of base, cone, g.w = 1, decided by LP and certified exactly (a witness or a
+// Farkas certificate); kUnknown when neither certificate could be confirmed.
+Compat compatible(const ExactCell& base, int i, int j, const Cone& c, long& lp_solves) {
+  const auto g = pointed_normal(c);
+  if (!g) return Compat::kCompatible;  // {0} or not pointed: keep it (conservative)
+  LinearProgram lp(base.dimension);
+  auto sense = [](RowType t) {
+    return t == RowType::kEqual ? LpSense::kEqual : LpSense::kGreaterEqual;
+  };
+  for (const ExactCellRow& r : base.rows) lp.add_row_q(r.entries, sense(r.type), r.b);
+  ExactCell extra;
+  extra.dimension = base.dimension;
+  add_cone_rows(extra, i, j, c);
+  for (const ExactCellRow& r : extra.rows) lp.add_row_q(r.entries, sense(r.type), r.b);
+  std::vector<std::pair<int, Q>> norm;
+  if (sgn(g->x) != 0) {
+    norm.emplace_back(2 * i, g->x);
+    norm.emplace_back(2 * j, -g->x);
+  }
+  if (sgn(g->y) != 0) {
+    norm.emplace_back(2 * i + 1, g->y);
+    norm.emplace_back(2 * j + 1, -g->y);
+  }
+  lp.add_row_q(norm, LpSense::kEqual, Q(1));
+  ++lp_solves;
+  const LpStatus st = lp.solve();
+  if (st == LpStatus::kOptimal && lp.exact_witness()) return Compat::kCompatible;
+  if (lp.exact_farkas()) return Compat::kIncompatible;
+  if (st != LpStatus::kOptimal && lp.exact_witness()) return Compat::kCompatible;
+  return Compat::kUnknown;
+}
+
+}  // namespace
+
 QueryResult oneshot_2d(const Assembly&, const Scene2& sc, const QueryOptions& opt) {
   const auto t0 = Clock::now();
   QueryResult res;
@@ -372,6 +442,35 @@ QueryResult oneshot_2d(const Assembly&, const Scene2& sc, const QueryOptions& op
       add_cone_rows(base, pr.i, pr.j, cones[0]);
     } else {
       disj.push_back({static_cast<int>(p), std::move(cones), pair_distance(pr)});
+    }
+  }
+  // Reduction by the base cell (2.2.4, Table 2.2 step 3): a cone of a disjunction in which the
+  // base cell allows the pair no non-zero relative velocity can be dropped (w = 0 lies in every
+  // cone); a disjunction left with one cone becomes a conjunction and joins the base cell,
+  // which may in turn reduce others. Repeated until nothing changes. Sound: no solution of the
+  // whole expression is lost, and every dropped cone is backed by an exact Farkas certificate.
+  for (auto& d : disj) d.cones = pointed_cones(std::move(d.cones));
+  for (bool changed = true; changed && !disj.empty();) {
+    changed = false;
+    for (std::size_t q = 0; q < disj.size();) {
+      const PairSpace2& pr = sc.pairs[disj[q].pair];
+      std::vector<Cone> keep;
+      for (const Cone& c : disj[q].cones) {
+        if (compatible(base, pr.i, pr.j, c, res.stats.lp_solves) != Compat::kIncompatible) {
+          keep.push_back(c);
+        }
+      }
+      if (keep.size() <= 1) {
+        // One cone left: a conjunction. None: the pair must keep its relative position.
+        add_cone_rows(base, pr.i, pr.j,
+                      keep.empty() ? Cone{{}, {{Q(1), Q(0)}, {Q(0), Q(1)}}} : keep[0]);
+        disj.erase(disj.begin() + static_cast<long>(q));
+        changed = true;
+        continue;
+      }
+      if (keep.size() < disj[q].cones.size()) changed = true;
+      disj[q].cones = std::move(keep);
+      ++q;
     }
   }
   std::stable_sort(disj.begin(), disj.end(), [](const Disjunction& a, const Disjunction& b) {
