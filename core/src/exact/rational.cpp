@@ -398,8 +398,19 @@ std::optional<QVector> nullspace_vector(const QMatrix& m, int num_cols) {
         QVector x(num_cols, Q(0));
         x[f] = 1;
         for (int j = 0; j < r; ++j) x[pcol[j]] = (*y)[j];
+        // Check against every (integer-scaled) row with one common denominator: no gcds.
+        const ScaledVector sx = to_scaled(x);
         bool ok = true;
-        for (std::size_t i = 0; i < m.size() && ok; ++i) ok = sgn(dot(m[i], x)) == 0;
+        Z acc;
+        for (std::size_t i = 0; i < rows.size() && ok; ++i) {
+          acc = 0;
+          for (int j = 0; j < num_cols; ++j) {
+            if (sgn(rows[i][j]) != 0 && sgn(sx.num[j]) != 0) {
+              mpz_addmul(acc.get_mpz_t(), rows[i][j].get_mpz_t(), sx.num[j].get_mpz_t());
+            }
+          }
+          ok = sgn(acc) == 0;
+        }
         if (ok) return x;
       }
     }
