@@ -8,6 +8,8 @@ add_library(tsep SHARED
   src/context.cpp
   src/cell.cpp
   src/cell_result.cpp
+  src/assembly.cpp
+  src/result.cpp
 )
 add_library(tsep::tsep ALIAS tsep)
 

@@ -4,6 +4,7 @@ add_executable(tsep_cli
   main.cpp
   library.cpp
   cmd_cell.cpp
+  cmd_check.cpp
 )
 set_target_properties(tsep_cli PROPERTIES OUTPUT_NAME tsep)
 target_link_libraries(tsep_cli PRIVATE tsep::tsep CLI11::CLI11)

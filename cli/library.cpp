@@ -18,6 +18,8 @@ ExitCode exit_code_for(int32_t status) {
       return kBadInput;
     case TSEP_ERROR_IO:
       return kNoInput;
+    case TSEP_ERROR_UNSUPPORTED:
+      return kUsage;
     default:
       return kInternal;
   }

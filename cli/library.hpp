@@ -6,6 +6,7 @@
 #include <memory>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "exit_codes.hpp"
 #include "tsep/tsep.h"
@@ -21,6 +22,8 @@ using ContextPtr = std::unique_ptr<tsep_context, Destroyer<tsep_context, tsep_co
 using CellPtr = std::unique_ptr<tsep_cell, Destroyer<tsep_cell, tsep_cell_destroy>>;
 using CellResultPtr =
     std::unique_ptr<tsep_cell_result, Destroyer<tsep_cell_result, tsep_cell_result_destroy>>;
+using AssemblyPtr = std::unique_ptr<tsep_assembly, Destroyer<tsep_assembly, tsep_assembly_destroy>>;
+using ResultPtr = std::unique_ptr<tsep_result, Destroyer<tsep_result, tsep_result_destroy>>;
 
 // A failed library call: its status and tsep_last_error_message() at the time of the failure.
 struct LibraryError {
@@ -43,8 +46,21 @@ std::string fetch_text(Get&& get) {
   return text;
 }
 
-// The exit code for a failed library call (TSEP_ERROR_BAD_INPUT -> 65, TSEP_ERROR_IO -> 66, any
-// other failure is the tool's fault -> 70).
+// Reads a count-then-fill array getter: get(count*, values, capacity) is called for the count,
+// then to fill.
+template <class T, class Get>
+std::vector<T> fetch_values(Get&& get) {
+  int32_t count = 0;
+  check(get(&count, nullptr, 0));
+  std::vector<T> values(static_cast<size_t>(count));
+  check(get(&count, values.data(), count));
+  values.resize(static_cast<size_t>(count));
+  return values;
+}
+
+// The exit code for a failed library call (TSEP_ERROR_BAD_INPUT -> 65, TSEP_ERROR_IO -> 66,
+// TSEP_ERROR_UNSUPPORTED -> 64 since the user asked for what this version lacks; any other
+// failure is the tool's fault -> 70).
 ExitCode exit_code_for(int32_t status);
 
 // Prints "tsep: error: <message>" as one line on stderr.

@@ -8,6 +8,7 @@
 #include <CLI/CLI.hpp>
 
 #include "cmd_cell.hpp"
+#include "cmd_check.hpp"
 #include "exit_codes.hpp"
 #include "library.hpp"
 #include "tsep/tsep.h"
@@ -33,9 +34,12 @@ int run(int argc, char** argv) {
   // At most one; none is reported below, so that a stray word is named as unexpected instead.
   app.require_subcommand(0, 1);
   app.footer(
-      "Exit codes: 0 unbounded/separable, 1 bounded, empty or not separable, 2 undecided,\n"
-      "64 usage error, 65 bad input, 66 file missing or unreadable, 70 internal error.\n");
+      "Exit codes: 0 separable/unbounded, 1 not separable/bounded/empty, 2 undecided,\n"
+      "64 usage error or not available yet, 65 bad input, 66 file missing or unreadable,\n"
+      "70 internal error.\n");
 
+  CheckCommandOptions check_options;
+  CLI::App* check_cmd = setup_check(app, check_options);
   CellCommandOptions cell_options;
   CLI::App* cell = setup_cell(app, cell_options);
 
@@ -47,6 +51,7 @@ int run(int argc, char** argv) {
     print_error(std::string(e.what()) + " (see 'tsep --help')");
     return kUsage;
   }
+  if (check_cmd->parsed()) return run_check(check_options);
   if (cell->parsed()) return run_cell(cell_options);
   print_error("a subcommand is required (see 'tsep --help')");
   return kUsage;

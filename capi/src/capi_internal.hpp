@@ -6,9 +6,16 @@
 #include <cstdint>
 #include <string>
 #include <string_view>
+#include <vector>
 
+#include "tsep/assembly.hpp"
 #include "tsep/cell.hpp"
+#include "tsep/query.hpp"
 #include "tsep/tsep.h"
+
+// The end of a field in its struct: a struct_size below it means the caller's struct (an older
+// or uninitialised one) does not contain the field.
+#define TSEP_FIELD_END(type, field) (offsetof(type, field) + sizeof(type::field))
 
 struct tsep_context {
   // Shared settings and caches arrive with the assembly queries; a context is already required
@@ -26,6 +33,22 @@ struct tsep_cell_result {
   tsep::UnboundedMethod method = tsep::UnboundedMethod::kNew;
   // Built once by tsep_cell_test, so the const getter only copies bytes and cannot fail.
   std::string json;
+};
+
+struct tsep_assembly {
+  tsep_context* context = nullptr;
+  tsep::Assembly assembly;
+};
+
+struct tsep_result {
+  tsep::QueryResult result;
+  // What the getters need of the assembly, copied so that the result outlives it.
+  int32_t dimension = 2;
+  int32_t part_count = 0;
+  // Built once by tsep_assembly_check (it needs the part names), so the getter only copies.
+  std::string json;
+  // The assembly as checked, for drawings (tsep_result_svg).
+  tsep::Assembly assembly;
 };
 
 namespace tsep::capi {
@@ -59,5 +82,25 @@ void require(bool condition, const char* function, const char* what);
 // length, and copies text plus NUL when buffer is not NULL and capacity suffices.
 int32_t copy_text(size_t* length, char* buffer, size_t capacity, std::string_view text,
                   const char* function);
+
+// Count-then-fill on an array (tsep_result_group, tsep_result_velocity): stores the count, and
+// copies the values when values is not NULL and capacity suffices.
+template <class T, class Source>
+int32_t copy_values(int32_t* count, T* values, int32_t capacity, const std::vector<Source>& source,
+                    const char* function) {
+  require(count != nullptr, function, "count is NULL");
+  require(source.size() <= static_cast<size_t>(INT32_MAX), function, "more than INT32_MAX values");
+  const auto n = static_cast<int32_t>(source.size());
+  *count = n;
+  if (values == nullptr) return TSEP_OK;
+  require(capacity >= 0, function, "capacity is negative");
+  if (capacity < n) {
+    return fail(TSEP_ERROR_BUFFER_TOO_SMALL, std::string(function) + ": capacity " +
+                                                 std::to_string(capacity) + " is below the " +
+                                                 std::to_string(n) + " entries");
+  }
+  for (int32_t i = 0; i < n; ++i) values[i] = static_cast<T>(source[static_cast<size_t>(i)]);
+  return TSEP_OK;
+}
 
 }  // namespace tsep::capi

@@ -15,10 +15,6 @@ using tsep::capi::fail;
 using tsep::capi::guard;
 using tsep::capi::require;
 
-// The end of a field in its struct: a struct_size below it means the caller's struct (an older
-// or uninitialised one) does not contain the field.
-#define TSEP_FIELD_END(type, field) (offsetof(type, field) + sizeof(type::field))
-
 int32_t verdict_code(tsep::CellVerdict v) {
   switch (v) {
     case tsep::CellVerdict::kUnbounded:

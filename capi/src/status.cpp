@@ -46,6 +46,8 @@ int32_t status_from_current_exception() noexcept {
     return fail(TSEP_ERROR_BAD_INPUT, e.what());
   } catch (const tsep::IoError& e) {
     return fail(TSEP_ERROR_IO, e.what());
+  } catch (const tsep::UnsupportedError& e) {
+    return fail(TSEP_ERROR_UNSUPPORTED, e.what());
   } catch (const tsep::InternalError& e) {
     return fail(TSEP_ERROR_INTERNAL, std::string("internal error: ") + e.what());
   } catch (const std::bad_alloc&) {
@@ -105,6 +107,8 @@ const char* tsep_status_string(int32_t status) {
       return "buffer too small";
     case TSEP_ERROR_INTERNAL:
       return "internal error";
+    case TSEP_ERROR_UNSUPPORTED:
+      return "not supported by this version";
     default:
       return "unknown status code";
   }

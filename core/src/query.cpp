@@ -18,12 +18,8 @@ QueryResult check_assembly(const Assembly& input, const QueryOptions& options) {
   if (options.target >= static_cast<int>(a.parts.size())) {
     throw std::invalid_argument("target part out of range");
   }
-  if (options.query != Query::kSingle && options.query != Query::kOneshot) {
-    throw UnsupportedError(std::string("query '") + to_string(options.query) +
-                           "' is not available yet (use --query single or oneshot)");
-  }
   QueryResult r;
-  if (a.parts.size() < 2) {
+  if (a.parts.size() < 2 && (options.query == Query::kSingle || options.query == Query::kOneshot)) {
     // Nothing to separate: one part (or none) is trivially apart from the rest.
     r.query = options.query;
     r.verdict = Verdict::kSeparable;
@@ -33,7 +29,16 @@ QueryResult check_assembly(const Assembly& input, const QueryOptions& options) {
     r.verified = true;
     return r;
   }
+  // The placement is validated first, so that a bad file is reported as such whatever is asked.
   detail::Scene2 scene = detail::build_scene_2d(a, options);
+  if (options.query != Query::kSingle && options.query != Query::kOneshot) {
+    throw UnsupportedError(std::string("query '") + to_string(options.query) +
+                           "' is not available yet (available: single, oneshot)");
+  }
+  if (options.query == Query::kOneshot && options.target >= 0) {
+    throw UnsupportedError("a target part is not available yet with the oneshot query");
+  }
+  if (options.min_hands) throw UnsupportedError("fewest hands is not available yet");
   r = options.query == Query::kSingle ? detail::single_2d(a, scene, options)
                                       : detail::oneshot_2d(a, scene, options);
   if (r.verdict == Verdict::kSeparable) {

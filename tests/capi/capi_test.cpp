@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <functional>
 #include <limits>
 #include <memory>
 #include <set>
@@ -170,7 +171,8 @@ TEST(Status, EveryCodeHasItsOwnString) {
                            TSEP_ERROR_BAD_INPUT,
                            TSEP_ERROR_IO,
                            TSEP_ERROR_BUFFER_TOO_SMALL,
-                           TSEP_ERROR_INTERNAL};
+                           TSEP_ERROR_INTERNAL,
+                           TSEP_ERROR_UNSUPPORTED};
   std::set<std::string> seen;
   for (int32_t c : codes) {
     const char* s = tsep_status_string(c);
@@ -181,15 +183,16 @@ TEST(Status, EveryCodeHasItsOwnString) {
   EXPECT_EQ(seen.size(), std::size(codes));
   ASSERT_NE(tsep_status_string(12345), nullptr);
   EXPECT_EQ(seen.count(tsep_status_string(12345)), 0u);
-  EXPECT_EQ(seen.count(tsep_status_string(-8)), 0u);
+  EXPECT_EQ(seen.count(tsep_status_string(-9)), 0u);
 }
 
 TEST(Status, ErrorCodesAreNegativeAndDistinct) {
   EXPECT_EQ(TSEP_OK, 0);
+  EXPECT_EQ(TSEP_ERROR_UNSUPPORTED, -8);  // frozen: clients compare against the number
   const int32_t errors[] = {
       TSEP_ERROR_INVALID_ARGUMENT, TSEP_ERROR_STRUCT_SIZE, TSEP_ERROR_OUT_OF_MEMORY,
       TSEP_ERROR_BAD_INPUT,        TSEP_ERROR_IO,          TSEP_ERROR_BUFFER_TOO_SMALL,
-      TSEP_ERROR_INTERNAL};
+      TSEP_ERROR_INTERNAL,         TSEP_ERROR_UNSUPPORTED};
   std::set<int32_t> seen(std::begin(errors), std::end(errors));
   EXPECT_EQ(seen.size(), std::size(errors));
   for (int32_t e : errors) EXPECT_LT(e, 0);
@@ -795,6 +798,771 @@ TEST(Threads, TwoContextsAtOnce) {
   b.join();
   EXPECT_EQ(failures_new, 0);
   EXPECT_EQ(failures_simple, 0);
+}
+
+// ---- Assemblies and queries -----------------------------------------------------------------
+
+using AssemblyPtr = std::unique_ptr<tsep_assembly, Destroyer<tsep_assembly, tsep_assembly_destroy>>;
+using QueryResultPtr = std::unique_ptr<tsep_result, Destroyer<tsep_result, tsep_result_destroy>>;
+
+// The CONTRACT.md section 1 example: a block inside the closed cavity of a fixed frame.
+const char* const kContractExample = R"({
+  "format": "tsep-assembly",
+  "version": 1,
+  "dimension": 2,
+  "units": "mm",
+  "tolerance": 0.0,
+  "parts": [
+    { "name": "frame", "fixed": true,
+      "polygon": { "outer": [[0,0],[10,0],[10,6],[0,6]],
+                   "holes": [[[1,1],[1,5],[9,5],[9,1]]] } },
+    { "name": "block", "boxes": [[1,1,4,2]] }
+  ]
+})";
+
+AssemblyPtr make_assembly(tsep_context* context, int32_t dimension) {
+  tsep_assembly* a = nullptr;
+  EXPECT_EQ(tsep_assembly_create(&a, context, dimension), TSEP_OK) << tsep_last_error_message();
+  return AssemblyPtr(a);
+}
+
+// An axis-parallel rectangle as a one-ring polygon part (clockwise, to show orientation is free).
+int32_t add_rectangle(tsep_assembly* a, const char* name, int32_t fixed, double x0, double y0,
+                      double x1, double y1) {
+  const int32_t sizes[1] = {4};
+  const double xy[8] = {x0, y0, x0, y1, x1, y1, x1, y0};
+  return tsep_assembly_add_polygon_part(a, name, fixed, 1, sizes, xy);
+}
+
+// A fixed table [0,10]x[0,1] and a block [2,4]x[1,3] resting on it.
+AssemblyPtr block_on_table(tsep_context* context) {
+  AssemblyPtr a = make_assembly(context, 2);
+  EXPECT_EQ(add_rectangle(a.get(), "table", 1, 0, 0, 10, 1), TSEP_OK) << tsep_last_error_message();
+  EXPECT_EQ(add_rectangle(a.get(), "block", 0, 2, 1, 4, 3), TSEP_OK) << tsep_last_error_message();
+  return a;
+}
+
+// The fixed square [0,10]^2 with the hole [1,9]^2 (ring 1), and a block in the hole.
+AssemblyPtr block_in_frame(tsep_context* context) {
+  AssemblyPtr a = make_assembly(context, 2);
+  const int32_t sizes[2] = {4, 4};
+  const double xy[16] = {0, 0, 10, 0, 10, 10, 0, 10, 1, 1, 9, 1, 9, 9, 1, 9};
+  EXPECT_EQ(tsep_assembly_add_polygon_part(a.get(), "frame", 1, 2, sizes, xy), TSEP_OK)
+      << tsep_last_error_message();
+  EXPECT_EQ(add_rectangle(a.get(), "block", 0, 3, 3, 5, 5), TSEP_OK) << tsep_last_error_message();
+  return a;
+}
+
+tsep_query_options query_options(int32_t query) {
+  tsep_query_options o;
+  EXPECT_EQ(tsep_query_options_init(&o, sizeof o), TSEP_OK);
+  o.query = query;
+  return o;
+}
+
+QueryResultPtr run_query(const tsep_assembly* a, const tsep_query_options& options) {
+  tsep_result* r = nullptr;
+  EXPECT_EQ(tsep_assembly_check(&r, a, &options), TSEP_OK) << tsep_last_error_message();
+  return QueryResultPtr(r);
+}
+
+QueryResultPtr run_query(const tsep_assembly* a, int32_t query) {
+  return run_query(a, query_options(query));
+}
+
+int32_t int_of(int32_t (*get)(int32_t*, const tsep_result*), const tsep_result* r) {
+  int32_t v = -12345;
+  EXPECT_EQ(get(&v, r), TSEP_OK) << tsep_last_error_message();
+  return v;
+}
+
+std::vector<int32_t> group_of(const tsep_result* r, int32_t g) {
+  int32_t n = -1;
+  EXPECT_EQ(tsep_result_group(&n, nullptr, 0, r, g), TSEP_OK);
+  std::vector<int32_t> parts(static_cast<size_t>(n));
+  EXPECT_EQ(tsep_result_group(&n, parts.data(), n, r, g), TSEP_OK);
+  return parts;
+}
+
+std::vector<double> velocity_of(const tsep_result* r, int32_t i) {
+  int32_t n = -1;
+  EXPECT_EQ(tsep_result_velocity(&n, nullptr, 0, r, i), TSEP_OK);
+  std::vector<double> v(static_cast<size_t>(n));
+  EXPECT_EQ(tsep_result_velocity(&n, v.data(), n, r, i), TSEP_OK);
+  return v;
+}
+
+template <class Get>
+std::string text_of(Get&& get) {
+  size_t len = 0;
+  EXPECT_EQ(get(&len, nullptr, 0), TSEP_OK);
+  std::string s(len + 1, '\0');
+  EXPECT_EQ(get(&len, s.data(), s.size()), TSEP_OK);
+  s.resize(len);
+  return s;
+}
+
+std::string result_json_of(const tsep_result* r) {
+  return text_of([&](size_t* l, char* b, size_t c) { return tsep_result_json(l, b, c, r); });
+}
+
+std::string part_name_of(const tsep_assembly* a, int32_t i) {
+  return text_of(
+      [&](size_t* l, char* b, size_t c) { return tsep_assembly_part_name(l, b, c, a, i); });
+}
+
+int32_t part_count_of(const tsep_assembly* a) {
+  int32_t n = -1;
+  EXPECT_EQ(tsep_assembly_part_count(&n, a), TSEP_OK);
+  return n;
+}
+
+// What a caller can check alone of a one-step plan: each moving part translates by a positive
+// multiple of its velocity (the same multiple for all, one straight simultaneous motion), the
+// resting parts have zero velocity, every part is in exactly one group.
+void expect_one_step_plan(const tsep_result* r, int32_t part_count) {
+  ASSERT_EQ(int_of(tsep_result_verdict, r), TSEP_VERDICT_SEPARABLE);
+  EXPECT_EQ(int_of(tsep_result_verified, r), 1);
+  ASSERT_EQ(int_of(tsep_result_step_count, r), 1);
+  int32_t moves = -1;
+  ASSERT_EQ(tsep_result_step_move_count(&moves, r, 0), TSEP_OK);
+  ASSERT_GE(moves, 1);
+  std::vector<char> moving(static_cast<size_t>(part_count), 0);
+  double scale = 0.0;
+  for (int32_t m = 0; m < moves; ++m) {
+    int32_t part = -1;
+    double t[2] = {0, 0};
+    ASSERT_EQ(tsep_result_step_move(&part, t, 2, r, 0, m), TSEP_OK);
+    ASSERT_GE(part, 0);
+    ASSERT_LT(part, part_count);
+    moving[static_cast<size_t>(part)] = 1;
+    const std::vector<double> v = velocity_of(r, part);
+    ASSERT_EQ(v.size(), 2u);
+    ASSERT_TRUE(v[0] != 0.0 || v[1] != 0.0);
+    const double s = v[0] != 0.0 ? t[0] / v[0] : t[1] / v[1];
+    EXPECT_GT(s, 0.0);
+    // The core scales velocities by a power of two: the products are exact.
+    EXPECT_EQ(t[0], s * v[0]);
+    EXPECT_EQ(t[1], s * v[1]);
+    if (m == 0) scale = s;
+    EXPECT_EQ(s, scale);
+  }
+  for (int32_t i = 0; i < part_count; ++i) {
+    if (moving[static_cast<size_t>(i)]) continue;
+    EXPECT_EQ(velocity_of(r, i), (std::vector<double>{0.0, 0.0})) << "part " << i;
+  }
+  std::vector<int> seen(static_cast<size_t>(part_count), 0);
+  const int32_t groups = int_of(tsep_result_group_count, r);
+  EXPECT_GE(groups, 2);
+  for (int32_t g = 0; g < groups; ++g) {
+    for (int32_t p : group_of(r, g)) ++seen.at(static_cast<size_t>(p));
+  }
+  for (int n : seen) EXPECT_EQ(n, 1);
+}
+
+TEST(AssemblyArguments, NullEverywhereIsInvalidArgument) {
+  ContextPtr context = make_context();
+  AssemblyPtr assembly = block_on_table(context.get());
+  QueryResultPtr result = run_query(assembly.get(), TSEP_QUERY_SINGLE);
+  tsep_assembly* out_assembly = reinterpret_cast<tsep_assembly*>(&context);  // must become NULL
+  tsep_result* out_result = reinterpret_cast<tsep_result*>(&context);
+  const int32_t sizes[1] = {4};
+  const double xy[8] = {0, 0, 1, 0, 1, 1, 0, 1};
+  int32_t i32 = 0;
+  size_t len = 0;
+  char buf[8];
+  double dbuf[2];
+  int32_t ibuf[2];
+  tsep_query_options options = query_options(TSEP_QUERY_SINGLE);
+  tsep_result_stats stats{};
+  stats.struct_size = sizeof stats;
+
+  EXPECT_INVALID(tsep_assembly_load_file(nullptr, context.get(), "x.json"));
+  EXPECT_INVALID(tsep_assembly_load_file(&out_assembly, nullptr, "x.json"));
+  EXPECT_EQ(out_assembly, nullptr);  // outputs are cleared on failure
+  EXPECT_INVALID(tsep_assembly_load_file(&out_assembly, context.get(), nullptr));
+  EXPECT_INVALID(tsep_assembly_load_json(nullptr, context.get(), "{}"));
+  EXPECT_INVALID(tsep_assembly_load_json(&out_assembly, nullptr, "{}"));
+  EXPECT_INVALID(tsep_assembly_load_json(&out_assembly, context.get(), nullptr));
+  EXPECT_INVALID(tsep_assembly_create(nullptr, context.get(), 2));
+  EXPECT_INVALID(tsep_assembly_create(&out_assembly, nullptr, 2));
+  EXPECT_EQ(out_assembly, nullptr);
+
+  EXPECT_INVALID(tsep_assembly_add_polygon_part(nullptr, "p", 0, 1, sizes, xy));
+  EXPECT_INVALID(tsep_assembly_add_polygon_part(assembly.get(), nullptr, 0, 1, sizes, xy));
+  EXPECT_INVALID(tsep_assembly_add_polygon_part(assembly.get(), "p", 0, 1, nullptr, xy));
+  EXPECT_INVALID(tsep_assembly_add_polygon_part(assembly.get(), "p", 0, 1, sizes, nullptr));
+  EXPECT_INVALID(tsep_assembly_add_boxes_part(nullptr, "p", 0, 1, xy));
+  EXPECT_INVALID(tsep_assembly_add_boxes_part(assembly.get(), nullptr, 0, 1, xy));
+  EXPECT_INVALID(tsep_assembly_add_boxes_part(assembly.get(), "p", 0, 1, nullptr));
+  EXPECT_INVALID(tsep_assembly_set_tolerance(nullptr, 0.0));
+  EXPECT_INVALID(tsep_assembly_dimension(nullptr, assembly.get()));
+  EXPECT_INVALID(tsep_assembly_dimension(&i32, nullptr));
+  EXPECT_INVALID(tsep_assembly_part_count(nullptr, assembly.get()));
+  EXPECT_INVALID(tsep_assembly_part_count(&i32, nullptr));
+  EXPECT_INVALID(tsep_assembly_part_name(nullptr, buf, sizeof buf, assembly.get(), 0));
+  EXPECT_INVALID(tsep_assembly_part_name(&len, buf, sizeof buf, nullptr, 0));
+  EXPECT_INVALID(tsep_assembly_find_part(nullptr, assembly.get(), "block"));
+  EXPECT_INVALID(tsep_assembly_find_part(&i32, nullptr, "block"));
+  EXPECT_INVALID(tsep_assembly_find_part(&i32, assembly.get(), nullptr));
+
+  EXPECT_INVALID(tsep_query_options_init(nullptr, sizeof(tsep_query_options)));
+  EXPECT_INVALID(tsep_assembly_check(nullptr, assembly.get(), &options));
+  EXPECT_INVALID(tsep_assembly_check(&out_result, nullptr, &options));
+  EXPECT_EQ(out_result, nullptr);
+
+  EXPECT_INVALID(tsep_result_query(nullptr, result.get()));
+  EXPECT_INVALID(tsep_result_query(&i32, nullptr));
+  EXPECT_INVALID(tsep_result_verdict(nullptr, result.get()));
+  EXPECT_INVALID(tsep_result_verdict(&i32, nullptr));
+  EXPECT_INVALID(tsep_result_reason(nullptr, buf, sizeof buf, result.get()));
+  EXPECT_INVALID(tsep_result_reason(&len, buf, sizeof buf, nullptr));
+  EXPECT_INVALID(tsep_result_verified(nullptr, result.get()));
+  EXPECT_INVALID(tsep_result_verified(&i32, nullptr));
+  EXPECT_INVALID(tsep_result_dimension(nullptr, result.get()));
+  EXPECT_INVALID(tsep_result_dimension(&i32, nullptr));
+  EXPECT_INVALID(tsep_result_part_count(nullptr, result.get()));
+  EXPECT_INVALID(tsep_result_part_count(&i32, nullptr));
+  EXPECT_INVALID(tsep_result_hands(nullptr, result.get()));
+  EXPECT_INVALID(tsep_result_hands(&i32, nullptr));
+  EXPECT_INVALID(tsep_result_group_count(nullptr, result.get()));
+  EXPECT_INVALID(tsep_result_group_count(&i32, nullptr));
+  EXPECT_INVALID(tsep_result_group(nullptr, ibuf, 2, result.get(), 0));
+  EXPECT_INVALID(tsep_result_group(&i32, ibuf, 2, nullptr, 0));
+  EXPECT_INVALID(tsep_result_step_count(nullptr, result.get()));
+  EXPECT_INVALID(tsep_result_step_count(&i32, nullptr));
+  EXPECT_INVALID(tsep_result_step_move_count(nullptr, result.get(), 0));
+  EXPECT_INVALID(tsep_result_step_move_count(&i32, nullptr, 0));
+  EXPECT_INVALID(tsep_result_step_move(nullptr, dbuf, 2, result.get(), 0, 0));
+  EXPECT_INVALID(tsep_result_step_move(&i32, dbuf, 2, nullptr, 0, 0));
+  EXPECT_INVALID(tsep_result_velocity(nullptr, dbuf, 2, result.get(), 0));
+  EXPECT_INVALID(tsep_result_velocity(&i32, dbuf, 2, nullptr, 0));
+  EXPECT_INVALID(tsep_result_get_stats(nullptr, result.get()));
+  EXPECT_INVALID(tsep_result_get_stats(&stats, nullptr));
+  EXPECT_INVALID(tsep_result_json(nullptr, buf, sizeof buf, result.get()));
+  EXPECT_INVALID(tsep_result_json(&len, buf, sizeof buf, nullptr));
+
+  // The rejected parts left the assembly as it was.
+  EXPECT_EQ(part_count_of(assembly.get()), 2);
+}
+
+TEST(AssemblyArguments, DestroyNullIsANoOp) {
+  tsep_assembly_destroy(nullptr);
+  tsep_result_destroy(nullptr);
+  SUCCEED();  // reaching this line without a crash is the behaviour under test
+}
+
+TEST(AssemblyArguments, BadValuesAreInvalidArgument) {
+  ContextPtr context = make_context();
+  tsep_assembly* raw = reinterpret_cast<tsep_assembly*>(context.get());
+  EXPECT_INVALID(tsep_assembly_create(&raw, context.get(), 1));
+  EXPECT_EQ(raw, nullptr);
+  EXPECT_INVALID(tsep_assembly_create(&raw, context.get(), 4));
+
+  AssemblyPtr a2 = make_assembly(context.get(), 2);
+  AssemblyPtr a3 = make_assembly(context.get(), 3);
+  const int32_t sizes[2] = {4, -1};
+  const double xy[8] = {0, 0, 1, 0, 1, 1, 0, 1};
+  EXPECT_INVALID(tsep_assembly_add_polygon_part(a3.get(), "p", 0, 1, sizes, xy));  // not 2D
+  EXPECT_INVALID(tsep_assembly_add_polygon_part(a2.get(), "p", 0, 0, sizes, xy));
+  EXPECT_INVALID(tsep_assembly_add_polygon_part(a2.get(), "p", 0, 2, sizes, xy));  // size -1
+  EXPECT_INVALID(tsep_assembly_add_polygon_part(a2.get(), "p", 2, 1, sizes, xy));  // fixed 2
+  EXPECT_INVALID(tsep_assembly_add_boxes_part(a2.get(), "p", 0, -1, xy));
+  EXPECT_INVALID(tsep_assembly_add_boxes_part(a2.get(), "p", -1, 1, xy));
+  EXPECT_INVALID(tsep_assembly_set_tolerance(a2.get(), -0.5));
+  EXPECT_INVALID(tsep_assembly_set_tolerance(a2.get(), std::numeric_limits<double>::infinity()));
+  EXPECT_INVALID(tsep_assembly_set_tolerance(a2.get(), std::numeric_limits<double>::quiet_NaN()));
+  EXPECT_EQ(part_count_of(a2.get()), 0);
+  EXPECT_EQ(part_count_of(a3.get()), 0);
+
+  AssemblyPtr a = block_on_table(context.get());
+  size_t len = 0;
+  EXPECT_INVALID(tsep_assembly_part_name(&len, nullptr, 0, a.get(), 2));
+  EXPECT_INVALID(tsep_assembly_part_name(&len, nullptr, 0, a.get(), -1));
+
+  // Every options field is checked and named.
+  const int32_t bad_part[1] = {2};
+  const int32_t good_part[1] = {1};
+  std::vector<tsep_query_options> bad(10, query_options(TSEP_QUERY_SINGLE));
+  bad[0].query = 6;
+  bad[1].query = -1;
+  bad[2].tolerance = std::numeric_limits<double>::quiet_NaN();
+  bad[3].tolerance = std::numeric_limits<double>::infinity();
+  bad[4].time_limit = -1.0;
+  bad[5].max_cells = -1;
+  bad[6].target = 2;
+  bad[7].min_hands = 2;
+  bad[8].fixed_parts = bad_part;
+  bad[8].fixed_count = 1;
+  bad[9].fixed_parts = nullptr;
+  bad[9].fixed_count = 1;
+  for (size_t k = 0; k < bad.size(); ++k) {
+    SCOPED_TRACE(k);
+    tsep_result* r = reinterpret_cast<tsep_result*>(context.get());
+    EXPECT_INVALID(tsep_assembly_check(&r, a.get(), &bad[k]));
+    EXPECT_EQ(r, nullptr);
+  }
+  tsep_query_options negative_count = query_options(TSEP_QUERY_SINGLE);
+  negative_count.fixed_parts = good_part;
+  negative_count.fixed_count = -1;
+  tsep_result* r = nullptr;
+  EXPECT_INVALID(tsep_assembly_check(&r, a.get(), &negative_count));
+
+  QueryResultPtr result = run_query(a.get(), TSEP_QUERY_SINGLE);
+  double t[2];
+  int32_t part = -1;
+  int32_t n = 0;
+  EXPECT_INVALID(tsep_result_step_move(&part, t, 2, result.get(), 1, 0));
+  EXPECT_INVALID(tsep_result_step_move(&part, t, 2, result.get(), 0, 1));
+  EXPECT_INVALID(tsep_result_step_move(&part, t, -1, result.get(), 0, 0));
+  EXPECT_INVALID(tsep_result_step_move_count(&n, result.get(), -1));
+  EXPECT_INVALID(tsep_result_group(&n, nullptr, 0, result.get(), 2));
+  EXPECT_INVALID(tsep_result_velocity(&n, nullptr, 0, result.get(), 2));
+  EXPECT_INVALID(tsep_result_velocity(&n, t, -1, result.get(), 0));
+  EXPECT_EQ(part, -1);  // nothing written by a failing call
+}
+
+TEST(AssemblyArguments, QueryOptionsInitSetsSizeAndDefaults) {
+  tsep_query_options options;
+  std::memset(&options, 0xab, sizeof options);
+  ASSERT_EQ(tsep_query_options_init(&options, sizeof options), TSEP_OK);
+  EXPECT_EQ(options.struct_size, sizeof(tsep_query_options));
+  EXPECT_EQ(options.query, TSEP_QUERY_DISASSEMBLE);  // CONTRACT.md section 3
+  EXPECT_LT(options.tolerance, 0.0);
+  EXPECT_EQ(options.time_limit, 0.0);
+  EXPECT_EQ(options.max_cells, 0);
+  EXPECT_EQ(options.target, -1);
+  EXPECT_EQ(options.min_hands, 0);
+  EXPECT_EQ(options.fixed_parts, nullptr);
+  EXPECT_EQ(options.fixed_count, 0);
+
+  // An older client's struct that ends after struct_size: nothing past it is written.
+  struct {
+    size_t struct_size;
+    unsigned char guard[sizeof(tsep_query_options)];
+  } old_client;
+  std::memset(&old_client, 0xab, sizeof old_client);
+  auto* as_options = reinterpret_cast<tsep_query_options*>(&old_client);
+  ASSERT_EQ(tsep_query_options_init(as_options, sizeof(size_t)), TSEP_OK);
+  EXPECT_EQ(old_client.struct_size, sizeof(size_t));
+  for (unsigned char b : old_client.guard) ASSERT_EQ(b, 0xab);
+  EXPECT_EQ(tsep_query_options_init(&options, 1), TSEP_ERROR_STRUCT_SIZE);
+}
+
+TEST(AssemblyArguments, QueryOptionsStructSizeIsChecked) {
+  ContextPtr context = make_context();
+  AssemblyPtr a = block_on_table(context.get());
+  tsep_query_options options = query_options(TSEP_QUERY_SINGLE);
+  tsep_result* result = nullptr;
+  options.struct_size = 0;
+  EXPECT_EQ(tsep_assembly_check(&result, a.get(), &options), TSEP_ERROR_STRUCT_SIZE);
+  EXPECT_EQ(result, nullptr);
+  options.struct_size = offsetof(tsep_query_options, fixed_count);  // ends before the last field
+  EXPECT_EQ(tsep_assembly_check(&result, a.get(), &options), TSEP_ERROR_STRUCT_SIZE);
+  EXPECT_NE(std::string(tsep_last_error_message()).find("tsep_query_options_init"),
+            std::string::npos);
+  // A newer client's larger struct is accepted.
+  options.struct_size = sizeof options + 64;
+  ASSERT_EQ(tsep_assembly_check(&result, a.get(), &options), TSEP_OK);
+  QueryResultPtr owned(result);
+  EXPECT_EQ(int_of(tsep_result_verdict, result), TSEP_VERDICT_SEPARABLE);
+}
+
+TEST(AssemblyArguments, ResultStatsFillOnlyWhatFits) {
+  ContextPtr context = make_context();
+  AssemblyPtr a = block_in_frame(context.get());
+  QueryResultPtr result = run_query(a.get(), TSEP_QUERY_ONESHOT);
+  tsep_result_stats stats;
+  std::memset(&stats, 0, sizeof stats);
+  EXPECT_EQ(tsep_result_get_stats(&stats, result.get()), TSEP_ERROR_STRUCT_SIZE);
+
+  // An older client's struct that ends after cells: the fields beyond stay untouched.
+  stats.struct_size = offsetof(tsep_result_stats, cells) + sizeof stats.cells;
+  stats.cells = -99;
+  stats.unboundedness_tests = -99;
+  stats.seconds = -99.0;
+  ASSERT_EQ(tsep_result_get_stats(&stats, result.get()), TSEP_OK);
+  EXPECT_GE(stats.cells, 0);
+  EXPECT_EQ(stats.unboundedness_tests, -99);
+  EXPECT_EQ(stats.seconds, -99.0);
+
+  stats.struct_size = sizeof stats;
+  ASSERT_EQ(tsep_result_get_stats(&stats, result.get()), TSEP_OK);
+  // Oneshot decides by cell tests in composite space (Table 2.1): at least one was made.
+  EXPECT_GE(stats.unboundedness_tests, 1);
+  EXPECT_GE(stats.door_tests, 0);
+  EXPECT_GE(stats.visited, 0);
+  EXPECT_GE(stats.lp_solves, 0);
+  EXPECT_GE(stats.seconds, 0.0);
+}
+
+TEST(AssemblyCountThenFill, NamesGroupsVelocitiesAndText) {
+  ContextPtr context = make_context();
+  AssemblyPtr a = block_on_table(context.get());
+  size_t len = 0;
+  ASSERT_EQ(tsep_assembly_part_name(&len, nullptr, 0, a.get(), 1), TSEP_OK);
+  EXPECT_EQ(len, 5u);
+  char small[5];
+  std::memset(small, 'x', sizeof small);
+  EXPECT_EQ(tsep_assembly_part_name(&len, small, sizeof small, a.get(), 1),
+            TSEP_ERROR_BUFFER_TOO_SMALL);
+  EXPECT_EQ(len, 5u);
+  EXPECT_EQ(small[0], 'x');
+  EXPECT_EQ(part_name_of(a.get(), 0), "table");
+  EXPECT_EQ(part_name_of(a.get(), 1), "block");
+
+  QueryResultPtr r = run_query(a.get(), TSEP_QUERY_SINGLE);
+  // The group with the block has one member: a capacity of 0 is too small, a NULL array asks.
+  int32_t g_block = -1;
+  for (int32_t g = 0; g < int_of(tsep_result_group_count, r.get()); ++g) {
+    if (group_of(r.get(), g) == std::vector<int32_t>{1}) g_block = g;
+  }
+  ASSERT_GE(g_block, 0);
+  int32_t n = -1;
+  int32_t none[1] = {77};
+  EXPECT_EQ(tsep_result_group(&n, none, 0, r.get(), g_block), TSEP_ERROR_BUFFER_TOO_SMALL);
+  EXPECT_EQ(n, 1);
+  EXPECT_EQ(none[0], 77);
+
+  double one[1] = {42.0};
+  EXPECT_EQ(tsep_result_velocity(&n, one, 1, r.get(), 1), TSEP_ERROR_BUFFER_TOO_SMALL);
+  EXPECT_EQ(n, 2);
+  EXPECT_EQ(one[0], 42.0);
+
+  double t1[1] = {42.0};
+  int32_t part = -1;
+  EXPECT_EQ(tsep_result_step_move(&part, t1, 1, r.get(), 0, 0), TSEP_ERROR_BUFFER_TOO_SMALL);
+  EXPECT_EQ(part, -1);
+  EXPECT_EQ(t1[0], 42.0);
+  ASSERT_EQ(tsep_result_step_move(&part, nullptr, 0, r.get(), 0, 0), TSEP_OK);  // the part only
+  EXPECT_EQ(part, 1);
+
+  ASSERT_EQ(tsep_result_json(&len, nullptr, 0, r.get()), TSEP_OK);
+  std::string buf(len, 'x');
+  size_t len2 = 0;
+  EXPECT_EQ(tsep_result_json(&len2, buf.data(), buf.size(), r.get()), TSEP_ERROR_BUFFER_TOO_SMALL);
+  EXPECT_EQ(len2, len);
+  EXPECT_EQ(buf, std::string(len, 'x'));
+
+  EXPECT_EQ(
+      text_of([&](size_t* l, char* b, size_t c) { return tsep_result_reason(l, b, c, r.get()); }),
+      "");
+}
+
+TEST(AssemblyQuery, BlockOnTableIsSeparable) {
+  ContextPtr context = make_context();
+  AssemblyPtr a = block_on_table(context.get());
+  int32_t d = 0;
+  ASSERT_EQ(tsep_assembly_dimension(&d, a.get()), TSEP_OK);
+  EXPECT_EQ(d, 2);
+  for (int32_t q : {TSEP_QUERY_SINGLE, TSEP_QUERY_ONESHOT}) {
+    SCOPED_TRACE(q);
+    QueryResultPtr r = run_query(a.get(), q);
+    EXPECT_EQ(int_of(tsep_result_query, r.get()), q);
+    EXPECT_EQ(int_of(tsep_result_dimension, r.get()), 2);
+    EXPECT_EQ(int_of(tsep_result_part_count, r.get()), 2);
+    expect_one_step_plan(r.get(), 2);
+    EXPECT_EQ(int_of(tsep_result_hands, r.get()), 1);
+    int32_t moves = 0;
+    ASSERT_EQ(tsep_result_step_move_count(&moves, r.get(), 0), TSEP_OK);
+    ASSERT_EQ(moves, 1);
+    int32_t part = -1;
+    double t[2] = {0, 0};
+    ASSERT_EQ(tsep_result_step_move(&part, t, 2, r.get(), 0, 0), TSEP_OK);
+    EXPECT_EQ(part, 1);  // the block; the table is fixed
+    const std::vector<double> v = velocity_of(r.get(), 1);
+    EXPECT_GE(v[1], 0.0);  // up or along the table, never into it
+    // After the move the block is apart from the table: above it or beside it.
+    EXPECT_TRUE(1 + t[1] > 1 || 2 + t[0] >= 10 || 4 + t[0] <= 0) << t[0] << ", " << t[1];
+    EXPECT_EQ(group_of(r.get(), 0), std::vector<int32_t>{0});  // the resting group first
+    EXPECT_EQ(group_of(r.get(), 1), std::vector<int32_t>{1});
+    const std::string json = result_json_of(r.get());
+    EXPECT_NE(json.find("\"schema\":\"tsep-result\""), std::string::npos) << json;
+    EXPECT_NE(json.find("\"verdict\":\"separable\""), std::string::npos) << json;
+    EXPECT_NE(json.find("\"part\":\"block\""), std::string::npos) << json;
+    EXPECT_NE(json.find(q == TSEP_QUERY_SINGLE ? "\"query\":\"single\"" : "\"query\":\"oneshot\""),
+              std::string::npos)
+        << json;
+    EXPECT_EQ(json.find('\n'), std::string::npos) << "one line";
+  }
+}
+
+TEST(AssemblyQuery, BlockInClosedFrameIsNotSeparable) {
+  ContextPtr context = make_context();
+  AssemblyPtr a = block_in_frame(context.get());
+  for (int32_t q : {TSEP_QUERY_SINGLE, TSEP_QUERY_ONESHOT}) {
+    SCOPED_TRACE(q);
+    QueryResultPtr r = run_query(a.get(), q);
+    EXPECT_EQ(int_of(tsep_result_verdict, r.get()), TSEP_VERDICT_NOT_SEPARABLE);
+    EXPECT_EQ(int_of(tsep_result_verified, r.get()), 0);  // no plan, nothing verified
+    EXPECT_EQ(int_of(tsep_result_step_count, r.get()), 0);
+    EXPECT_EQ(int_of(tsep_result_group_count, r.get()), 0);
+    EXPECT_TRUE(velocity_of(r.get(), 1).empty());
+    const std::string json = result_json_of(r.get());
+    EXPECT_NE(json.find("\"verdict\":\"not_separable\""), std::string::npos) << json;
+    EXPECT_NE(json.find("\"plan\":null"), std::string::npos) << json;
+  }
+}
+
+TEST(AssemblyQuery, ExtraFixedPartAndTarget) {
+  ContextPtr context = make_context();
+  AssemblyPtr a = block_on_table(context.get());
+  // Holding the block still as well leaves nothing that may move.
+  const int32_t block[1] = {1};
+  tsep_query_options o = query_options(TSEP_QUERY_SINGLE);
+  o.fixed_parts = block;
+  o.fixed_count = 1;
+  QueryResultPtr stuck = run_query(a.get(), o);
+  EXPECT_EQ(int_of(tsep_result_verdict, stuck.get()), TSEP_VERDICT_NOT_SEPARABLE);
+
+  // Target the block: it is the part that moves.
+  o = query_options(TSEP_QUERY_SINGLE);
+  o.target = 1;
+  QueryResultPtr freed = run_query(a.get(), o);
+  expect_one_step_plan(freed.get(), 2);
+  int32_t part = -1;
+  ASSERT_EQ(tsep_result_step_move(&part, nullptr, 0, freed.get(), 0, 0), TSEP_OK);
+  EXPECT_EQ(part, 1);
+  // A target with the oneshot query is not available yet: refused, not ignored.
+  o = query_options(TSEP_QUERY_ONESHOT);
+  o.target = 1;
+  tsep_result* r = nullptr;
+  EXPECT_EQ(tsep_assembly_check(&r, a.get(), &o), TSEP_ERROR_UNSUPPORTED);
+  EXPECT_EQ(r, nullptr);
+}
+
+TEST(AssemblyQuery, SvgDrawingCountThenFill) {
+  ContextPtr context = make_context();
+  AssemblyPtr a = block_on_table(context.get());
+  QueryResultPtr r = run_query(a.get(), query_options(TSEP_QUERY_SINGLE));
+  size_t length = 0;
+  ASSERT_EQ(tsep_result_svg(&length, nullptr, 0, r.get()), TSEP_OK);
+  ASSERT_GT(length, 100u);
+  std::string svg(length + 1, '\0');
+  char tiny[4];
+  EXPECT_EQ(tsep_result_svg(&length, tiny, sizeof tiny, r.get()), TSEP_ERROR_BUFFER_TOO_SMALL);
+  ASSERT_EQ(tsep_result_svg(&length, svg.data(), svg.size(), r.get()), TSEP_OK);
+  svg.resize(length);
+  EXPECT_EQ(svg.rfind("<svg", 0), 0u);
+  EXPECT_NE(svg.find("block"), std::string::npos);
+  EXPECT_NE(svg.find("table"), std::string::npos);
+  EXPECT_EQ(tsep_result_svg(nullptr, nullptr, 0, r.get()), TSEP_ERROR_INVALID_ARGUMENT);
+  EXPECT_EQ(tsep_result_svg(&length, nullptr, 0, nullptr), TSEP_ERROR_INVALID_ARGUMENT);
+}
+
+TEST(AssemblyQuery, OverlapIsBadInputNamingBothParts) {
+  ContextPtr context = make_context();
+  AssemblyPtr a = make_assembly(context.get(), 2);
+  ASSERT_EQ(add_rectangle(a.get(), "left", 1, 0, 0, 2, 2), TSEP_OK);
+  ASSERT_EQ(add_rectangle(a.get(), "right", 0, 1, 1, 3, 3), TSEP_OK);  // overlaps by 1 x 1
+  tsep_result* r = reinterpret_cast<tsep_result*>(context.get());
+  tsep_query_options o = query_options(TSEP_QUERY_SINGLE);
+  EXPECT_EQ(tsep_assembly_check(&r, a.get(), &o), TSEP_ERROR_BAD_INPUT);
+  EXPECT_EQ(r, nullptr);
+  const std::string m = tsep_last_error_message();
+  EXPECT_NE(m.find("\"left\""), std::string::npos) << m;
+  EXPECT_NE(m.find("\"right\""), std::string::npos) << m;
+  // Within a tolerance of the assembly, or of the query, the same placement is a contact.
+  o.tolerance = 1.5;
+  QueryResultPtr with_option = run_query(a.get(), o);
+  EXPECT_NE(with_option, nullptr);
+  ASSERT_EQ(tsep_assembly_set_tolerance(a.get(), 1.5), TSEP_OK);
+  QueryResultPtr with_assembly = run_query(a.get(), TSEP_QUERY_SINGLE);
+  EXPECT_NE(with_assembly, nullptr);
+}
+
+TEST(AssemblyQuery, LaterQueriesAreUnsupported) {
+  ContextPtr context = make_context();
+  AssemblyPtr a = block_on_table(context.get());
+  for (int32_t q :
+       {TSEP_QUERY_SEQUENCE, TSEP_QUERY_DISASSEMBLE, TSEP_QUERY_EXPAND, TSEP_QUERY_OVERLAP}) {
+    SCOPED_TRACE(q);
+    tsep_query_options o = query_options(q);
+    tsep_result* r = reinterpret_cast<tsep_result*>(context.get());
+    EXPECT_EQ(tsep_assembly_check(&r, a.get(), &o), TSEP_ERROR_UNSUPPORTED);
+    EXPECT_EQ(r, nullptr);
+    // The message tells what is available instead.
+    const std::string m = tsep_last_error_message();
+    EXPECT_NE(m.find("single"), std::string::npos) << m;
+    EXPECT_NE(m.find("oneshot"), std::string::npos) << m;
+  }
+  // NULL options are the defaults, whose query (disassemble) is not available yet either.
+  tsep_result* r = nullptr;
+  EXPECT_EQ(tsep_assembly_check(&r, a.get(), nullptr), TSEP_ERROR_UNSUPPORTED);
+  EXPECT_NE(std::string(tsep_last_error_message()).find("disassemble"), std::string::npos);
+}
+
+TEST(AssemblyQuery, ThreeDimensionalBoxesAreUnsupportedYet) {
+  ContextPtr context = make_context();
+  AssemblyPtr a = make_assembly(context.get(), 3);
+  const double table[6] = {0, 0, 0, 10, 10, 1};
+  const double blocks[12] = {2, 2, 1, 4, 4, 3, 2, 2, 3, 3, 3, 4};  // two boxes, one part
+  ASSERT_EQ(tsep_assembly_add_boxes_part(a.get(), "table", 1, 1, table), TSEP_OK);
+  ASSERT_EQ(tsep_assembly_add_boxes_part(a.get(), "tower", 0, 2, blocks), TSEP_OK);
+  EXPECT_EQ(part_count_of(a.get()), 2);
+  int32_t d = 0;
+  ASSERT_EQ(tsep_assembly_dimension(&d, a.get()), TSEP_OK);
+  EXPECT_EQ(d, 3);
+  const double flat[6] = {0, 0, 5, 1, 1, 5};  // zmin = zmax
+  EXPECT_EQ(tsep_assembly_add_boxes_part(a.get(), "flat", 0, 1, flat), TSEP_ERROR_BAD_INPUT);
+  EXPECT_NE(std::string(tsep_last_error_message()).find("\"flat\""), std::string::npos)
+      << tsep_last_error_message();
+  tsep_query_options o = query_options(TSEP_QUERY_SINGLE);
+  tsep_result* r = nullptr;
+  EXPECT_EQ(tsep_assembly_check(&r, a.get(), &o), TSEP_ERROR_UNSUPPORTED);
+}
+
+TEST(AssemblyBuild, NamesMustBeUniqueAndNonEmpty) {
+  ContextPtr context = make_context();
+  AssemblyPtr a = block_on_table(context.get());
+  EXPECT_EQ(add_rectangle(a.get(), "block", 0, 5, 1, 6, 2), TSEP_ERROR_BAD_INPUT);
+  EXPECT_NE(std::string(tsep_last_error_message()).find("\"block\""), std::string::npos)
+      << tsep_last_error_message();
+  EXPECT_EQ(add_rectangle(a.get(), "", 0, 5, 1, 6, 2), TSEP_ERROR_BAD_INPUT);
+  const double box[4] = {5, 1, 6, 2};
+  EXPECT_EQ(tsep_assembly_add_boxes_part(a.get(), "table", 0, 1, box), TSEP_ERROR_BAD_INPUT);
+  EXPECT_EQ(part_count_of(a.get()), 2);
+  int32_t index = -7;
+  ASSERT_EQ(tsep_assembly_find_part(&index, a.get(), "block"), TSEP_OK);
+  EXPECT_EQ(index, 1);
+  ASSERT_EQ(tsep_assembly_find_part(&index, a.get(), "table"), TSEP_OK);
+  EXPECT_EQ(index, 0);
+  ASSERT_EQ(tsep_assembly_find_part(&index, a.get(), "Block"), TSEP_OK);  // names are exact
+  EXPECT_EQ(index, -1);
+  ASSERT_EQ(tsep_assembly_find_part(&index, a.get(), ""), TSEP_OK);
+  EXPECT_EQ(index, -1);
+}
+
+TEST(AssemblyBuild, InvalidGeometryIsBadInputNamingThePart) {
+  ContextPtr context = make_context();
+  AssemblyPtr a = block_on_table(context.get());
+  const int32_t four[1] = {4};
+  const double bowtie[8] = {5, 1, 7, 3, 7, 1, 5, 3};  // edges 0 and 2 cross
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double with_nan[8] = {5, 1, 7, 1, 7, nan, 5, 3};
+  const int32_t two[1] = {2};
+  const double segment[4] = {5, 1, 7, 1};
+  const int32_t outer_and_hole[2] = {4, 4};
+  const double hole_outside[16] = {5, 1, 7, 1, 7, 3, 5, 3, 8, 1, 9, 1, 9, 2, 8, 2};
+  const double empty_box[4] = {5, 1, 5, 2};  // xmin = xmax
+  struct Case {
+    const char* name;
+    const char* needle;
+    std::function<int32_t(const char*)> add;
+  };
+  tsep_assembly* p = a.get();
+  const Case cases[] = {
+      {"bowtie", "self-intersects",
+       [&](const char* n) { return tsep_assembly_add_polygon_part(p, n, 0, 1, four, bowtie); }},
+      {"nan", "not finite",
+       [&](const char* n) { return tsep_assembly_add_polygon_part(p, n, 0, 1, four, with_nan); }},
+      {"segment", "3",
+       [&](const char* n) { return tsep_assembly_add_polygon_part(p, n, 0, 1, two, segment); }},
+      {"holed", "hole",
+       [&](const char* n) {
+         return tsep_assembly_add_polygon_part(p, n, 0, 2, outer_and_hole, hole_outside);
+       }},
+      {"empty_box", "xmin",
+       [&](const char* n) { return tsep_assembly_add_boxes_part(p, n, 0, 1, empty_box); }},
+      {"no_boxes", "geometry",
+       [&](const char* n) { return tsep_assembly_add_boxes_part(p, n, 0, 0, nullptr); }},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.name);
+    EXPECT_EQ(c.add(c.name), TSEP_ERROR_BAD_INPUT);
+    const std::string m = tsep_last_error_message();
+    EXPECT_NE(m.find(std::string("\"") + c.name + "\""), std::string::npos) << m;
+    EXPECT_NE(m.find(c.needle), std::string::npos) << m;
+  }
+  EXPECT_EQ(part_count_of(a.get()), 2);
+  // The assembly is still whole and answers as before.
+  expect_one_step_plan(run_query(a.get(), TSEP_QUERY_SINGLE).get(), 2);
+}
+
+TEST(AssemblyLoad, ContractExampleFromJson) {
+  ContextPtr context = make_context();
+  tsep_assembly* raw = nullptr;
+  ASSERT_EQ(tsep_assembly_load_json(&raw, context.get(), kContractExample), TSEP_OK)
+      << tsep_last_error_message();
+  AssemblyPtr a(raw);
+  int32_t d = 0;
+  ASSERT_EQ(tsep_assembly_dimension(&d, a.get()), TSEP_OK);
+  EXPECT_EQ(d, 2);
+  ASSERT_EQ(part_count_of(a.get()), 2);
+  EXPECT_EQ(part_name_of(a.get(), 0), "frame");
+  EXPECT_EQ(part_name_of(a.get(), 1), "block");
+  int32_t index = -1;
+  ASSERT_EQ(tsep_assembly_find_part(&index, a.get(), "block"), TSEP_OK);
+  EXPECT_EQ(index, 1);
+  // The block lies in the closed cavity of the fixed frame: no translation frees it.
+  for (int32_t q : {TSEP_QUERY_SINGLE, TSEP_QUERY_ONESHOT}) {
+    QueryResultPtr r = run_query(a.get(), q);
+    EXPECT_EQ(int_of(tsep_result_verdict, r.get()), TSEP_VERDICT_NOT_SEPARABLE);
+  }
+  // Parts can be added to a loaded assembly: a free block beside the frame comes out alone.
+  ASSERT_EQ(add_rectangle(a.get(), "outside", 0, 12, 0, 13, 1), TSEP_OK);
+  QueryResultPtr r = run_query(a.get(), TSEP_QUERY_ONESHOT);
+  EXPECT_EQ(int_of(tsep_result_verdict, r.get()), TSEP_VERDICT_SEPARABLE);
+}
+
+TEST(AssemblyLoad, MalformedJsonIsBadInput) {
+  ContextPtr context = make_context();
+  const char* bad[] = {
+      "{\"format\": \"tsep-assembly\", ",  // truncated
+      R"({"format": "tsep-cell", "version": 1, "dimension": 2, "parts": []})",
+      R"({"format": "tsep-assembly", "version": 1, "dimension": 2, "parts": [{"name": "a"}]})",
+      R"({"format": "tsep-assembly", "version": 1, "dimension": 2,
+          "parts": [{"name": "a", "boxes": [[0,0,1,1]]}, {"name": "a", "boxes": [[2,0,3,1]]}]})",
+  };
+  for (const char* text : bad) {
+    SCOPED_TRACE(text);
+    tsep_assembly* raw = reinterpret_cast<tsep_assembly*>(context.get());
+    EXPECT_EQ(tsep_assembly_load_json(&raw, context.get(), text), TSEP_ERROR_BAD_INPUT);
+    EXPECT_EQ(raw, nullptr);
+    EXPECT_GT(std::strlen(tsep_last_error_message()), 0u);
+  }
+}
+
+TEST(AssemblyLoad, FilesAndMissingFiles) {
+  ContextPtr context = make_context();
+  const std::string missing = "/nonexistent/tsep/no_such_assembly.json";
+  tsep_assembly* raw = nullptr;
+  EXPECT_EQ(tsep_assembly_load_file(&raw, context.get(), missing.c_str()), TSEP_ERROR_IO);
+  EXPECT_EQ(raw, nullptr);
+  EXPECT_NE(std::string(tsep_last_error_message()).find(missing), std::string::npos);
+
+  const std::string path = std::string(TSEP_EXAMPLES_DIR) + "/2d/block_on_table.json";
+  ASSERT_EQ(tsep_assembly_load_file(&raw, context.get(), path.c_str()), TSEP_OK)
+      << tsep_last_error_message();
+  AssemblyPtr a(raw);
+  QueryResultPtr r = run_query(a.get(), TSEP_QUERY_SINGLE);
+  expect_one_step_plan(r.get(), 2);
+  // The result keeps what it needs: it outlives its assembly.
+  a.reset();
+  const std::string json = result_json_of(r.get());
+  EXPECT_NE(json.find("\"parts\":[\"table\",\"block\"]"), std::string::npos) << json;
+}
+
+TEST(AssemblyQuery, CellLimitGivesUndecided) {
+  ContextPtr context = make_context();
+  tsep_assembly* raw = nullptr;
+  const std::string path = std::string(TSEP_EXAMPLES_DIR) + "/2d/two_wedges.json";
+  ASSERT_EQ(tsep_assembly_load_file(&raw, context.get(), path.c_str()), TSEP_OK);
+  AssemblyPtr a(raw);
+  // With a contact tolerance the one-shot search needs more than one cell test (a branch of
+  // 2.2.5); a budget of one cannot finish it.
+  tsep_query_options o = query_options(TSEP_QUERY_ONESHOT);
+  o.tolerance = 0.01;
+  o.max_cells = 1;
+  QueryResultPtr r = run_query(a.get(), o);
+  ASSERT_EQ(int_of(tsep_result_verdict, r.get()), TSEP_VERDICT_UNDECIDED);
+  EXPECT_EQ(
+      text_of([&](size_t* l, char* b, size_t c) { return tsep_result_reason(l, b, c, r.get()); }),
+      "cell_limit");
+  EXPECT_EQ(int_of(tsep_result_step_count, r.get()), 0);
+  EXPECT_EQ(int_of(tsep_result_hands, r.get()), -1);
+  o.max_cells = 0;
+  expect_one_step_plan(run_query(a.get(), o).get(), 3);
 }
 
 }  // namespace

@@ -5,6 +5,63 @@
 #include <stdio.h>
 #include <string.h>
 
+/* A block resting on a fixed table lifts off: one move, of part 1, by a non-zero vector that does
+ * not go into the table. */
+static int check_block_on_table(tsep_context* context) {
+  tsep_assembly* assembly = NULL;
+  tsep_result* result = NULL;
+  tsep_query_options options;
+  tsep_result_stats stats;
+  const int32_t sizes[1] = {4};
+  const double table[8] = {0.0, 0.0, 10.0, 0.0, 10.0, 1.0, 0.0, 1.0};
+  const double block[4] = {2.0, 1.0, 4.0, 3.0};
+  int32_t verdict = -1;
+  int32_t steps = 0;
+  int32_t moves = 0;
+  int32_t part = -1;
+  int32_t index = -1;
+  double t[2] = {0.0, 0.0};
+  size_t length = 0;
+  int failed = 0;
+
+  stats.struct_size = sizeof stats;
+  if (tsep_assembly_create(&assembly, context, 2) != TSEP_OK ||
+      tsep_assembly_add_polygon_part(assembly, "table", 1, 1, sizes, table) != TSEP_OK ||
+      tsep_assembly_add_boxes_part(assembly, "block", 0, 1, block) != TSEP_OK ||
+      tsep_assembly_find_part(&index, assembly, "block") != TSEP_OK ||
+      tsep_query_options_init(&options, sizeof options) != TSEP_OK) {
+    fprintf(stderr, "assembly call failed: %s\n", tsep_last_error_message());
+    failed = 1;
+  } else {
+    options.query = TSEP_QUERY_SINGLE;
+    if (tsep_assembly_check(&result, assembly, &options) != TSEP_OK ||
+        tsep_result_verdict(&verdict, result) != TSEP_OK ||
+        tsep_result_step_count(&steps, result) != TSEP_OK ||
+        tsep_result_step_move_count(&moves, result, 0) != TSEP_OK ||
+        tsep_result_step_move(&part, t, 2, result, 0, 0) != TSEP_OK ||
+        tsep_result_get_stats(&stats, result) != TSEP_OK ||
+        tsep_result_json(&length, NULL, 0, result) != TSEP_OK) {
+      fprintf(stderr, "query call failed: %s\n", tsep_last_error_message());
+      failed = 1;
+    } else if (index != 1 || verdict != TSEP_VERDICT_SEPARABLE || steps != 1 || moves != 1 ||
+               part != 1 || t[1] < 0.0 || (t[0] == 0.0 && t[1] == 0.0) || length == 0) {
+      fprintf(stderr, "wrong answer: verdict %d, part %d moves by (%g, %g)\n", (int)verdict,
+              (int)part, t[0], t[1]);
+      failed = 1;
+    }
+  }
+  options.query = TSEP_QUERY_SEQUENCE;
+  tsep_result_destroy(result);
+  result = NULL;
+  if (assembly != NULL &&
+      tsep_assembly_check(&result, assembly, &options) != TSEP_ERROR_UNSUPPORTED) {
+    failed = 1;
+  }
+  tsep_result_destroy(result);
+  tsep_assembly_destroy(assembly);
+  return failed;
+}
+
 int main(void) {
   tsep_context* context = NULL;
   tsep_cell* cell = NULL;
@@ -36,6 +93,7 @@ int main(void) {
     failed = 1;
   }
   if (tsep_cell_create(NULL, context, 2) != TSEP_ERROR_INVALID_ARGUMENT) failed = 1;
+  if (check_block_on_table(context) != 0) failed = 1;
   tsep_cell_result_destroy(result);
   tsep_cell_destroy(cell);
   tsep_context_destroy(context);

@@ -1,5 +1,6 @@
-# Tests of the tsep command: golden --json outputs of the example cells (timings zeroed), the
-# schema of those outputs, bad input, usage errors and exit codes. Driver: cli_test.py.
+# Tests of the tsep command: golden --json outputs of the example cells and assemblies (timings
+# zeroed), the schemas of those outputs, bad input, usage errors and exit codes. Driver:
+# cli_test.py.
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 
 set(_tsep "$<TARGET_FILE:tsep_cli>")
@@ -64,7 +65,7 @@ add_test(NAME cli.usage.method_without_value
   COMMAND ${_driver} error ${_tsep} 64 "--method" cell "${_ok_cell}" --method)
 add_test(NAME cli.usage.no_subcommand COMMAND ${_driver} error ${_tsep} 64 "subcommand")
 add_test(NAME cli.usage.unknown_subcommand
-  COMMAND ${_driver} error ${_tsep} 64 "check" check "${_ok_cell}")
+  COMMAND ${_driver} error ${_tsep} 64 "frobnicate" frobnicate "${_ok_cell}")
 add_test(NAME cli.usage.two_files
   COMMAND ${_driver} error ${_tsep} 64 "" cell "${_ok_cell}" "${_ok_cell}")
 
@@ -82,3 +83,142 @@ add_test(NAME cli.version COMMAND ${_driver} version ${_tsep})
 add_test(NAME cli.help COMMAND ${_tsep} --help)
 set_tests_properties(cli.help PROPERTIES PASS_REGULAR_EXPRESSION "Usage: tsep.*cell")
 add_test(NAME cli.write_error COMMAND ${_driver} full_stdout ${_tsep} "${_ok_cell}")
+
+# ---- tsep check ------------------------------------------------------------------------------
+
+set(_2d "${PROJECT_SOURCE_DIR}/examples/2d")
+set(_golden_check "${_golden}/check")
+set(_result_schema "${PROJECT_SOURCE_DIR}/docs/schema/tsep-result.schema.json")
+
+# Example assembly and its exit code for single and oneshot: 0 separable, 1 not separable
+# (examples/2d/README.md says why).
+set(_assemblies
+  block_on_table:0:0 block_in_frame:1:1 open_frame_stack:0:0 two_wedges:0:0
+  contract_example:1:1 two_hands:1:0)
+set(_golden_check_files "")
+foreach(entry IN LISTS _assemblies)
+  string(REPLACE ":" ";" entry "${entry}")
+  list(GET entry 0 name)
+  list(GET entry 1 code_single)
+  list(GET entry 2 code_oneshot)
+  foreach(query IN ITEMS single oneshot)
+    add_test(NAME cli.check.golden.${name}.${query}
+      COMMAND ${_driver} check_golden ${_tsep} "${_2d}/${name}.json"
+              "${_golden_check}/${name}.${query}.json" ${code_${query}} ${query}
+              "${_result_schema}")
+    list(APPEND _golden_check_files "${_golden_check}/${name}.${query}.json")
+  endforeach()
+endforeach()
+add_test(NAME cli.check.schema.golden
+  COMMAND ${_driver} result_schema "${_result_schema}" ${_golden_check_files})
+
+# Options that change the answer: exit code, verdict and the plan's own check.
+set(_table "${_2d}/block_on_table.json")
+add_test(NAME cli.check.fixed_block_is_stuck
+  COMMAND ${_driver} check_run ${_tsep} 1 not_separable "${_table}" --query single
+          --fixed block)
+add_test(NAME cli.check.fixed_twice
+  COMMAND ${_driver} check_run ${_tsep} 1 not_separable "${_2d}/open_frame_stack.json"
+          --query oneshot --fixed low --fixed high)
+add_test(NAME cli.check.target
+  COMMAND ${_driver} check_run ${_tsep} 0 separable "${_table}" --query single --target block)
+# Not available yet: refused with a usage error, never silently ignored.
+add_test(NAME cli.check.target_oneshot_unsupported
+  COMMAND ${_driver} error ${_tsep} 64 "target part is not available yet" check "${_table}"
+          --query oneshot --target block)
+add_test(NAME cli.check.min_hands_unsupported
+  COMMAND ${_driver} error ${_tsep} 64 "fewest hands is not available yet" check
+          "${_2d}/two_wedges.json" --query oneshot --min-hands)
+# Within a tolerance of 0.5 the sunken block only touches the table.
+add_test(NAME cli.check.tolerance_makes_contact
+  COMMAND ${_driver} check_run ${_tsep} 0 separable "${_data}/assembly_overlap.json"
+          --query single --tolerance 0.5)
+# With a contact tolerance the one-shot search of two_wedges needs a second cell test; a
+# budget of one leaves it undecided (exit 2, reason cell_limit).
+add_test(NAME cli.check.undecided_cell_limit
+  COMMAND ${_driver} check_run ${_tsep} 2 undecided "${_2d}/two_wedges.json" --query oneshot
+          --tolerance 0.01 --max-cells 1)
+
+# The report for a person.
+add_test(NAME cli.check.human.separable
+  COMMAND ${_driver} check_human ${_tsep} 0
+          "separable (query single)|moving parts:|  block: translation (0, 2), velocity (0, 1)|hands: 1|groups: {table}, {block}|plan verified exactly"
+          "${_table}" --query single)
+add_test(NAME cli.check.human.not_single
+  COMMAND ${_driver} check_human ${_tsep} 1
+          "not separable: no single-handed translation separates the assembly (query single)"
+          "${_2d}/block_in_frame.json" --query single)
+add_test(NAME cli.check.human.not_oneshot
+  COMMAND ${_driver} check_human ${_tsep} 1
+          "not separable: no one-shot m-handed translation separates the assembly (query oneshot)"
+          "${_2d}/contract_example.json" --query oneshot)
+add_test(NAME cli.check.human.undecided
+  COMMAND ${_driver} check_human ${_tsep} 2
+          "undecided: the cell budget (--max-cells) was used up (query oneshot)"
+          "${_2d}/two_wedges.json" --query oneshot --tolerance 0.01 --max-cells 1)
+
+# Bad input: exit 65, nothing on stdout, one error line naming the file, part and problem.
+set(_bad_assemblies
+  "assembly_malformed:malformed JSON" "assembly_no_geometry:part \"ghost\": no geometry"
+  "assembly_duplicate_names:the name is already used"
+  "assembly_self_intersecting:part \"bowtie\": outer ring self-intersects"
+  "assembly_overlap:\"table\" and \"sunken_block\" by 0.5")
+foreach(entry IN LISTS _bad_assemblies)
+  string(FIND "${entry}" ":" colon)
+  string(SUBSTRING "${entry}" 0 ${colon} name)
+  math(EXPR colon "${colon} + 1")
+  string(SUBSTRING "${entry}" ${colon} -1 needle)
+  foreach(query IN ITEMS single oneshot)
+    add_test(NAME cli.check.bad_input.${name}.${query}
+      COMMAND ${_driver} error ${_tsep} 65 "${needle}" check "${_data}/${name}.json"
+              --query ${query} --json)
+  endforeach()
+endforeach()
+add_test(NAME cli.check.bad_input.cell_file
+  COMMAND ${_driver} error ${_tsep} 65 "tsep-assembly" check "${_ok_cell}" --query single)
+add_test(NAME cli.check.missing_file
+  COMMAND ${_driver} error ${_tsep} 66 "no_such_assembly.json" check
+          "${_data}/no_such_assembly.json" --query single --json)
+add_test(NAME cli.check.plan_out_unwritable
+  COMMAND ${_driver} error ${_tsep} 66 "--plan-out" check "${_table}" --query single --json
+          --plan-out "${_data}/no_such_dir/plan.json")
+
+# Usage errors and what this version cannot answer yet: exit 64, one line on stderr.
+add_test(NAME cli.check.usage.default_query
+  COMMAND ${_driver} error ${_tsep} 64 "'disassemble' is not available yet" check "${_table}")
+foreach(query IN ITEMS sequence expand overlap)
+  add_test(NAME cli.check.usage.query_${query}
+    COMMAND ${_driver} error ${_tsep} 64 "'${query}' is not available yet" check "${_table}"
+            --query ${query} --json)
+endforeach()
+add_test(NAME cli.check.usage.three_d
+  COMMAND ${_driver} error ${_tsep} 64 "3D" check "${_data}/assembly_3d.json" --query single)
+add_test(NAME cli.check.usage.unknown_query
+  COMMAND ${_driver} error ${_tsep} 64 "--query" check "${_table}" --query fastest)
+add_test(NAME cli.check.usage.unknown_fixed
+  COMMAND ${_driver} error ${_tsep} 64 "--fixed: no part named \"chair\"" check "${_table}"
+          --query single --fixed chair)
+add_test(NAME cli.check.usage.unknown_target
+  COMMAND ${_driver} error ${_tsep} 64 "--target: no part named \"chair\"" check "${_table}"
+          --query single --target chair)
+add_test(NAME cli.check.usage.before
+  COMMAND ${_driver} error ${_tsep} 64 "--before is not available yet" check "${_table}"
+          --query single --before block:table)
+# --svg writes a drawing with one outline per part and frame and the verdict.
+add_test(NAME cli.check.svg
+  COMMAND sh -c "rm -f two_hands.svg && \"$1\" check \"$2\" --query oneshot --svg two_hands.svg >/dev/null && grep -q '2 hands' two_hands.svg && test $(grep -c '<path d=' two_hands.svg) -eq 7"
+          sh ${_tsep} "${_2d}/two_hands.json"
+  WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
+add_test(NAME cli.check.usage.fixed_takes_one_name
+  COMMAND ${_driver} error ${_tsep} 64 "block" check "${_table}" --fixed table block)
+add_test(NAME cli.check.usage.negative_tolerance
+  COMMAND ${_driver} error ${_tsep} 64 "--tolerance" check "${_table}" --tolerance -1)
+add_test(NAME cli.check.usage.bad_time_limit
+  COMMAND ${_driver} error ${_tsep} 64 "--time-limit" check "${_table}" --time-limit nan)
+add_test(NAME cli.check.usage.bad_max_cells
+  COMMAND ${_driver} error ${_tsep} 64 "--max-cells" check "${_table}" --max-cells 1.5)
+add_test(NAME cli.check.usage.missing_file_argument
+  COMMAND ${_driver} error ${_tsep} 64 "FILE" check --query single)
+add_test(NAME cli.check.help COMMAND ${_tsep} check --help)
+set_tests_properties(cli.check.help PROPERTIES PASS_REGULAR_EXPRESSION
+  "--query.*--json.*--tolerance.*--time-limit.*--max-cells.*--target.*--fixed.*--before.*--plan-out.*--svg.*--min-hands")

@@ -16,6 +16,19 @@
       stdout that cannot be written (/dev/full) is an internal error (70), not a silent success.
   cli_test.py schema SCHEMA FILE...
       every FILE is valid against SCHEMA, and the validator rejects broken variants of the first.
+
+  cli_test.py check_golden TSEP ASSEMBLY GOLDEN EXIT QUERY SCHEMA
+      `tsep check ASSEMBLY --query QUERY --json --plan-out TMP`: exit code, one document on
+      stdout and nothing on stderr, valid against SCHEMA, its plan checked independently
+      against ASSEMBLY (exact fractions), the --plan-out file equal to stdout, and equal to
+      GOLDEN once the timings are zeroed (TSEP_UPDATE_GOLDEN=1 rewrites GOLDEN).
+  cli_test.py check_run TSEP EXIT VERDICT ARGS...
+      `tsep check ARGS... --json`: exit code, one document with that verdict, plan checked.
+  cli_test.py check_human TSEP EXIT LINES ARGS...
+      `tsep check ARGS...` without --json: exit code, nothing on stderr, and every line of
+      LINES (separated by "|") is a line of stdout.
+  cli_test.py result_schema SCHEMA FILE...
+      as schema, for tsep-result documents.
 """
 
 import copy
@@ -204,9 +217,195 @@ def cmd_schema(schema_path, *files):
           f"{len(broken)} broken ones rejected")
 
 
+# ---- tsep check ------------------------------------------------------------------------------
+
+
+def read_assembly(path):
+    """Part names and fixed flags of a tsep-assembly file."""
+    with open(path, encoding="utf-8") as f:
+        doc = json.load(f)
+    return [p["name"] for p in doc["parts"]], [bool(p.get("fixed", False)) for p in doc["parts"]]
+
+
+def option_values(args, name):
+    return [args[i + 1] for i, a in enumerate(args[:-1]) if a == name]
+
+
+def check_plan(assembly_path, doc, extra_fixed=()):
+    """What a user can check alone of a single/oneshot answer, in exact fractions: every moving
+    part translates by the same positive multiple of its velocity (one straight simultaneous
+    motion), parts that rest have velocity zero, fixed parts never move, the groups partition
+    the parts, and hands counts the distinct non-zero velocities."""
+    names, fixed = read_assembly(assembly_path)
+    expect(doc["parts"] == names, f"parts {doc['parts']} differ from the file's {names}")
+    held = {n for n, f in zip(names, fixed) if f} | set(extra_fixed)
+    if not held:
+        held = {names[0]}  # CONTRACT.md section 1: the first part rests when none is fixed
+    if doc["verdict"] != "separable":
+        expect(doc["plan"] is None and doc["velocities"] is None and doc["groups"] == [],
+               "a plan, velocities or groups without a separable verdict")
+        expect(doc["verified"] is False, "verified without a plan")
+        expect((doc["reason"] is None) == (doc["verdict"] == "not_separable"),
+               "reason must be set exactly when undecided")
+        return
+    expect(doc["verified"] is True, "a separable plan that is not verified")
+    expect(doc["reason"] is None, "a reason for a decided verdict")
+    steps = doc["plan"]["steps"]
+    expect(len(steps) == 1, f"{len(steps)} steps, single and oneshot plans have one")
+    d = doc["dimension"]
+    vel = {n: [Fraction(x) for x in v] for n, v in doc["velocities"].items()}
+    expect(set(vel) == set(names), "velocities do not name every part")
+    moved = set()
+    scale = None
+    for move in steps[0]["moves"]:
+        part, t = move["part"], [Fraction(x) for x in move["translation"]]
+        expect(part in names and part not in moved, f"bad or repeated move of {part!r}")
+        expect(part not in held, f"fixed part {part!r} moves")
+        moved.add(part)
+        v = vel[part]
+        expect(len(t) == d and len(v) == d, f"{part}: vectors of the wrong length")
+        k = next((i for i in range(d) if v[i] != 0), None)
+        expect(k is not None, f"{part} moves with zero velocity")
+        s = t[k] / v[k]
+        expect(s > 0 and all(t[i] == s * v[i] for i in range(d)),
+               f"{part}: translation {move['translation']} is not a positive multiple of "
+               f"velocity {doc['velocities'][part]}")
+        expect(scale is None or s == scale, f"{part}: moves {s} times its velocity, others {scale}")
+        scale = s
+    for n in names:
+        if n not in moved:
+            expect(all(x == 0 for x in vel[n]), f"{n} has a velocity but does not move")
+    expect(moved, "a separable plan that moves nothing")
+    hands = {tuple(vel[n]) for n in moved}
+    expect(doc["hands"] == len(hands), f"hands {doc['hands']}, distinct velocities {len(hands)}")
+    flat = [n for g in doc["groups"] for n in g]
+    expect(sorted(flat) == sorted(names) and len(doc["groups"]) >= 2,
+           f"groups {doc['groups']} do not partition the parts into at least two")
+    for g in doc["groups"]:
+        expect(len({tuple(vel[n]) for n in g}) == 1, f"group {g} mixes velocities")
+
+
+def one_document(out, err, rc, exit_code):
+    expect(rc == int(exit_code), f"exit code {rc}, expected {exit_code}; stderr: {err}")
+    expect(err == "", f"stderr is not empty: {err!r}")
+    expect(out.endswith("\n") and out.count("\n") == 1,
+           f"stdout is not one document plus a newline: {out!r}")
+    return json.loads(out)
+
+
+VERDICT_EXIT = {"separable": 0, "not_separable": 1, "undecided": 2}
+
+
+def cmd_check_golden(tsep, assembly, golden, exit_code, query, schema_path):
+    plan_path = os.path.join(os.environ.get("TMPDIR", "/tmp"),
+                             f"tsep_plan_{os.getpid()}_{os.path.basename(golden)}")
+    try:
+        rc, out, err = run([tsep, "check", assembly, "--query", query, "--json",
+                            "--plan-out", plan_path])
+        doc = one_document(out, err, rc, exit_code)
+        with open(plan_path, encoding="utf-8") as f:
+            expect(f.read() == out, "the --plan-out file differs from stdout")
+    finally:
+        if os.path.exists(plan_path):
+            os.remove(plan_path)
+    with open(schema_path, encoding="utf-8") as f:
+        errors = schema_check.validate(doc, json.load(f))
+    expect(not errors, "not valid against the schema: " + "; ".join(errors))
+    expect(doc["query"] == query, f"query {doc['query']!r}")
+    expect(VERDICT_EXIT[doc["verdict"]] == rc, "exit code and verdict disagree")
+    check_plan(assembly, doc)
+    got = normalise(doc)
+    if os.environ.get("TSEP_UPDATE_GOLDEN") == "1":
+        text = json.dumps(got, indent=2)
+        text = re.sub(r"\[\s+([^\[\]{}]*?)\s+\]",
+                      lambda m: "[" + re.sub(r",\s+", ", ", m.group(1)) + "]", text)
+        with open(golden, "w", encoding="utf-8") as f:
+            f.write(text + "\n")
+        print(f"updated {golden}")
+        return
+    with open(golden, encoding="utf-8") as f:
+        want = json.load(f)
+    if got != want:
+        raise Failure("output differs from " + golden + "\n  got:  " + json.dumps(got) +
+                      "\n  want: " + json.dumps(want))
+
+
+def cmd_check_run(tsep, exit_code, verdict, *args):
+    rc, out, err = run([tsep, "check", *args, "--json"])
+    doc = one_document(out, err, rc, exit_code)
+    expect(doc["verdict"] == verdict, f"verdict {doc['verdict']!r}, expected {verdict!r}")
+    check_plan(args[0], doc, option_values(list(args), "--fixed"))
+    target = option_values(list(args), "--target")
+    if target and verdict == "separable":
+        # Kept to what holds under every reading of --target: the target is among the movers.
+        moves = doc["plan"]["steps"][0]["moves"]
+        expect(any(m["part"] == target[0] for m in moves),
+               f"the plan does not move the target {target[0]!r}")
+
+
+def cmd_check_human(tsep, exit_code, lines, *args):
+    rc, out, err = run([tsep, "check", *args])
+    expect(rc == int(exit_code), f"exit code {rc}, expected {exit_code}; stderr: {err!r}")
+    expect(err == "", f"stderr is not empty: {err!r}")
+    got = out.splitlines()
+    for want in lines.split("|"):
+        expect(want in got, f"line {want!r} missing from:\n{out}")
+    expect(not out.lstrip().startswith("{"), "the report is JSON")
+
+
+def cmd_result_schema(schema_path, *files):
+    with open(schema_path, encoding="utf-8") as f:
+        schema = json.load(f)
+    expect(files, "no documents given")
+    docs = []
+    for path in files:
+        with open(path, encoding="utf-8") as f:
+            doc = json.load(f)
+        errors = schema_check.validate(doc, schema)
+        expect(not errors, f"{path}: " + "; ".join(errors))
+        docs.append(doc)
+    separable = next(d for d in docs if d["verdict"] == "separable")
+    stuck = next(d for d in docs if d["verdict"] == "not_separable")
+    broken = []
+    for mutate in (
+        lambda d: d.update(schema="tsep-cell-result"),
+        lambda d: d.update(schema_version=2),
+        lambda d: d.update(verdict="bounded"),
+        lambda d: d.update(query="fastest"),
+        lambda d: d.update(dimension=4),
+        lambda d: d.pop("plan"),
+        lambda d: d.update(plan=None),  # separable needs its plan
+        lambda d: d.update(reason="time_limit"),  # a reason only when undecided
+        lambda d: d["plan"]["steps"][0]["moves"][0].update(translation="up"),
+        lambda d: d["plan"]["steps"][0]["moves"][0].pop("part"),
+        lambda d: d.update(groups=[[1]]),
+        lambda d: d.update(hands=-1),
+        lambda d: d.update(verified="yes"),
+        lambda d: d["stats"].update(cells=-1),
+        lambda d: d["stats"].pop("seconds"),
+        lambda d: d["velocities"].update(x="fast"),
+    ):
+        doc = copy.deepcopy(separable)
+        mutate(doc)
+        broken.append(doc)
+    for mutate in (
+        lambda d: d.update(verdict="undecided"),  # undecided needs a reason
+        lambda d: d.update(verified=True),  # no plan, nothing verified
+    ):
+        doc = copy.deepcopy(stuck)
+        mutate(doc)
+        broken.append(doc)
+    for doc in broken:
+        expect(schema_check.validate(doc, schema), "the validator accepted " + json.dumps(doc))
+    print(f"{len(files)} documents valid ({schema_check.backend()}); "
+          f"{len(broken)} broken ones rejected")
+
+
 def main(argv):
     commands = {"golden": cmd_golden, "error": cmd_error, "human": cmd_human,
-                "version": cmd_version, "full_stdout": cmd_full_stdout, "schema": cmd_schema}
+                "version": cmd_version, "full_stdout": cmd_full_stdout, "schema": cmd_schema,
+                "check_golden": cmd_check_golden, "check_run": cmd_check_run,
+                "check_human": cmd_check_human, "result_schema": cmd_result_schema}
     if len(argv) < 2 or argv[1] not in commands:
         print(__doc__, file=sys.stderr)
         return 2

@@ -245,3 +245,33 @@ TEST(PlanSvg2d, DrawsEveryPartInEveryFrameWithArrows) {
 
 }  // namespace
 }  // namespace tsep
+
+namespace tsep {
+namespace {
+
+TEST(Oneshot2d, TargetMustEndUpAlone) {
+  // Two blocks stacked in the open frame: "low" cannot leave alone (high is above it) and the
+  // rest cannot leave it (the frame is fixed); "high" can.
+  Assembly a = make({frame(true), box("low", 1, 1, 9, 3), box("high", 1, 3, 9, 5)});
+  QueryOptions o;
+  o.query = Query::kSingle;
+  o.target = 1;
+  EXPECT_EQ(check_assembly(a, o).verdict, Verdict::kNotSeparable);
+  o.target = 2;
+  auto r = check_assembly(a, o);
+  ASSERT_EQ(r.verdict, Verdict::kSeparable);
+  ASSERT_EQ(r.plan.steps[0].moves.size(), 1u);
+  EXPECT_EQ(r.plan.steps[0].moves[0].part, 2);
+  // A fixed target is freed when everything else can leave it together.
+  Assembly t = make({box("table", 0, 0, 10, 1, true), box("block", 2, 1, 4, 3)});
+  o.target = 0;
+  auto rt = check_assembly(t, o);
+  ASSERT_EQ(rt.verdict, Verdict::kSeparable);
+  EXPECT_EQ(rt.plan.steps[0].moves[0].part, 1);
+  // Not available with oneshot yet: refused, never silently ignored.
+  o.query = Query::kOneshot;
+  EXPECT_THROW(check_assembly(a, o), UnsupportedError);
+}
+
+}  // namespace
+}  // namespace tsep

@@ -48,6 +48,7 @@ TSEP_API int32_t tsep_abi_version(void);
 #define TSEP_ERROR_IO (-5)               /* file missing or unreadable (CLI exit 66) */
 #define TSEP_ERROR_BUFFER_TOO_SMALL (-6) /* count-then-fill: capacity below the count */
 #define TSEP_ERROR_INTERNAL (-7)         /* a bug (CLI exit 70) */
+#define TSEP_ERROR_UNSUPPORTED (-8)      /* not available yet: a query or dimension (CLI exit 64) */
 
 /* Static English description of a status code; never NULL. */
 TSEP_API const char* tsep_status_string(int32_t status);
@@ -150,6 +151,167 @@ TSEP_API int32_t tsep_cell_result_verified(int32_t* out, const tsep_cell_result*
  * tsep_cell_result_direction_exact. */
 TSEP_API int32_t tsep_cell_result_json(size_t* length, char* buffer, size_t capacity,
                                        const tsep_cell_result* result);
+
+/* ---- Assemblies (CONTRACT.md section 1) ----------------------------------------------- */
+
+/* Named rigid parts in an initial placement, in the plane (dimension 2) or in space (3). Parts
+ * are indexed 0..part_count-1 in the order they were added or appear in the file. */
+typedef struct tsep_assembly tsep_assembly;
+
+/* Assembly read from a tsep-assembly JSON file. TSEP_ERROR_IO when the file cannot be read,
+ * TSEP_ERROR_BAD_INPUT when it is malformed (the message names the part and the problem). Only
+ * the form of the document is checked here; the geometry (simple rings, overlap-free placement)
+ * is checked by tsep_assembly_check. */
+TSEP_API int32_t tsep_assembly_load_file(tsep_assembly** out, tsep_context* context,
+                                         const char* path);
+/* The same from a JSON text (NUL-terminated). */
+TSEP_API int32_t tsep_assembly_load_json(tsep_assembly** out, tsep_context* context,
+                                         const char* json);
+/* New assembly without parts; dimension is 2 or 3 (else TSEP_ERROR_INVALID_ARGUMENT). Units are
+ * "mm", the tolerance 0. */
+TSEP_API int32_t tsep_assembly_create(tsep_assembly** out, tsep_context* context,
+                                      int32_t dimension);
+TSEP_API void tsep_assembly_destroy(tsep_assembly* assembly);
+
+/* Appends a 2D part bounded by one polygon with holes: ring 0 is the outer ring, rings 1.. are
+ * holes; ring k has ring_sizes[k] vertices, and xy holds x0, y0, x1, y1, ... over all rings in
+ * order (2 * the sum of ring_sizes doubles). Rings close implicitly; their orientation is free.
+ * fixed is 0 (the part may move) or 1 (it never moves). The name is copied.
+ * TSEP_ERROR_INVALID_ARGUMENT: NULL pointers, a 3D assembly, ring_count < 1 or a negative ring
+ * size. TSEP_ERROR_BAD_INPUT: an empty or already used name, or invalid geometry (fewer than 3
+ * distinct vertices, non-finite coordinates, self-intersection, zero area, a hole not strictly
+ * inside the outer ring or touching another hole). A rejected part leaves the assembly as it
+ * was. */
+TSEP_API int32_t tsep_assembly_add_polygon_part(tsep_assembly* assembly, const char* name,
+                                                int32_t fixed, int32_t ring_count,
+                                                const int32_t* ring_sizes, const double* xy);
+/* Appends a part that is the union of box_count >= 1 axis-parallel boxes (they may touch or
+ * overlap). coords holds per box xmin, ymin, xmax, ymax in a 2D assembly, xmin, ymin, zmin, xmax,
+ * ymax, zmax in a 3D one. Errors as for tsep_assembly_add_polygon_part; a box needs min < max
+ * and finite coordinates (TSEP_ERROR_BAD_INPUT). */
+TSEP_API int32_t tsep_assembly_add_boxes_part(tsep_assembly* assembly, const char* name,
+                                              int32_t fixed, int32_t box_count,
+                                              const double* coords);
+/* Contact tolerance in the assembly's units: finite and >= 0 (else INVALID_ARGUMENT). */
+TSEP_API int32_t tsep_assembly_set_tolerance(tsep_assembly* assembly, double tolerance);
+TSEP_API int32_t tsep_assembly_dimension(int32_t* out, const tsep_assembly* assembly);
+TSEP_API int32_t tsep_assembly_part_count(int32_t* out, const tsep_assembly* assembly);
+/* Name of part i (UTF-8), count-then-fill on bytes as in tsep_cell_result_direction_exact. */
+TSEP_API int32_t tsep_assembly_part_name(size_t* length, char* buffer, size_t capacity,
+                                         const tsep_assembly* assembly, int32_t i);
+/* Index of the part with that name in *out, or -1 when there is none (not an error). */
+TSEP_API int32_t tsep_assembly_find_part(int32_t* out, const tsep_assembly* assembly,
+                                         const char* name);
+
+/* ---- Queries (CONTRACT.md sections 3 and 4) ------------------------------------------- */
+
+#define TSEP_QUERY_SINGLE 0      /* one subset moves along one direction (Chapter 2) */
+#define TSEP_QUERY_ONESHOT 1     /* every part its own constant velocity, m-handed (Chapter 2) */
+#define TSEP_QUERY_SEQUENCE 2    /* translations in sequence until two groups are apart (Ch. 3) */
+#define TSEP_QUERY_DISASSEMBLE 3 /* sequence, recursively on every group */
+#define TSEP_QUERY_EXPAND 4      /* the whole reachable component, verdict from the counts */
+#define TSEP_QUERY_OVERLAP 5     /* sequence allowing bounded overlap, minimised (3.5.2) */
+
+#define TSEP_VERDICT_SEPARABLE 0
+#define TSEP_VERDICT_NOT_SEPARABLE 1
+#define TSEP_VERDICT_UNDECIDED 2 /* a limit was hit; tsep_result_reason says which */
+
+typedef struct tsep_query_options {
+  size_t struct_size;         /* the caller's sizeof(tsep_query_options), set by _init */
+  int32_t query;              /* TSEP_QUERY_*; default TSEP_QUERY_DISASSEMBLE (CONTRACT.md) */
+  double tolerance;           /* contact tolerance; < 0 (default -1): the assembly's own */
+  double time_limit;          /* seconds, >= 0; 0 (default): none */
+  int64_t max_cells;          /* search budget, >= 0; 0 (default): none */
+  int32_t target;             /* part that alone must come free; -1 (default): all parts */
+  int32_t min_hands;          /* 1: oneshot with the fewest distinct velocities; default 0 */
+  const int32_t* fixed_parts; /* borrowed for the call: parts held still besides the fixed ones */
+  int32_t fixed_count;        /* entries of fixed_parts (default 0; fixed_parts may be NULL) */
+} tsep_query_options;
+
+/* Fills *options with the defaults, as far as struct_size (the caller's sizeof) reaches; see
+ * tsep_cell_options_init. */
+TSEP_API int32_t tsep_query_options_init(tsep_query_options* options, size_t struct_size);
+
+/* The answer of a query: verdict, groups, plan, velocities, statistics. It keeps what it needs
+ * of the assembly (dimension, part names), so the assembly may be destroyed or changed after
+ * the check; destroy the result before its assembly's context. */
+typedef struct tsep_result tsep_result;
+
+/* Checks the geometry of the assembly, its initial placement, and runs the query of options
+ * (NULL: the defaults). The verdict is in the result, never in the status.
+ * TSEP_ERROR_BAD_INPUT: invalid geometry or an overlapping initial placement (the message
+ * names every overlapping pair and by how much). TSEP_ERROR_UNSUPPORTED: a query or dimension
+ * this version cannot answer yet (the message says which are available).
+ * TSEP_ERROR_INVALID_ARGUMENT: an unknown query, a NaN or infinite tolerance or time limit, a
+ * negative limit, a part index out of range, min_hands neither 0 nor 1.
+ * TSEP_ERROR_STRUCT_SIZE: options not initialised. TSEP_ERROR_INTERNAL: a plan failed its
+ * independent exact verification (a bug). */
+TSEP_API int32_t tsep_assembly_check(tsep_result** out, const tsep_assembly* assembly,
+                                     const tsep_query_options* options);
+TSEP_API void tsep_result_destroy(tsep_result* result);
+
+/* TSEP_QUERY_* that produced the result. */
+TSEP_API int32_t tsep_result_query(int32_t* out, const tsep_result* result);
+/* TSEP_VERDICT_*. */
+TSEP_API int32_t tsep_result_verdict(int32_t* out, const tsep_result* result);
+/* Why the result is undecided: "time_limit", "cell_limit" or "cancelled"; "" otherwise.
+ * Count-then-fill on bytes as in tsep_cell_result_direction_exact. */
+TSEP_API int32_t tsep_result_reason(size_t* length, char* buffer, size_t capacity,
+                                    const tsep_result* result);
+/* 1 when the plan passed the independent exact check (always, for a result with a plan); 0 when
+ * there is no plan. */
+TSEP_API int32_t tsep_result_verified(int32_t* out, const tsep_result* result);
+/* Dimension and number of parts of the checked assembly. */
+TSEP_API int32_t tsep_result_dimension(int32_t* out, const tsep_result* result);
+TSEP_API int32_t tsep_result_part_count(int32_t* out, const tsep_result* result);
+/* Number of distinct non-zero velocities (oneshot, single); -1 for other queries and without a
+ * plan. */
+TSEP_API int32_t tsep_result_hands(int32_t* out, const tsep_result* result);
+
+/* Groups of parts that are apart at the end of the plan (none unless separable). */
+TSEP_API int32_t tsep_result_group_count(int32_t* out, const tsep_result* result);
+/* Part indices of group g, count-then-fill: *count receives the group's size; parts may be NULL
+ * to ask for it, otherwise capacity must be at least the count. g out of range: INVALID_ARGUMENT.
+ */
+TSEP_API int32_t tsep_result_group(int32_t* count, int32_t* parts, int32_t capacity,
+                                   const tsep_result* result, int32_t g);
+
+/* Steps of the plan, executed in order (0 when there is no plan; single and oneshot: 1). Each
+ * step is one straight simultaneous motion of its moves; parts without a move rest. */
+TSEP_API int32_t tsep_result_step_count(int32_t* out, const tsep_result* result);
+TSEP_API int32_t tsep_result_step_move_count(int32_t* out, const tsep_result* result, int32_t step);
+/* Move `move` of step `step`: *part receives the part index, translation its vector (dimension
+ * entries; capacity must be at least the dimension, else TSEP_ERROR_BUFFER_TOO_SMALL). translation
+ * may be NULL to read the part only. Indices out of range: INVALID_ARGUMENT. */
+TSEP_API int32_t tsep_result_step_move(int32_t* part, double* translation, int32_t capacity,
+                                       const tsep_result* result, int32_t step, int32_t move);
+/* Velocity of part i (oneshot, single), count-then-fill doubles as in tsep_cell_result_direction:
+ * *count receives the dimension, or 0 when the result has no velocities. */
+TSEP_API int32_t tsep_result_velocity(int32_t* count, double* values, int32_t capacity,
+                                      const tsep_result* result, int32_t i);
+
+typedef struct tsep_result_stats {
+  size_t struct_size;          /* set by the caller to sizeof(tsep_result_stats) */
+  int64_t cells;               /* D-nodes in the search tree (T of Tables 6.2/6.3) */
+  int64_t door_tests;          /* D */
+  int64_t visited;             /* candidates already seen (V) */
+  int64_t unboundedness_tests; /* cell tests (Chapter 4) */
+  int64_t lp_solves;           /* LPs solved */
+  double seconds;              /* wall time of the query */
+} tsep_result_stats;
+
+/* Fills the fields of *out that fit in out->struct_size (which the caller sets); zeros where
+ * the query has none. (Not tsep_result_stats: in C that name is taken by the typedef.) */
+TSEP_API int32_t tsep_result_get_stats(tsep_result_stats* out, const tsep_result* result);
+/* The tsep-result JSON document (CONTRACT.md section 4, one line), count-then-fill on bytes as
+ * in tsep_cell_result_direction_exact. */
+TSEP_API int32_t tsep_result_json(size_t* length, char* buffer, size_t capacity,
+                                  const tsep_result* result);
+/* An SVG drawing of a 2D result (the initial placement with a velocity arrow per moving part,
+ * then the parts along the plan), count-then-fill on bytes as tsep_result_json.
+ * TSEP_ERROR_UNSUPPORTED for 3D results. */
+TSEP_API int32_t tsep_result_svg(size_t* length, char* buffer, size_t capacity,
+                                 const tsep_result* result);
 
 #ifdef __cplusplus
 }

@@ -216,6 +216,30 @@ QueryResult single_2d(const Assembly&, const Scene2& sc, const QueryOptions& opt
       u = {to_rational(to_double(u0.x)), to_rational(to_double(u0.y))};
       if (!same(u, u0)) continue;
     }
+    if (opt.target >= 0) {
+      // The target must end up alone: it leaves by itself, or everything else leaves it.
+      const int t = opt.target;
+      bool alone = !sc.fixed[t];
+      bool rest = true;
+      for (int b = 0; b < sc.k; ++b) {
+        if (b == t) continue;
+        alone = alone && !blocked(t, b, u);
+        rest = rest && !sc.fixed[b] && !blocked(b, t, u);
+      }
+      std::vector<int> set;
+      if (alone) {
+        set = {t};
+      } else if (rest) {
+        for (int b = 0; b < sc.k; ++b) {
+          if (b != t) set.push_back(b);
+        }
+      }
+      if (!set.empty() && (best_set.empty() || set.size() < best_set.size())) {
+        best_set = set;
+        best_dir = u;
+      }
+      continue;
+    }
     for (int s = 0; s < sc.k; ++s) {
       if (sc.fixed[s]) continue;
       // The closure of s under "is blocked by": everything that must move with s.
@@ -244,7 +268,6 @@ QueryResult single_2d(const Assembly&, const Scene2& sc, const QueryOptions& opt
         if (in[b]) set.push_back(b);
       }
       if (static_cast<int>(set.size()) == sc.k) continue;
-      if (opt.target >= 0 && !in[opt.target]) continue;
       if (best_set.empty() || set.size() < best_set.size()) {
         best_set = set;
         best_dir = u;

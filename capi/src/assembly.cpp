@@ -1,0 +1,236 @@
+// tsep_assembly: a tsep::Assembly read from a tsep-assembly document or built part by part
+// (CONTRACT.md section 1).
+#include <cmath>
+#include <limits>
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "capi_internal.hpp"
+#include "tsep/error.hpp"
+
+namespace {
+
+using tsep::capi::guard;
+using tsep::capi::require;
+
+// Parts are indexed by int32_t (tsep_assembly_part_count, tsep_assembly_find_part).
+constexpr size_t kMaxParts = static_cast<size_t>(std::numeric_limits<int32_t>::max());
+
+int32_t adopt(tsep_assembly** out, tsep_context* context, tsep::Assembly assembly) {
+  auto handle = std::make_unique<tsep_assembly>();
+  handle->context = context;
+  handle->assembly = std::move(assembly);
+  *out = handle.release();
+  return TSEP_OK;
+}
+
+bool fixed_flag(int32_t fixed, const char* function) {
+  require(fixed == 0 || fixed == 1, function, "fixed is neither 0 nor 1");
+  return fixed == 1;
+}
+
+// Checks the new part alone before it joins the assembly, with the rules and messages of the
+// file reader (normalize_assembly), so a rejected part leaves the assembly as it was and the
+// caller learns at once which part is wrong instead of at check time. Pairwise overlaps need
+// the whole assembly and stay with tsep_assembly_check.
+void append_part(tsep_assembly* handle, tsep::Part part, const char* function) {
+  tsep::Assembly& assembly = handle->assembly;
+  require(assembly.parts.size() < kMaxParts, function, "the assembly already has INT32_MAX parts");
+  if (part.name.empty())
+    throw tsep::BadInputError("part " + std::to_string(assembly.parts.size()) +
+                              ": the name is empty");
+  const int existing = tsep::find_part(assembly, part.name);
+  if (existing >= 0) {
+    throw tsep::BadInputError("part \"" + part.name + "\": the name is already used by part " +
+                              std::to_string(existing));
+  }
+  tsep::Assembly alone;
+  alone.dimension = assembly.dimension;
+  alone.parts.push_back(part);
+  tsep::normalize_assembly(alone);
+  assembly.parts.push_back(std::move(part));
+}
+
+}  // namespace
+
+extern "C" {
+
+int32_t tsep_assembly_load_file(tsep_assembly** out, tsep_context* context, const char* path) {
+  return guard([&] {
+    constexpr const char* kFn = "tsep_assembly_load_file";
+    require(out != nullptr, kFn, "out is NULL");
+    *out = nullptr;
+    require(context != nullptr, kFn, "context is NULL");
+    require(path != nullptr, kFn, "path is NULL");
+    return adopt(out, context, tsep::read_assembly_file(path));
+  });
+}
+
+int32_t tsep_assembly_load_json(tsep_assembly** out, tsep_context* context, const char* json) {
+  return guard([&] {
+    constexpr const char* kFn = "tsep_assembly_load_json";
+    require(out != nullptr, kFn, "out is NULL");
+    *out = nullptr;
+    require(context != nullptr, kFn, "context is NULL");
+    require(json != nullptr, kFn, "json is NULL");
+    return adopt(out, context, tsep::parse_assembly_json(json));
+  });
+}
+
+int32_t tsep_assembly_create(tsep_assembly** out, tsep_context* context, int32_t dimension) {
+  return guard([&] {
+    constexpr const char* kFn = "tsep_assembly_create";
+    require(out != nullptr, kFn, "out is NULL");
+    *out = nullptr;
+    require(context != nullptr, kFn, "context is NULL");
+    require(dimension == 2 || dimension == 3, kFn, "dimension must be 2 or 3");
+    tsep::Assembly assembly;
+    assembly.dimension = dimension;
+    return adopt(out, context, std::move(assembly));
+  });
+}
+
+void tsep_assembly_destroy(tsep_assembly* assembly) { delete assembly; }
+
+int32_t tsep_assembly_add_polygon_part(tsep_assembly* assembly, const char* name, int32_t fixed,
+                                       int32_t ring_count, const int32_t* ring_sizes,
+                                       const double* xy) {
+  return guard([&] {
+    constexpr const char* kFn = "tsep_assembly_add_polygon_part";
+    require(assembly != nullptr, kFn, "assembly is NULL");
+    require(name != nullptr, kFn, "name is NULL");
+    require(assembly->assembly.dimension == 2, kFn, "the assembly is not 2D");
+    require(ring_count >= 1, kFn, "ring_count must be at least 1 (the outer ring)");
+    require(ring_sizes != nullptr, kFn, "ring_sizes is NULL");
+    // Sizes first: xy is only read once its length is known to be sane.
+    size_t total = 0;
+    for (int32_t r = 0; r < ring_count; ++r) {
+      require(ring_sizes[r] >= 0, kFn, "a ring size is negative");
+      total += static_cast<size_t>(ring_sizes[r]);
+    }
+    require(total == 0 || xy != nullptr, kFn, "xy is NULL");
+    tsep::Part part;
+    part.name = name;
+    part.fixed = fixed_flag(fixed, kFn);
+    part.kind = tsep::GeometryKind::kPolygons;
+    tsep::Polygon2 polygon;
+    size_t k = 0;
+    for (int32_t r = 0; r < ring_count; ++r) {
+      std::vector<tsep::Vec2> ring(static_cast<size_t>(ring_sizes[r]));
+      for (tsep::Vec2& v : ring) {
+        v = {xy[2 * k], xy[2 * k + 1]};
+        ++k;
+      }
+      if (r == 0) {
+        polygon.outer = std::move(ring);
+      } else {
+        polygon.holes.push_back(std::move(ring));
+      }
+    }
+    part.regions.push_back(std::move(polygon));
+    append_part(assembly, std::move(part), kFn);
+    return TSEP_OK;
+  });
+}
+
+int32_t tsep_assembly_add_boxes_part(tsep_assembly* assembly, const char* name, int32_t fixed,
+                                     int32_t box_count, const double* coords) {
+  return guard([&] {
+    constexpr const char* kFn = "tsep_assembly_add_boxes_part";
+    require(assembly != nullptr, kFn, "assembly is NULL");
+    require(name != nullptr, kFn, "name is NULL");
+    require(box_count >= 0, kFn, "box_count is negative");
+    require(box_count == 0 || coords != nullptr, kFn, "coords is NULL");
+    tsep::Part part;
+    part.name = name;
+    part.fixed = fixed_flag(fixed, kFn);
+    // No boxes is a part without geometry: bad input with the reader's message, not a misuse.
+    const int d = assembly->assembly.dimension;
+    part.kind = d == 2 ? tsep::GeometryKind::kPolygons : tsep::GeometryKind::kBoxes;
+    for (int32_t b = 0; b < box_count; ++b) {
+      const double* c = coords + static_cast<size_t>(b) * 2 * static_cast<size_t>(d);
+      const std::string what = "box " + std::to_string(b);
+      for (int i = 0; i < 2 * d; ++i) {
+        if (!std::isfinite(c[i])) {
+          throw tsep::BadInputError("part \"" + part.name + "\": " + what +
+                                    " has a coordinate that is not finite");
+        }
+      }
+      if (d == 2) {
+        // 2D boxes become rectangles, as in the file reader; normalize_assembly then checks
+        // min < max through the ring's area.
+        for (int a = 0; a < 2; ++a) {
+          if (!(c[a] < c[a + 2])) {
+            throw tsep::BadInputError("part \"" + part.name + "\": " + what + ": " +
+                                      (a == 0 ? "xmin" : "ymin") + " must be less than " +
+                                      (a == 0 ? "xmax" : "ymax"));
+          }
+        }
+        part.regions.push_back({{{c[0], c[1]}, {c[2], c[1]}, {c[2], c[3]}, {c[0], c[3]}}, {}});
+      } else {
+        part.boxes3.push_back({{c[0], c[1], c[2]}, {c[3], c[4], c[5]}});
+      }
+    }
+    append_part(assembly, std::move(part), kFn);
+    return TSEP_OK;
+  });
+}
+
+int32_t tsep_assembly_set_tolerance(tsep_assembly* assembly, double tolerance) {
+  return guard([&] {
+    constexpr const char* kFn = "tsep_assembly_set_tolerance";
+    require(assembly != nullptr, kFn, "assembly is NULL");
+    require(std::isfinite(tolerance) && tolerance >= 0.0, kFn, "tolerance must be finite and >= 0");
+    assembly->assembly.tolerance = tolerance + 0.0;  // -0 becomes +0, as in the file reader
+    return TSEP_OK;
+  });
+}
+
+int32_t tsep_assembly_dimension(int32_t* out, const tsep_assembly* assembly) {
+  return guard([&] {
+    constexpr const char* kFn = "tsep_assembly_dimension";
+    require(out != nullptr, kFn, "out is NULL");
+    require(assembly != nullptr, kFn, "assembly is NULL");
+    *out = assembly->assembly.dimension;
+    return TSEP_OK;
+  });
+}
+
+int32_t tsep_assembly_part_count(int32_t* out, const tsep_assembly* assembly) {
+  return guard([&] {
+    constexpr const char* kFn = "tsep_assembly_part_count";
+    require(out != nullptr, kFn, "out is NULL");
+    require(assembly != nullptr, kFn, "assembly is NULL");
+    require(assembly->assembly.parts.size() <= kMaxParts, kFn, "more than INT32_MAX parts");
+    *out = static_cast<int32_t>(assembly->assembly.parts.size());
+    return TSEP_OK;
+  });
+}
+
+int32_t tsep_assembly_part_name(size_t* length, char* buffer, size_t capacity,
+                                const tsep_assembly* assembly, int32_t i) {
+  return guard([&] {
+    constexpr const char* kFn = "tsep_assembly_part_name";
+    require(length != nullptr, kFn, "length is NULL");
+    require(assembly != nullptr, kFn, "assembly is NULL");
+    const auto& parts = assembly->assembly.parts;
+    require(i >= 0 && static_cast<size_t>(i) < parts.size(), kFn, "i is outside [0, part count)");
+    return tsep::capi::copy_text(length, buffer, capacity, parts[static_cast<size_t>(i)].name, kFn);
+  });
+}
+
+int32_t tsep_assembly_find_part(int32_t* out, const tsep_assembly* assembly, const char* name) {
+  return guard([&] {
+    constexpr const char* kFn = "tsep_assembly_find_part";
+    require(out != nullptr, kFn, "out is NULL");
+    *out = -1;
+    require(assembly != nullptr, kFn, "assembly is NULL");
+    require(name != nullptr, kFn, "name is NULL");
+    *out = tsep::find_part(assembly->assembly, name);
+    return TSEP_OK;
+  });
+}
+
+}  // extern "C"

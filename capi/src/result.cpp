@@ -1,0 +1,350 @@
+// tsep_assembly_check and the getters of tsep_result: the queries of CONTRACT.md section 3 and
+// their answers (section 4).
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <cstring>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "capi_internal.hpp"
+
+namespace {
+
+using tsep::capi::fail;
+using tsep::capi::guard;
+using tsep::capi::require;
+
+// The order of TSEP_QUERY_* is the order of tsep::Query; the table keeps them in step.
+constexpr tsep::Query kQueries[] = {tsep::Query::kSingle,   tsep::Query::kOneshot,
+                                    tsep::Query::kSequence, tsep::Query::kDisassemble,
+                                    tsep::Query::kExpand,   tsep::Query::kOverlap};
+static_assert(TSEP_QUERY_SINGLE == 0 && TSEP_QUERY_ONESHOT == 1 && TSEP_QUERY_SEQUENCE == 2 &&
+              TSEP_QUERY_DISASSEMBLE == 3 && TSEP_QUERY_EXPAND == 4 && TSEP_QUERY_OVERLAP == 5);
+
+int32_t query_code(tsep::Query q) {
+  for (int32_t c = 0; c < static_cast<int32_t>(std::size(kQueries)); ++c) {
+    if (kQueries[c] == q) return c;
+  }
+  return TSEP_QUERY_DISASSEMBLE;  // unreachable: every enumerator is in the table
+}
+
+int32_t verdict_code(tsep::Verdict v) {
+  switch (v) {
+    case tsep::Verdict::kSeparable:
+      return TSEP_VERDICT_SEPARABLE;
+    case tsep::Verdict::kNotSeparable:
+      return TSEP_VERDICT_NOT_SEPARABLE;
+    case tsep::Verdict::kUndecided:
+      return TSEP_VERDICT_UNDECIDED;
+  }
+  return TSEP_VERDICT_UNDECIDED;  // unreachable: every enumerator is handled above
+}
+
+// The caller's options, checked field by field so the message names the field (the core would
+// only say "out of range", or silently read a NaN as "no limit").
+tsep::QueryOptions query_options(const tsep_query_options& o, int32_t part_count,
+                                 const char* function) {
+  tsep::QueryOptions q;
+  require(o.query >= 0 && o.query < static_cast<int32_t>(std::size(kQueries)), function,
+          "options->query is not a TSEP_QUERY_* value");
+  q.query = kQueries[o.query];
+  require(!std::isnan(o.tolerance) && !(std::isinf(o.tolerance) && o.tolerance > 0.0), function,
+          "options->tolerance is NaN or infinite");
+  q.tolerance = o.tolerance < 0.0 ? -1.0 : o.tolerance;
+  // An infinite time limit is no limit, which the core's comparison already does right.
+  require(!std::isnan(o.time_limit) && o.time_limit >= 0.0, function,
+          "options->time_limit is NaN or negative");
+  q.time_limit = o.time_limit;
+  require(o.max_cells >= 0, function, "options->max_cells is negative");
+  q.max_cells = static_cast<long>(o.max_cells);
+  require(o.target >= -1 && o.target < part_count, function,
+          "options->target is neither -1 nor a part index");
+  q.target = o.target;
+  require(o.min_hands == 0 || o.min_hands == 1, function, "options->min_hands is neither 0 nor 1");
+  q.min_hands = o.min_hands == 1;
+  require(o.fixed_count >= 0, function, "options->fixed_count is negative");
+  require(o.fixed_count == 0 || o.fixed_parts != nullptr, function, "options->fixed_parts is NULL");
+  for (int32_t k = 0; k < o.fixed_count; ++k) {
+    require(o.fixed_parts[k] >= 0 && o.fixed_parts[k] < part_count, function,
+            "options->fixed_parts holds an index outside [0, part count)");
+    q.extra_fixed.push_back(o.fixed_parts[k]);
+  }
+  return q;
+}
+
+const tsep::PlanStep& step_at(const tsep_result* r, int32_t step, const char* function) {
+  const auto& steps = r->result.plan.steps;
+  require(step >= 0 && static_cast<size_t>(step) < steps.size(), function,
+          "step is outside [0, step count)");
+  return steps[static_cast<size_t>(step)];
+}
+
+int32_t size32(size_t n, const char* function) {
+  require(n <= static_cast<size_t>(INT32_MAX), function, "more than INT32_MAX entries");
+  return static_cast<int32_t>(n);
+}
+
+}  // namespace
+
+extern "C" {
+
+int32_t tsep_query_options_init(tsep_query_options* options, size_t struct_size) {
+  return guard([&] {
+    require(options != nullptr, "tsep_query_options_init", "options is NULL");
+    if (struct_size < TSEP_FIELD_END(tsep_query_options, struct_size)) {
+      return fail(TSEP_ERROR_STRUCT_SIZE, "tsep_query_options_init: struct_size is " +
+                                              std::to_string(struct_size) +
+                                              "; pass sizeof(tsep_query_options)");
+    }
+    // Defaults built in full, then copied only as far as the caller's struct reaches.
+    tsep_query_options defaults{};
+    defaults.struct_size = struct_size;
+    defaults.query = TSEP_QUERY_DISASSEMBLE;  // CONTRACT.md section 3: the default query
+    defaults.tolerance = -1.0;
+    defaults.time_limit = 0.0;
+    defaults.max_cells = 0;
+    defaults.target = -1;
+    defaults.min_hands = 0;
+    defaults.fixed_parts = nullptr;
+    defaults.fixed_count = 0;
+    std::memcpy(options, &defaults, std::min(struct_size, sizeof(tsep_query_options)));
+    return TSEP_OK;
+  });
+}
+
+int32_t tsep_assembly_check(tsep_result** out, const tsep_assembly* assembly,
+                            const tsep_query_options* options) {
+  return guard([&] {
+    constexpr const char* kFn = "tsep_assembly_check";
+    require(out != nullptr, kFn, "out is NULL");
+    *out = nullptr;
+    require(assembly != nullptr, kFn, "assembly is NULL");
+    const tsep::Assembly& a = assembly->assembly;
+    const int32_t part_count = size32(a.parts.size(), kFn);
+    tsep_query_options given;
+    if (options != nullptr) {
+      // Every field of the first version is read, so the struct must reach the last of them.
+      if (options->struct_size < TSEP_FIELD_END(tsep_query_options, fixed_count)) {
+        return fail(TSEP_ERROR_STRUCT_SIZE, "tsep_assembly_check: options->struct_size is " +
+                                                std::to_string(options->struct_size) +
+                                                "; call tsep_query_options_init first");
+      }
+      given = *options;
+    } else {
+      tsep_query_options_init(&given, sizeof given);
+    }
+    const tsep::QueryOptions q = query_options(given, part_count, kFn);
+    auto handle = std::make_unique<tsep_result>();
+    // check_assembly normalizes (a copy of) the assembly itself and throws BadInputError for
+    // invalid geometry or placement, UnsupportedError for what this version lacks.
+    handle->result = tsep::check_assembly(a, q);
+    handle->dimension = a.dimension;
+    handle->part_count = part_count;
+    handle->json = tsep::result_json(a, handle->result);
+    handle->assembly = a;
+    *out = handle.release();
+    return TSEP_OK;
+  });
+}
+
+void tsep_result_destroy(tsep_result* result) { delete result; }
+
+int32_t tsep_result_query(int32_t* out, const tsep_result* result) {
+  return guard([&] {
+    constexpr const char* kFn = "tsep_result_query";
+    require(out != nullptr, kFn, "out is NULL");
+    require(result != nullptr, kFn, "result is NULL");
+    *out = query_code(result->result.query);
+    return TSEP_OK;
+  });
+}
+
+int32_t tsep_result_verdict(int32_t* out, const tsep_result* result) {
+  return guard([&] {
+    constexpr const char* kFn = "tsep_result_verdict";
+    require(out != nullptr, kFn, "out is NULL");
+    require(result != nullptr, kFn, "result is NULL");
+    *out = verdict_code(result->result.verdict);
+    return TSEP_OK;
+  });
+}
+
+int32_t tsep_result_reason(size_t* length, char* buffer, size_t capacity,
+                           const tsep_result* result) {
+  return guard([&] {
+    constexpr const char* kFn = "tsep_result_reason";
+    require(length != nullptr, kFn, "length is NULL");
+    require(result != nullptr, kFn, "result is NULL");
+    return tsep::capi::copy_text(length, buffer, capacity, result->result.reason, kFn);
+  });
+}
+
+int32_t tsep_result_verified(int32_t* out, const tsep_result* result) {
+  return guard([&] {
+    constexpr const char* kFn = "tsep_result_verified";
+    require(out != nullptr, kFn, "out is NULL");
+    require(result != nullptr, kFn, "result is NULL");
+    *out = result->result.verified ? 1 : 0;
+    return TSEP_OK;
+  });
+}
+
+int32_t tsep_result_dimension(int32_t* out, const tsep_result* result) {
+  return guard([&] {
+    constexpr const char* kFn = "tsep_result_dimension";
+    require(out != nullptr, kFn, "out is NULL");
+    require(result != nullptr, kFn, "result is NULL");
+    *out = result->dimension;
+    return TSEP_OK;
+  });
+}
+
+int32_t tsep_result_part_count(int32_t* out, const tsep_result* result) {
+  return guard([&] {
+    constexpr const char* kFn = "tsep_result_part_count";
+    require(out != nullptr, kFn, "out is NULL");
+    require(result != nullptr, kFn, "result is NULL");
+    *out = result->part_count;
+    return TSEP_OK;
+  });
+}
+
+int32_t tsep_result_hands(int32_t* out, const tsep_result* result) {
+  return guard([&] {
+    constexpr const char* kFn = "tsep_result_hands";
+    require(out != nullptr, kFn, "out is NULL");
+    require(result != nullptr, kFn, "result is NULL");
+    *out = result->result.hands < 0 ? -1 : result->result.hands;
+    return TSEP_OK;
+  });
+}
+
+int32_t tsep_result_group_count(int32_t* out, const tsep_result* result) {
+  return guard([&] {
+    constexpr const char* kFn = "tsep_result_group_count";
+    require(out != nullptr, kFn, "out is NULL");
+    require(result != nullptr, kFn, "result is NULL");
+    *out = size32(result->result.groups.size(), kFn);
+    return TSEP_OK;
+  });
+}
+
+int32_t tsep_result_group(int32_t* count, int32_t* parts, int32_t capacity,
+                          const tsep_result* result, int32_t g) {
+  return guard([&] {
+    constexpr const char* kFn = "tsep_result_group";
+    require(count != nullptr, kFn, "count is NULL");
+    require(result != nullptr, kFn, "result is NULL");
+    const auto& groups = result->result.groups;
+    require(g >= 0 && static_cast<size_t>(g) < groups.size(), kFn, "g is outside [0, group count)");
+    return tsep::capi::copy_values(count, parts, capacity, groups[static_cast<size_t>(g)], kFn);
+  });
+}
+
+int32_t tsep_result_step_count(int32_t* out, const tsep_result* result) {
+  return guard([&] {
+    constexpr const char* kFn = "tsep_result_step_count";
+    require(out != nullptr, kFn, "out is NULL");
+    require(result != nullptr, kFn, "result is NULL");
+    *out = size32(result->result.plan.steps.size(), kFn);
+    return TSEP_OK;
+  });
+}
+
+int32_t tsep_result_step_move_count(int32_t* out, const tsep_result* result, int32_t step) {
+  return guard([&] {
+    constexpr const char* kFn = "tsep_result_step_move_count";
+    require(out != nullptr, kFn, "out is NULL");
+    require(result != nullptr, kFn, "result is NULL");
+    *out = size32(step_at(result, step, kFn).moves.size(), kFn);
+    return TSEP_OK;
+  });
+}
+
+int32_t tsep_result_step_move(int32_t* part, double* translation, int32_t capacity,
+                              const tsep_result* result, int32_t step, int32_t move) {
+  return guard([&] {
+    constexpr const char* kFn = "tsep_result_step_move";
+    require(part != nullptr, kFn, "part is NULL");
+    require(result != nullptr, kFn, "result is NULL");
+    const auto& moves = step_at(result, step, kFn).moves;
+    require(move >= 0 && static_cast<size_t>(move) < moves.size(), kFn,
+            "move is outside [0, move count of the step)");
+    const tsep::Move& m = moves[static_cast<size_t>(move)];
+    if (translation != nullptr) {
+      require(capacity >= 0, kFn, "capacity is negative");
+      // Nothing is written on failure, the part index included.
+      int32_t n = 0;
+      const int32_t status = tsep::capi::copy_values(&n, translation, capacity, m.translation, kFn);
+      if (status != TSEP_OK) return status;
+    }
+    *part = m.part;
+    return TSEP_OK;
+  });
+}
+
+int32_t tsep_result_velocity(int32_t* count, double* values, int32_t capacity,
+                             const tsep_result* result, int32_t i) {
+  return guard([&] {
+    constexpr const char* kFn = "tsep_result_velocity";
+    require(count != nullptr, kFn, "count is NULL");
+    require(result != nullptr, kFn, "result is NULL");
+    require(i >= 0 && i < result->part_count, kFn, "i is outside [0, part count)");
+    const auto& velocities = result->result.velocities;
+    // Queries without velocities (sequence, ...) answer count 0 for every part.
+    static const std::vector<double> kNone;
+    const std::vector<double>& v =
+        velocities.empty() ? kNone : velocities.at(static_cast<size_t>(i));
+    return tsep::capi::copy_values(count, values, capacity, v, kFn);
+  });
+}
+
+int32_t tsep_result_get_stats(tsep_result_stats* out, const tsep_result* result) {
+  return guard([&] {
+    constexpr const char* kFn = "tsep_result_get_stats";
+    require(out != nullptr, kFn, "out is NULL");
+    require(result != nullptr, kFn, "result is NULL");
+    const size_t size = out->struct_size;
+    if (size < TSEP_FIELD_END(tsep_result_stats, cells)) {
+      return fail(TSEP_ERROR_STRUCT_SIZE, "tsep_result_get_stats: out->struct_size is " +
+                                              std::to_string(size) +
+                                              "; set it to sizeof(tsep_result_stats)");
+    }
+    // Only the fields inside the caller's struct are written (see tsep_cell_result_stats).
+    const tsep::QueryStats& s = result->result.stats;
+    out->cells = s.cells;
+    if (size >= TSEP_FIELD_END(tsep_result_stats, door_tests)) out->door_tests = s.door_tests;
+    if (size >= TSEP_FIELD_END(tsep_result_stats, visited)) out->visited = s.visited;
+    if (size >= TSEP_FIELD_END(tsep_result_stats, unboundedness_tests))
+      out->unboundedness_tests = s.unboundedness_tests;
+    if (size >= TSEP_FIELD_END(tsep_result_stats, lp_solves)) out->lp_solves = s.lp_solves;
+    if (size >= TSEP_FIELD_END(tsep_result_stats, seconds)) out->seconds = s.seconds;
+    return TSEP_OK;
+  });
+}
+
+int32_t tsep_result_json(size_t* length, char* buffer, size_t capacity, const tsep_result* result) {
+  return guard([&] {
+    constexpr const char* kFn = "tsep_result_json";
+    require(length != nullptr, kFn, "length is NULL");
+    require(result != nullptr, kFn, "result is NULL");
+    return tsep::capi::copy_text(length, buffer, capacity, result->json, kFn);
+  });
+}
+
+int32_t tsep_result_svg(size_t* length, char* buffer, size_t capacity, const tsep_result* result) {
+  return guard([&] {
+    constexpr const char* kFn = "tsep_result_svg";
+    require(length != nullptr, kFn, "length is NULL");
+    require(result != nullptr, kFn, "result is NULL");
+    if (result->dimension != 2) {
+      return fail(TSEP_ERROR_UNSUPPORTED, "tsep_result_svg: drawings are 2D only");
+    }
+    const std::string svg = tsep::plan_svg_2d(result->assembly, result->result);
+    return tsep::capi::copy_text(length, buffer, capacity, svg, kFn);
+  });
+}
+
+}  // extern "C"

@@ -1,0 +1,351 @@
+#include "cmd_check.hpp"
+
+#include <array>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <system_error>
+#include <utility>
+#include <vector>
+
+#include "exit_codes.hpp"
+#include "library.hpp"
+#include "tsep/tsep.h"
+
+namespace tsep::cli {
+namespace {
+
+// The query names of CONTRACT.md section 3, in its order.
+constexpr std::array<std::pair<const char*, int32_t>, 6> kQueries = {{
+    {"single", TSEP_QUERY_SINGLE},
+    {"oneshot", TSEP_QUERY_ONESHOT},
+    {"sequence", TSEP_QUERY_SEQUENCE},
+    {"disassemble", TSEP_QUERY_DISASSEMBLE},
+    {"expand", TSEP_QUERY_EXPAND},
+    {"overlap", TSEP_QUERY_OVERLAP},
+}};
+
+// The parser admits only the names above, so the lookup always succeeds.
+int32_t query_code(const std::string& name) {
+  for (const auto& [n, code] : kQueries) {
+    if (name == n) return code;
+  }
+  return TSEP_QUERY_DISASSEMBLE;
+}
+
+// CLI::NonNegativeNumber names its range with DBL_MAX printed in full, and lets "inf" through,
+// which the library refuses as an invalid argument (exit 70): this one says what is wanted.
+const CLI::Validator kFiniteNonNegative(
+    [](std::string& text) -> std::string {
+      // from_chars takes no leading '+', which a person may well type.
+      const char* begin = text.data() + (!text.empty() && text[0] == '+' ? 1 : 0);
+      const char* end = text.data() + text.size();
+      double v = 0.0;
+      const auto res = std::from_chars(begin, end, v);
+      if (begin == end || res.ec != std::errc() || res.ptr != end || !std::isfinite(v) || v < 0.0) {
+        return "must be a finite number >= 0 (got " + text + ")";
+      }
+      return std::string();
+    },
+    "");  // the option's type name says it (SECONDS, T): no second label in --help
+
+// A failure that is the user's: exit 64, with a message naming the option.
+struct UsageError {
+  std::string message;
+};
+
+// Shortest text that reads back as the same double, so the report shows what the plan holds.
+std::string number(double v) {
+  std::array<char, 32> buf{};
+  const auto res = std::to_chars(buf.data(), buf.data() + buf.size(), v);
+  return std::string(buf.data(), res.ptr);
+}
+
+std::string vector_text(const std::vector<double>& v) {
+  std::string s = "(";
+  for (size_t i = 0; i < v.size(); ++i) {
+    if (i > 0) s += ", ";
+    s += number(v[i]);
+  }
+  return s + ")";
+}
+
+std::string ms(double seconds) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.3f ms", seconds * 1e3);
+  return buf;
+}
+
+int32_t resolve_part(const tsep_assembly* assembly, const std::string& name, const char* option,
+                     const std::string& file) {
+  int32_t index = -1;
+  check(tsep_assembly_find_part(&index, assembly, name.c_str()));
+  if (index < 0) {
+    throw UsageError{std::string(option) + ": no part named \"" + name + "\" in " + file};
+  }
+  return index;
+}
+
+std::vector<std::string> part_names(const tsep_assembly* assembly) {
+  int32_t count = 0;
+  check(tsep_assembly_part_count(&count, assembly));
+  std::vector<std::string> names;
+  for (int32_t i = 0; i < count; ++i) {
+    names.push_back(fetch_text([&](size_t* length, char* buffer, size_t capacity) {
+      return tsep_assembly_part_name(length, buffer, capacity, assembly, i);
+    }));
+  }
+  return names;
+}
+
+// What is being separated, in the words of the verdict: the whole assembly, or --target alone.
+std::string subject(const CheckCommandOptions& options) {
+  return options.has_target ? "\"" + options.target + "\" from the other parts" : "the assembly";
+}
+
+std::string not_separable_sentence(const std::string& query, const CheckCommandOptions& options) {
+  const std::string what = subject(options);
+  if (query == "single") return "no single-handed translation separates " + what;
+  if (query == "oneshot") return "no one-shot m-handed translation separates " + what;
+  if (query == "disassemble") return "the assembly cannot be taken apart into single parts";
+  if (query == "overlap")
+    return "no sequence of translations separates " + what + " without overlap";
+  return "no sequence of translations separates " + what;
+}
+
+std::string reason_sentence(const std::string& reason) {
+  if (reason == "time_limit") return "the time limit (--time-limit) was reached";
+  if (reason == "cell_limit") return "the cell budget (--max-cells) was used up";
+  if (reason == "cancelled") return "the run was cancelled";
+  return reason;
+}
+
+std::string human_report(const tsep_result* result, const std::vector<std::string>& names,
+                         const std::string& query, const CheckCommandOptions& options) {
+  int32_t verdict = 0;
+  check(tsep_result_verdict(&verdict, result));
+  std::string out;
+  if (verdict == TSEP_VERDICT_SEPARABLE) {
+    out += "separable (query " + query + ")\n";
+  } else if (verdict == TSEP_VERDICT_NOT_SEPARABLE) {
+    out += "not separable: " + not_separable_sentence(query, options) + " (query " + query + ")\n";
+  } else {
+    const std::string reason = fetch_text([&](size_t* length, char* buffer, size_t capacity) {
+      return tsep_result_reason(length, buffer, capacity, result);
+    });
+    out += "undecided: " + reason_sentence(reason) + " (query " + query + ")\n";
+  }
+
+  int32_t dimension = 0;
+  check(tsep_result_dimension(&dimension, result));
+  int32_t steps = 0;
+  check(tsep_result_step_count(&steps, result));
+  for (int32_t s = 0; s < steps; ++s) {
+    int32_t moves = 0;
+    check(tsep_result_step_move_count(&moves, result, s));
+    out += steps == 1 ? "moving parts:\n" : "step " + std::to_string(s + 1) + ":\n";
+    if (moves == 0) out += "  none (the parts are apart already)\n";
+    for (int32_t m = 0; m < moves; ++m) {
+      int32_t part = -1;
+      std::vector<double> translation(static_cast<size_t>(dimension));
+      check(tsep_result_step_move(&part, translation.data(), dimension, result, s, m));
+      out +=
+          "  " + names.at(static_cast<size_t>(part)) + ": translation " + vector_text(translation);
+      const auto velocity = fetch_values<double>([&](int32_t* count, double* v, int32_t cap) {
+        return tsep_result_velocity(count, v, cap, result, part);
+      });
+      if (!velocity.empty()) out += ", velocity " + vector_text(velocity);
+      out += "\n";
+    }
+  }
+  int32_t hands = -1;
+  check(tsep_result_hands(&hands, result));
+  if (verdict == TSEP_VERDICT_SEPARABLE && hands >= 0) {
+    out += "hands: " + std::to_string(hands) + "\n";
+  }
+  int32_t group_count = 0;
+  check(tsep_result_group_count(&group_count, result));
+  if (group_count > 0) {
+    out += "groups:";
+    for (int32_t g = 0; g < group_count; ++g) {
+      const auto parts = fetch_values<int32_t>([&](int32_t* count, int32_t* p, int32_t cap) {
+        return tsep_result_group(count, p, cap, result, g);
+      });
+      out += g == 0 ? " {" : ", {";
+      for (size_t k = 0; k < parts.size(); ++k) {
+        if (k > 0) out += ", ";
+        out += names.at(static_cast<size_t>(parts[k]));
+      }
+      out += "}";
+    }
+    out += "\n";
+  }
+  int32_t verified = 0;
+  check(tsep_result_verified(&verified, result));
+  if (steps > 0) out += verified ? "plan verified exactly\n" : "plan NOT verified\n";
+
+  tsep_result_stats stats{};
+  stats.struct_size = sizeof stats;
+  check(tsep_result_get_stats(&stats, result));
+  out += "stats: cells " + std::to_string(stats.cells) + ", door tests " +
+         std::to_string(stats.door_tests) + ", visited " + std::to_string(stats.visited) +
+         ", unboundedness tests " + std::to_string(stats.unboundedness_tests) + ", lp solves " +
+         std::to_string(stats.lp_solves) + ", time " + ms(stats.seconds) + "\n";
+  return out;
+}
+
+// Writes the whole document or reports why not; a half-written plan is removed so that no
+// script mistakes it for an answer.
+bool write_file(const std::string& path, const std::string& text) {
+  std::FILE* f = std::fopen(path.c_str(), "wb");
+  if (f == nullptr) {
+    print_error("--plan-out: cannot create " + path);
+    return false;
+  }
+  bool ok = std::fwrite(text.data(), 1, text.size(), f) == text.size();
+  ok = std::fclose(f) == 0 && ok;
+  if (!ok) {
+    std::remove(path.c_str());
+    print_error("--plan-out: cannot write " + path);
+  }
+  return ok;
+}
+
+}  // namespace
+
+CLI::App* setup_check(CLI::App& app, CheckCommandOptions& options) {
+  CLI::App* cmd = app.add_subcommand(
+      "check", "Decide whether the parts of an assembly (tsep-assembly JSON) can be separated");
+  // No ExistingFile check: a missing file is exit 66 (no input), not a usage error.
+  cmd->add_option("FILE", options.file, "tsep-assembly JSON file")->required()->type_name("FILE");
+  std::vector<std::string> names;
+  for (const auto& entry : kQueries) names.emplace_back(entry.first);
+  cmd->add_option("--query", options.query,
+                  "single: one subset along one direction; oneshot: every part its own velocity; "
+                  "sequence, disassemble, expand, overlap: later versions")
+      ->check(CLI::IsMember(names))
+      ->type_name("QUERY")
+      ->capture_default_str();
+  cmd->add_flag("--json", options.json,
+                "Print the tsep-result JSON document on stdout (diagnostics on stderr)");
+  cmd->add_option("--tolerance", options.tolerance,
+                  "Contact tolerance >= 0 in the file's units (default: the file's)")
+      ->check(kFiniteNonNegative)
+      ->type_name("T");
+  cmd->add_option("--time-limit", options.time_limit,
+                  "Give up (undecided, exit 2) after SECONDS (0: no limit)")
+      ->check(kFiniteNonNegative)
+      ->type_name("SECONDS")
+      ->capture_default_str();
+  cmd->add_option("--max-cells", options.max_cells,
+                  "Give up (undecided, exit 2) after N search cells; oneshot: cell tests "
+                  "(0: no limit)")
+      ->check(kFiniteNonNegative)
+      ->type_name("N")
+      ->capture_default_str();
+  cmd->add_option_function<std::string>(
+         "--target",
+         [&options](const std::string& name) {
+           options.target = name;
+           options.has_target = true;
+         },
+         "Only PART must come free of all the others")
+      ->type_name("PART");
+  // One name per --fixed (and per --before): "--fixed a b" would swallow FILE otherwise.
+  cmd->add_option("--fixed", options.fixed, "Hold PART still as well (repeatable)")
+      ->allow_extra_args(false)
+      ->type_name("PART");
+  cmd->add_option("--before", options.before,
+                  "Part A must be separated before B moves out (repeatable; not available yet)")
+      ->allow_extra_args(false)
+      ->type_name("A:B");
+  cmd->add_option("--plan-out", options.plan_out,
+                  "Also write the tsep-result JSON document to PLAN.json")
+      ->type_name("PLAN.json");
+  cmd->add_option(
+         "--svg", options.svg,
+         "Draw the assembly, the velocities and the parts along the plan into OUT.svg (2D)")
+      ->type_name("OUT.svg");
+  cmd->add_flag("--min-hands", options.min_hands, "oneshot: prefer the fewest distinct velocities");
+  return cmd;
+}
+
+int run_check(const CheckCommandOptions& options) {
+  // Refused before any work: the answer would not honour them.
+  if (!options.before.empty()) {
+    print_error("--before is not available yet (see 'tsep check --help')");
+    return kUsage;
+  }
+  try {
+    tsep_context* raw_context = nullptr;
+    check(tsep_context_create(&raw_context));
+    ContextPtr context(raw_context);
+
+    tsep_assembly* raw_assembly = nullptr;
+    check(tsep_assembly_load_file(&raw_assembly, context.get(), options.file.c_str()));
+    AssemblyPtr assembly(raw_assembly);
+
+    tsep_query_options query;
+    check(tsep_query_options_init(&query, sizeof query));
+    query.query = query_code(options.query);
+    query.tolerance = options.tolerance;
+    query.time_limit = options.time_limit;
+    query.max_cells = options.max_cells;
+    query.min_hands = options.min_hands ? 1 : 0;
+    if (options.has_target) {
+      query.target = resolve_part(assembly.get(), options.target, "--target", options.file);
+    }
+    std::vector<int32_t> fixed;
+    for (const std::string& name : options.fixed) {
+      fixed.push_back(resolve_part(assembly.get(), name, "--fixed", options.file));
+    }
+    query.fixed_parts = fixed.data();
+    query.fixed_count = static_cast<int32_t>(fixed.size());
+
+    tsep_result* raw_result = nullptr;
+    const int32_t status = tsep_assembly_check(&raw_result, assembly.get(), &query);
+    ResultPtr result(raw_result);
+    if (status == TSEP_ERROR_BAD_INPUT) {
+      // Geometry and placement are checked here, not while loading: name the file as the
+      // loader's messages do.
+      throw LibraryError{status, options.file + ": " + tsep_last_error_message()};
+    }
+    check(status);
+
+    int32_t verdict = 0;
+    check(tsep_result_verdict(&verdict, result.get()));
+    const std::string document = fetch_text([&](size_t* length, char* buffer, size_t capacity) {
+                                   return tsep_result_json(length, buffer, capacity, result.get());
+                                 }) +
+                                 "\n";
+    const std::string out = options.json ? document
+                                         : human_report(result.get(), part_names(assembly.get()),
+                                                        options.query, options);
+    // The files first: when one fails, stdout is still empty, as after any other error.
+    if (!options.plan_out.empty() && !write_file(options.plan_out, document)) return kNoInput;
+    if (!options.svg.empty()) {
+      const std::string svg = fetch_text([&](size_t* length, char* buffer, size_t capacity) {
+        return tsep_result_svg(length, buffer, capacity, result.get());
+      });
+      if (!write_file(options.svg, svg)) return kNoInput;
+    }
+    if (!write_stdout(out)) return kInternal;
+    switch (verdict) {
+      case TSEP_VERDICT_SEPARABLE:
+        return kSeparable;
+      case TSEP_VERDICT_NOT_SEPARABLE:
+        return kNotSeparable;
+      default:
+        return kUndecided;
+    }
+  } catch (const UsageError& e) {
+    print_error(e.message + " (see 'tsep check --help')");
+    return kUsage;
+  } catch (const LibraryError& e) {
+    print_error(e.message);
+    return exit_code_for(e.status);
+  }
+}
+
+}  // namespace tsep::cli

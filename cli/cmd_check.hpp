@@ -1,0 +1,35 @@
+// `tsep check FILE [--query ...] [--json] ...`: separability queries on an assembly (CONTRACT.md
+// section 3).
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+namespace tsep::cli {
+
+struct CheckCommandOptions {
+  std::string file;
+  std::string query = "disassemble";  // CONTRACT.md: the default query
+  bool json = false;
+  double tolerance = -1.0;  // < 0: the file's own
+  double time_limit = 0.0;  // 0: none
+  int64_t max_cells = 0;    // 0: none
+  std::string target;
+  bool has_target = false;  // --target "" names a part too (and fails): "given" is kept apart
+  std::vector<std::string> fixed;
+  std::vector<std::string> before;
+  std::string plan_out;
+  std::string svg;
+  bool min_hands = false;
+};
+
+// Registers the subcommand on app; the parsed values land in options.
+CLI::App* setup_check(CLI::App& app, CheckCommandOptions& options);
+
+// Runs the query and prints the answer; returns the exit code (exit_codes.hpp).
+int run_check(const CheckCommandOptions& options);
+
+}  // namespace tsep::cli
