@@ -431,71 +431,12 @@ std::optional<QVector> nullspace_vector(const QMatrix& m, int num_cols) {
   return back_substitute(e, num_cols, std::move(x), false);
 }
 
-namespace {
-using u64 = std::uint64_t;
-__extension__ typedef unsigned __int128 u128;
-
-u64 mul_mod(u64 a, u64 b, u64 p) {
-  const u128 t = static_cast<u128>(a) * b;
-  if (p == kRankPrime) {
-    // Mersenne reduction: 2^61 = 1 (mod p), so fold the high bits onto the low ones.
-    u64 r = static_cast<u64>(t & kRankPrime) + static_cast<u64>(t >> 61);
-    r = (r & kRankPrime) + (r >> 61);
-    return r >= p ? r - p : r;
-  }
-  return static_cast<u64>(t % p);
-}
-
-u64 pow_mod(u64 a, u64 e, u64 p) {
-  u64 r = 1;
-  while (e) {
-    if (e & 1) r = mul_mod(r, a, p);
-    a = mul_mod(a, a, p);
-    e >>= 1;
-  }
-  return r;
-}
-
-// unsigned long is 64 bits on the LP64 targets tsep supports.
-static_assert(sizeof(unsigned long) == 8);
-u64 z_mod(const Z& z, u64 p) { return mpz_fdiv_ui(z.get_mpz_t(), p); }
-}  // namespace
-
 int rank_mod_p(const QMatrix& m, int num_cols, std::uint64_t p) {
-  const int k = static_cast<int>(m.size());
-  std::vector<std::vector<u64>> a(k, std::vector<u64>(num_cols));
-  for (int i = 0; i < k; ++i) {
-    for (int j = 0; j < num_cols; ++j) {
-      if (sgn(m[i][j]) == 0) continue;
-      u64 den = z_mod(m[i][j].get_den(), p);
-      if (den == 0) throw std::domain_error("rank_mod_p: denominator divisible by p");
-      a[i][j] = mul_mod(z_mod(m[i][j].get_num(), p), pow_mod(den, p - 2, p), p);
-    }
-  }
-  int row = 0;
-  for (int col = 0; col < num_cols && row < k; ++col) {
-    int piv = -1;
-    for (int i = row; i < k; ++i) {
-      if (a[i][col] != 0) {
-        piv = i;
-        break;
-      }
-    }
-    if (piv < 0) continue;
-    std::swap(a[row], a[piv]);
-    const u64 inv = pow_mod(a[row][col], p - 2, p);
-    for (int i = row + 1; i < k; ++i) {
-      if (a[i][col] == 0) continue;
-      const u64 f = mul_mod(a[i][col], inv, p);
-      for (int j = col; j < num_cols; ++j) {
-        if (a[row][j] == 0) continue;
-        const u64 s = mul_mod(f, a[row][j], p);
-        a[i][j] = a[i][j] >= s ? a[i][j] - s : a[i][j] + p - s;
-      }
-    }
-    ++row;
-  }
-  return row;
+  // The rows scaled to integers have the same rational rank, and the rank of an integer
+  // matrix modulo p never exceeds it.
+  std::vector<int> prow, pcol;
+  pivots_mod_p(integer_rows(m, nullptr, num_cols), num_cols, p, prow, pcol);
+  return static_cast<int>(pcol.size());
 }
 
 QVector primitive_integer_vector(const QVector& x) {
