@@ -9,12 +9,15 @@
 // "seconds" is the float algorithm (stats.seconds - stats.seconds_exact), "seconds_exact" the
 // exact re-check of the certificate, "seconds_total" both (stats.seconds). The two methods run
 // in alternating order (new first on even repetitions, simple first on odd ones) so that
-// neither always profits from warm caches.
+// neither always profits from warm caches. "seconds_*" are wall-clock times measured by the core
+// (stats); "cpu_seconds_total" is the process CPU time around the call (std::clock), which is
+// what to compare when the machine is shared (the test is single threaded).
 #include <algorithm>
 #include <chrono>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <exception>
 #include <fstream>
 #include <iostream>
@@ -124,7 +127,7 @@ double median(std::vector<double> v) {
 double ratio(double num, double den) { return den > 0.0 ? num / den : 0.0; }
 
 struct MethodTimes {
-  std::vector<double> seconds, exact, total;
+  std::vector<double> seconds, exact, total, cpu;
   int agree = 0;
   int errors = 0;
 };
@@ -140,6 +143,16 @@ int run(const Options& o) {
   }
   std::ostream& out = o.out.empty() ? std::cout : file;
   const UnboundedMethod methods[] = {UnboundedMethod::kNew, UnboundedMethod::kSimple};
+
+  // Warm-up, untimed: the first call pays for page faults and solver set-up.
+  {
+    Rng rng(o.seed);
+    CellParams p;
+    p.dimension = 10;
+    p.n_ge = 30;
+    const GeneratedCell warm = make_bounded_cell(p, rng);
+    for (UnboundedMethod m : methods) test_unboundedness(warm.cell, UnboundedOptions{m, o.exact});
+  }
 
   for (char name : o.rows) {
     const TableRow& t = kTable[name - 'a'];
@@ -175,10 +188,12 @@ int run(const Options& o) {
         uo.method = methods[m];
         uo.exact_check = o.exact;
         const auto w0 = std::chrono::steady_clock::now();
+        const std::clock_t c0 = std::clock();
         try {
           const UnboundedResult r = test_unboundedness(g.cell, uo);
           const double wall =
               std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
+          const double cpu = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
           const UnboundedStats& s = r.stats;
           const bool agree = r.verdict == g.truth;
           verdicts[m] = to_string(r.verdict);
@@ -195,9 +210,11 @@ int run(const Options& o) {
           line["seconds_exact"] = s.seconds_exact;
           line["seconds_total"] = s.seconds;
           line["seconds_wall"] = wall;
+          line["cpu_seconds_total"] = cpu;
           times[m].seconds.push_back(s.seconds - s.seconds_exact);
           times[m].exact.push_back(s.seconds_exact);
           times[m].total.push_back(s.seconds);
+          times[m].cpu.push_back(cpu);
           if (agree) ++times[m].agree;
         } catch (const std::exception& e) {
           verdicts[m] = "error";
@@ -229,6 +246,9 @@ int run(const Options& o) {
         {"median_seconds_total_simple", simple_t},
         {"ratio_simple_over_new", ratio(simple_s, new_s)},
         {"ratio_simple_over_new_total", ratio(simple_t, new_t)},
+        {"median_cpu_seconds_total_new", median(times[0].cpu)},
+        {"median_cpu_seconds_total_simple", median(times[1].cpu)},
+        {"ratio_simple_over_new_cpu", ratio(median(times[1].cpu), median(times[0].cpu))},
         {"agree_new", times[0].agree},
         {"agree_simple", times[1].agree},
         {"errors", times[0].errors + times[1].errors},

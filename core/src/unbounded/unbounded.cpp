@@ -16,12 +16,12 @@ namespace tsep {
 
 namespace detail {
 
-namespace {
-
 using Clock = std::chrono::steady_clock;
-double since(Clock::time_point t0) {
+inline double since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
+
+namespace {
 
 LpSense sense_of(RowType t) {
   return t == RowType::kEqual ? LpSense::kEqual : LpSense::kGreaterEqual;
@@ -526,7 +526,13 @@ UnboundedResult test_unboundedness_exact(const ExactCell& cell, const UnboundedO
 }  // namespace detail
 
 UnboundedResult test_unboundedness(const Cell& cell, const UnboundedOptions& opt) {
-  return detail::test_unboundedness_exact(detail::to_exact_cell(cell), opt);
+  // The conversion to exact rows is part of the test's cost: timed with it.
+  const auto t0 = detail::Clock::now();
+  const detail::ExactCell exact = detail::to_exact_cell(cell);
+  const double convert = detail::since(t0);
+  UnboundedResult r = detail::test_unboundedness_exact(exact, opt);
+  r.stats.seconds += convert;
+  return r;
 }
 
 }  // namespace tsep
