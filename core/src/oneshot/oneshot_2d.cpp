@@ -201,6 +201,13 @@ QueryResult single_2d(const Assembly&, const Scene2& sc, const QueryOptions& opt
   };
   std::vector<int> best_set;
   QPoint2 best_dir;
+  // The smallest moving set wins; among equally small ones an axis direction (what a person
+  // would try first) beats a slanted one.
+  auto axis = [](const QPoint2& d) { return sgn(d.x) == 0 || sgn(d.y) == 0; };
+  auto better = [&](const std::vector<int>& set, const QPoint2& u) {
+    if (best_set.empty() || set.size() < best_set.size()) return true;
+    return set.size() == best_set.size() && axis(u) && !axis(best_dir);
+  };
   for (const QPoint2& u0 : cand) {
     if (out_of_time(opt, t0)) {
       res.verdict = Verdict::kUndecided;
@@ -234,7 +241,7 @@ QueryResult single_2d(const Assembly&, const Scene2& sc, const QueryOptions& opt
           if (b != t) set.push_back(b);
         }
       }
-      if (!set.empty() && (best_set.empty() || set.size() < best_set.size())) {
+      if (!set.empty() && better(set, u)) {
         best_set = set;
         best_dir = u;
       }
@@ -268,7 +275,7 @@ QueryResult single_2d(const Assembly&, const Scene2& sc, const QueryOptions& opt
         if (in[b]) set.push_back(b);
       }
       if (static_cast<int>(set.size()) == sc.k) continue;
-      if (best_set.empty() || set.size() < best_set.size()) {
+      if (better(set, u)) {
         best_set = set;
         best_dir = u;
       }
