@@ -1,1 +1,2 @@
 add_subdirectory(unboundedness)
+add_subdirectory(oneshot)

@@ -1,0 +1,3 @@
+add_executable(tsep_bench_oneshot bench_oneshot.cpp)
+target_link_libraries(tsep_bench_oneshot PRIVATE tsep_core)
+tsep_set_warnings(tsep_bench_oneshot)
