@@ -94,7 +94,7 @@ set(_result_schema "${PROJECT_SOURCE_DIR}/docs/schema/tsep-result.schema.json")
 # (examples/2d/README.md says why).
 set(_assemblies
   block_on_table:0:0 block_in_frame:1:1 open_frame_stack:0:0 two_wedges:0:0
-  contract_example:1:1 two_hands:1:0)
+  contract_example:1:1 two_hands:1:0 fig2_6a:0:0)
 set(_golden_check_files "")
 foreach(entry IN LISTS _assemblies)
   string(REPLACE ":" ";" entry "${entry}")

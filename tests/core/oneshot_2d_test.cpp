@@ -275,3 +275,29 @@ TEST(Oneshot2d, TargetMustEndUpAlone) {
 
 }  // namespace
 }  // namespace tsep
+
+namespace tsep {
+namespace {
+
+TEST(Oneshot2d, BaseCellReducesTheSeparatedPair) {
+  // Fig. 2.6 a: the fixed C lets A move only up and B only down; A and B are separated (a wall
+  // between them), so their pair is a disjunction, but the base cell allows them only relative
+  // motions upwards: the reduction keeps one cone and a single unboundedness test decides.
+  Part c;
+  c.name = "C";
+  c.fixed = true;
+  for (auto [x0, y0, x1, y1] : std::vector<std::array<double, 4>>{
+           {0, 0, 1, 4}, {2, 0, 3, 4}, {4, 0, 5, 4}, {1, 0, 2, 1}, {3, 3, 4, 4}}) {
+    c.regions.push_back(Polygon2{{{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}}, {}});
+  }
+  Assembly a = make({c, box("A", 1, 1, 2, 3), box("B", 3, 1, 4, 3)});
+  auto r = run(a, Query::kOneshot);
+  expect_consistent(a, r);
+  EXPECT_EQ(r.stats.unboundedness_tests, 1);
+  EXPECT_GE(r.stats.lp_solves, 3);     // the two cone tests of the reduction, then the cell
+  EXPECT_GE(r.velocities[1][1], 0.0);  // A never moves down
+  EXPECT_LE(r.velocities[2][1], 0.0);  // B never moves up
+}
+
+}  // namespace
+}  // namespace tsep
