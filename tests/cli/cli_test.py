@@ -126,7 +126,12 @@ def cmd_golden(tsep, cell, golden, exit_code, method, schema_path):
     expect(doc["method"] == method, f"method {doc['method']!r}")
     expect((doc["verdict"] == "unbounded") == (rc == 0), "exit code and verdict disagree")
     check_certificate(cell, doc)
-    got = normalise(doc)
+    compare_golden(normalise(doc), golden)
+
+
+def compare_golden(got, golden):
+    """Compares a normalised document with its golden file, or rewrites the file when
+    TSEP_UPDATE_GOLDEN=1."""
     if os.environ.get("TSEP_UPDATE_GOLDEN") == "1":
         text = json.dumps(got, indent=2)
         # Arrays of numbers or strings on one line, for golden files a person can read.
@@ -314,20 +319,7 @@ def cmd_check_golden(tsep, assembly, golden, exit_code, query, schema_path):
     expect(doc["query"] == query, f"query {doc['query']!r}")
     expect(VERDICT_EXIT[doc["verdict"]] == rc, "exit code and verdict disagree")
     check_plan(assembly, doc)
-    got = normalise(doc)
-    if os.environ.get("TSEP_UPDATE_GOLDEN") == "1":
-        text = json.dumps(got, indent=2)
-        text = re.sub(r"\[\s+([^\[\]{}]*?)\s+\]",
-                      lambda m: "[" + re.sub(r",\s+", ", ", m.group(1)) + "]", text)
-        with open(golden, "w", encoding="utf-8") as f:
-            f.write(text + "\n")
-        print(f"updated {golden}")
-        return
-    with open(golden, encoding="utf-8") as f:
-        want = json.load(f)
-    if got != want:
-        raise Failure("output differs from " + golden + "\n  got:  " + json.dumps(got) +
-                      "\n  want: " + json.dumps(want))
+    compare_golden(normalise(doc), golden)
 
 
 def cmd_check_run(tsep, exit_code, verdict, *args):
