@@ -174,6 +174,10 @@ foreach(entry IN LISTS _bad_assemblies)
               --query ${query} --json)
   endforeach()
 endforeach()
+# A STEP file is recognised by its content and refused as not available yet (exit 64).
+add_test(NAME cli.check.step_not_yet
+  COMMAND ${_driver} error ${_tsep} 64 "STEP input is not available yet" check
+          "${_data}/step_header.stp" --query single)
 add_test(NAME cli.check.bad_input.cell_file
   COMMAND ${_driver} error ${_tsep} 65 "tsep-assembly" check "${_ok_cell}" --query single)
 add_test(NAME cli.check.missing_file

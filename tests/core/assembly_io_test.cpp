@@ -282,3 +282,26 @@ TEST(AssemblyIo, Files) {
 
 }  // namespace
 }  // namespace tsep
+
+namespace tsep {
+namespace {
+
+TEST(AssemblyIo, OtherFormatsAreRecognisedAndRefusedClearly) {
+  const std::string path = ::testing::TempDir() + "/tsep_step_header.stp";
+  {
+    std::FILE* f = std::fopen(path.c_str(), "w");
+    ASSERT_NE(f, nullptr);
+    std::fputs("ISO-10303-21;\nHEADER;\nENDSEC;\n", f);
+    std::fclose(f);
+  }
+  try {
+    read_assembly_file(path);
+    ADD_FAILURE() << "a STEP file was read as an assembly";
+  } catch (const UnsupportedError& e) {
+    EXPECT_NE(std::string(e.what()).find("STEP"), std::string::npos) << e.what();
+  }
+  std::remove(path.c_str());
+}
+
+}  // namespace
+}  // namespace tsep

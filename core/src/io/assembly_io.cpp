@@ -1,11 +1,13 @@
 // The tsep-assembly reader (CONTRACT.md section 1; the format as implemented is in
 // docs/assembly-format.md). Only the form of the document is checked here; the geometry is
 // checked exactly by normalize_assembly (geometry/polygon_validate.cpp).
+#include <cctype>
 #include <climits>
 #include <cmath>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <string>
+#include <string_view>
 #include <unordered_map>
 #include <utility>
 #include <vector>
@@ -478,8 +480,34 @@ Assembly parse_assembly_json(const std::string& text) {
   return assembly;
 }
 
+namespace {
+
+// The reader is chosen by content (CONTRACT.md section 3): the formats that later releases
+// read are recognised now, so that they get a clear "not yet" instead of a JSON syntax error.
+const char* recognised_other_format(const std::string& text) {
+  std::size_t i = 0;
+  while (i < text.size() && std::isspace(static_cast<unsigned char>(text[i]))) ++i;
+  const std::string_view head = std::string_view(text).substr(i, 64);
+  if (head.starts_with("ISO-10303-21")) return "STEP";
+  if (text.size() >= 2 && static_cast<unsigned char>(text[0]) == 0x1f &&
+      static_cast<unsigned char>(text[1]) == 0x8b) {
+    return "gzip-compressed (BurrTools .xmpuzzle)";
+  }
+  if (head.starts_with("DBRep_DrawableShape") || head.starts_with("CASCADE Topology")) {
+    return "BREP";
+  }
+  if (head.starts_with("solid ") || head.starts_with("solid\n")) return "STL";
+  return nullptr;
+}
+
+}  // namespace
+
 Assembly read_assembly_file(const std::string& path) {
   const std::string text = detail::read_text_file(path);
+  if (const char* other = recognised_other_format(text)) {
+    throw UnsupportedError(path + ": " + other +
+                           " input is not available yet (tsep-assembly JSON is)");
+  }
   try {
     return parse_assembly_json(text);
   } catch (const BadInputError& e) {
