@@ -247,6 +247,14 @@ QueryResult single_2d(const Assembly&, const Scene2& sc, const QueryOptions& opt
       }
       continue;
     }
+    // The blocking relation for u, computed at most once per pair of parts (each test is an
+    // exact comparison of directions) and shared by the closures of all parts.
+    std::vector<signed char> memo(static_cast<std::size_t>(sc.k) * sc.k, -1);
+    auto blk = [&](int a, int b) {
+      signed char& m = memo[static_cast<std::size_t>(a) * sc.k + b];
+      if (m < 0) m = blocked(a, b, u) ? 1 : 0;
+      return m == 1;
+    };
     for (int s = 0; s < sc.k; ++s) {
       if (sc.fixed[s]) continue;
       // The closure of s under "is blocked by": everything that must move with s.
@@ -259,7 +267,7 @@ QueryResult single_2d(const Assembly&, const Scene2& sc, const QueryOptions& opt
         stack.pop_back();
         for (int b = 0; b < sc.k; ++b) {
           if (in[b] || b == a) continue;
-          if (blocked(a, b, u)) {
+          if (blk(a, b)) {
             if (sc.fixed[b]) {
               hits_fixed = true;
               break;
