@@ -22,14 +22,6 @@ Q dot(std::span<const Q> a, std::span<const Q> x) {
   return s;
 }
 
-Q dot(std::span<const double> a, std::span<const Q> x) {
-  Q s = 0;
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    if (a[i] != 0.0 && sgn(x[i]) != 0) s += Q(a[i]) * x[i];
-  }
-  return s;
-}
-
 namespace {
 
 // Row i of [M | rhs] multiplied by the lcm of its denominators: an integer row with the same
@@ -470,64 +462,6 @@ ScaledVector to_scaled(const QVector& x) {
     }
   }
   return s;
-}
-
-void DyadicAccumulator::add(double c, const Z& n) {
-  if (c == 0.0 || sgn(n) == 0) return;
-  int e = 0;
-  const double f = std::frexp(c, &e);                   // c = f * 2^e, 0.5 <= |f| < 1
-  const long m = static_cast<long>(std::ldexp(f, 53));  // exact: 53-bit mantissa
-  const long ex = static_cast<long>(e) - 53;
-  Z t;
-  mpz_mul_si(t.get_mpz_t(), n.get_mpz_t(), m);
-  if (empty_) {
-    sum_ = std::move(t);
-    exponent_ = ex;
-    empty_ = false;
-  } else if (ex >= exponent_) {
-    mpz_mul_2exp(t.get_mpz_t(), t.get_mpz_t(), static_cast<mp_bitcnt_t>(ex - exponent_));
-    sum_ += t;
-  } else {
-    mpz_mul_2exp(sum_.get_mpz_t(), sum_.get_mpz_t(), static_cast<mp_bitcnt_t>(exponent_ - ex));
-    sum_ += t;
-    exponent_ = ex;
-  }
-}
-
-void DyadicAccumulator::add(const DyadicAccumulator& o) {
-  if (o.empty_) return;
-  if (empty_) {
-    *this = o;
-    return;
-  }
-  Z t = o.sum_;
-  if (o.exponent_ >= exponent_) {
-    mpz_mul_2exp(t.get_mpz_t(), t.get_mpz_t(), static_cast<mp_bitcnt_t>(o.exponent_ - exponent_));
-    sum_ += t;
-  } else {
-    mpz_mul_2exp(sum_.get_mpz_t(), sum_.get_mpz_t(),
-                 static_cast<mp_bitcnt_t>(exponent_ - o.exponent_));
-    sum_ += t;
-    exponent_ = o.exponent_;
-  }
-}
-
-Q DyadicAccumulator::value(const Z& den) const {
-  if (empty_ || sgn(sum_) == 0) return Q(0);
-  Q q(sum_, den);
-  q.canonicalize();  // mpq_*_2exp keep a canonical value canonical
-  if (exponent_ >= 0) {
-    mpq_mul_2exp(q.get_mpq_t(), q.get_mpq_t(), static_cast<mp_bitcnt_t>(exponent_));
-  } else {
-    mpq_div_2exp(q.get_mpq_t(), q.get_mpq_t(), static_cast<mp_bitcnt_t>(-exponent_));
-  }
-  return q;
-}
-
-Q dot(std::span<const double> a, const ScaledVector& x) {
-  DyadicAccumulator acc;
-  for (std::size_t i = 0; i < a.size(); ++i) acc.add(a[i], x.num[i]);
-  return acc.value(x.den);
 }
 
 std::string to_string(const Q& q) { return q.get_str(); }

@@ -28,7 +28,6 @@ double to_double(const Q& q);
 
 // Dot product a.x in exact arithmetic; a and x have the same length.
 Q dot(std::span<const Q> a, std::span<const Q> x);
-Q dot(std::span<const double> a, std::span<const Q> x);
 
 // Any solution x of M x = rhs (free variables are set to 0), or nullopt when the system is
 // inconsistent. M is k x n (k may be 0), rhs has k entries. Fraction-free Gaussian elimination
@@ -58,25 +57,6 @@ struct ScaledVector {
   Z den = 1;
 };
 ScaledVector to_scaled(const QVector& x);
-
-// Exact sum of c_k * n_k for double c_k and integers n_k, kept as an integer times a power of
-// two (a double is m * 2^e with an integer m), so adding a term is a multiply and a shift.
-class DyadicAccumulator {
- public:
-  void add(double c, const Z& n);
-  void add(const DyadicAccumulator& other);
-  int sign() const { return sgn(sum_); }
-  // The sum divided by den, as a canonical rational.
-  Q value(const Z& den) const;
-
- private:
-  Z sum_ = 0;
-  long exponent_ = 0;
-  bool empty_ = true;
-};
-
-// sum_k a_k x_k exactly for double a (dense) and a scaled x.
-Q dot(std::span<const double> a, const ScaledVector& x);
 
 // Decimal text of an exact value: "p" or "p/q".
 std::string to_string(const Q& q);
