@@ -50,7 +50,7 @@ inline constexpr std::uint64_t kRankPrime = (std::uint64_t{1} << 61) - 1;
 // entries); the zero vector is returned unchanged. Direction vectors are reported this way.
 QVector primitive_integer_vector(const QVector& x);
 
-// x = num / den with one positive common denominator: exact dot products with double
+// x = num / den with one positive common denominator: exact dot products with integer
 // coefficients then need no gcd per term (the cost of plain mpq sums on long vectors).
 struct ScaledVector {
   std::vector<Z> num;
