@@ -461,6 +461,19 @@ std::optional<QVector> LinearProgram::exact_witness() {
   return std::nullopt;
 }
 
+LpStatus LinearProgram::confirm_feasible(LpStatus st, std::optional<QVector>& witness) {
+  witness.reset();
+  if (st != LpStatus::kOptimal) return st;
+  witness = exact_witness();  // falls back to the exact simplex itself
+  if (witness) return LpStatus::kOptimal;
+  if (solve_exact() == LpStatus::kOptimal) {
+    witness = exact_witness();
+    if (witness) return LpStatus::kOptimal;
+    throw InternalError("exact simplex: feasible without a checkable point");
+  }
+  return LpStatus::kInfeasible;
+}
+
 bool LinearProgram::is_farkas_certificate(const FarkasCertificate& f) const {
   const Impl& m = *impl_;
   if (f.multipliers.size() != m.rows.size()) return false;

@@ -94,6 +94,13 @@ class LinearProgram {
   // did not report a feasible point or no exact witness could be confirmed.
   std::optional<QVector> exact_witness();
 
+  // The exact answer behind the float status of the last solve: kOptimal with `witness` set to
+  // an exact point, or kInfeasible when the exact simplex refutes a float "feasible" (the float
+  // vertex was feasible only within tolerance) or the float answer was infeasible already; the
+  // caller then certifies infeasibility its own way (exact_farkas, or a problem-specific
+  // certificate). Other statuses are returned unchanged.
+  LpStatus confirm_feasible(LpStatus status, std::optional<QVector>& witness);
+
   // Exact Farkas certificate, from an auxiliary LP over the multipliers (its exact witness).
   // nullopt when the rows are feasible or the certificate could not be confirmed. Variable bounds
   // other than free are not supported here (throws InternalError).

@@ -420,21 +420,29 @@ std::vector<Cone> pointed_cones(std::vector<Cone> cones) {
 
 enum class Compat { kCompatible, kIncompatible, kUnknown };
 
+LpSense sense_of(RowType t) {
+  return t == RowType::kEqual ? LpSense::kEqual : LpSense::kGreaterEqual;
+}
+
+// The base cell as an LP, kept while the cones of the disjunctions are tested against it: each
+// test adds its rows after a checkpoint and rolls back, so it warm-starts from the base basis.
+LinearProgram base_lp(const ExactCell& base) {
+  LinearProgram lp(base.dimension);
+  for (const ExactCellRow& r : base.rows) lp.add_row_q(r.entries, sense_of(r.type), r.b);
+  return lp;
+}
+
 // Whether the base cell allows the pair a non-zero relative velocity inside the cone: the
 // feasibility of base, cone, g.w = 1, decided by LP and certified exactly (a witness or a
 // Farkas certificate); kUnknown when neither certificate could be confirmed.
-Compat compatible(const ExactCell& base, int i, int j, const Cone& c, long& lp_solves) {
+Compat compatible(LinearProgram& lp, int i, int j, const Cone& c, long& lp_solves) {
   const auto g = pointed_normal(c);
   if (!g) return Compat::kCompatible;  // {0} or not pointed: keep it (conservative)
-  LinearProgram lp(base.dimension);
-  auto sense = [](RowType t) {
-    return t == RowType::kEqual ? LpSense::kEqual : LpSense::kGreaterEqual;
-  };
-  for (const ExactCellRow& r : base.rows) lp.add_row_q(r.entries, sense(r.type), r.b);
+  const int mark = lp.checkpoint();
   ExactCell extra;
-  extra.dimension = base.dimension;
+  extra.dimension = lp.num_vars();
   add_cone_rows(extra, i, j, c);
-  for (const ExactCellRow& r : extra.rows) lp.add_row_q(r.entries, sense(r.type), r.b);
+  for (const ExactCellRow& r : extra.rows) lp.add_row_q(r.entries, sense_of(r.type), r.b);
   std::vector<std::pair<int, Q>> norm;
   if (sgn(g->x) != 0) {
     norm.emplace_back(2 * i, g->x);
@@ -446,11 +454,16 @@ Compat compatible(const ExactCell& base, int i, int j, const Cone& c, long& lp_s
   }
   lp.add_row_q(norm, LpSense::kEqual, Q(1));
   ++lp_solves;
-  const LpStatus st = lp.solve();
-  if (st == LpStatus::kOptimal && lp.exact_witness()) return Compat::kCompatible;
-  if (lp.exact_farkas()) return Compat::kIncompatible;
-  if (st != LpStatus::kOptimal && lp.exact_witness()) return Compat::kCompatible;
-  return Compat::kUnknown;
+  std::optional<QVector> witness;
+  const LpStatus st = lp.confirm_feasible(lp.solve(), witness);
+  Compat answer = Compat::kUnknown;
+  if (st == LpStatus::kOptimal) {
+    answer = Compat::kCompatible;
+  } else if (st == LpStatus::kInfeasible && lp.exact_farkas()) {
+    answer = Compat::kIncompatible;
+  }
+  lp.rollback(mark);
+  return answer;
 }
 
 }  // namespace
@@ -490,18 +503,24 @@ QueryResult oneshot_2d(const Assembly&, const Scene2& sc, const QueryOptions& op
   for (auto& d : disj) d.cones = pointed_cones(std::move(d.cones));
   for (bool changed = true; changed && !disj.empty();) {
     changed = false;
+    LinearProgram lp = base_lp(base);
     for (std::size_t q = 0; q < disj.size();) {
       const PairSpace2& pr = sc.pairs[disj[q].pair];
       std::vector<Cone> keep;
       for (const Cone& c : disj[q].cones) {
-        if (compatible(base, pr.i, pr.j, c, res.stats.lp_solves) != Compat::kIncompatible) {
+        if (compatible(lp, pr.i, pr.j, c, res.stats.lp_solves) != Compat::kIncompatible) {
           keep.push_back(c);
         }
       }
       if (keep.size() <= 1) {
         // One cone left: a conjunction. None: the pair must keep its relative position.
-        add_cone_rows(base, pr.i, pr.j,
-                      keep.empty() ? Cone{{}, {{Q(1), Q(0)}, {Q(0), Q(1)}}} : keep[0]);
+        const Cone fixed = keep.empty() ? Cone{{}, {{Q(1), Q(0)}, {Q(0), Q(1)}}} : keep[0];
+        const std::size_t first = base.rows.size();
+        add_cone_rows(base, pr.i, pr.j, fixed);
+        // The base grew: the kept LP grows with it (rows only added, so its basis stays valid).
+        for (std::size_t r = first; r < base.rows.size(); ++r) {
+          lp.add_row_q(base.rows[r].entries, sense_of(base.rows[r].type), base.rows[r].b);
+        }
         disj.erase(disj.begin() + static_cast<long>(q));
         changed = true;
         continue;

@@ -203,22 +203,6 @@ LinearProgram homogeneous_lp(const Prepared& p) {
   return lp;
 }
 
-// The exact answer behind a float "feasible": the exact witness, or, when none exists (the
-// float vertex was feasible only within tolerance and the exact simplex found the rows
-// infeasible), kInfeasible so that the caller takes the infeasible branch and certifies it.
-LpStatus confirm_feasible(LinearProgram& lp, LpStatus st, std::optional<QVector>& witness) {
-  witness.reset();
-  if (st != LpStatus::kOptimal) return st;
-  witness = lp.exact_witness();  // falls back to the exact simplex itself
-  if (witness) return LpStatus::kOptimal;
-  if (lp.solve_exact() == LpStatus::kOptimal) {
-    witness = lp.exact_witness();
-    if (witness) return LpStatus::kOptimal;
-    throw InternalError("exact simplex: feasible without a checkable point");
-  }
-  return LpStatus::kInfeasible;
-}
-
 // Table 4.1, steps 2 and 3 after full rank has been established (Lemma 10).
 void new_method_steps_2_3(const Prepared& p, const UnboundedOptions& opt, UnboundedResult& res) {
   const int d = p.d;
@@ -260,7 +244,7 @@ void new_method_steps_2_3(const Prepared& p, const UnboundedOptions& opt, Unboun
     return;
   }
   std::optional<QVector> x;
-  if (opt.exact_check) status = confirm_feasible(lp, status, x);
+  if (opt.exact_check) status = lp.confirm_feasible(status, x);
   if (status == LpStatus::kOptimal) {
     res.verdict = CellVerdict::kUnbounded;
     if (x && is_unbounded_direction(p, *x)) {
@@ -394,7 +378,7 @@ void run_simple(const Prepared& p, const UnboundedOptions& opt, UnboundedResult&
       }
       auto t_ex = Clock::now();
       std::optional<QVector> x;
-      if (opt.exact_check) status = confirm_feasible(lp, status, x);
+      if (opt.exact_check) status = lp.confirm_feasible(status, x);
       st.seconds_exact += since(t_ex);
       if (status == LpStatus::kOptimal) {
         res.verdict = CellVerdict::kUnbounded;
@@ -475,7 +459,7 @@ UnboundedResult test_unboundedness_exact(const ExactCell& cell, const UnboundedO
     std::optional<QVector> witness;
     if (opt.exact_check) {
       auto t_ex = Clock::now();
-      status = confirm_feasible(lp, status, witness);
+      status = lp.confirm_feasible(status, witness);
       res.stats.seconds_exact += since(t_ex);
     }
     if (status == LpStatus::kInfeasible) {
