@@ -78,9 +78,7 @@ CLI::App* setup_cell(CLI::App& app, CellCommandOptions& options) {
 
 int run_cell(const CellCommandOptions& options) {
   try {
-    tsep_context* raw_context = nullptr;
-    check(tsep_context_create(&raw_context));
-    ContextPtr context(raw_context);
+    ContextPtr context = make_context();
 
     tsep_cell* raw_cell = nullptr;
     check(tsep_cell_load_file(&raw_cell, context.get(), options.file.c_str()));

@@ -278,9 +278,7 @@ int run_check(const CheckCommandOptions& options) {
     return kUsage;
   }
   try {
-    tsep_context* raw_context = nullptr;
-    check(tsep_context_create(&raw_context));
-    ContextPtr context(raw_context);
+    ContextPtr context = make_context();
 
     tsep_assembly* raw_assembly = nullptr;
     check(tsep_assembly_load_file(&raw_assembly, context.get(), options.file.c_str()));

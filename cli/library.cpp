@@ -12,6 +12,12 @@ void check(int32_t status) {
   throw LibraryError{status, std::move(message)};
 }
 
+ContextPtr make_context() {
+  tsep_context* raw = nullptr;
+  check(tsep_context_create(&raw));
+  return ContextPtr(raw);
+}
+
 ExitCode exit_code_for(int32_t status) {
   switch (status) {
     case TSEP_ERROR_BAD_INPUT:

@@ -34,6 +34,9 @@ struct LibraryError {
 // Throws LibraryError unless status is TSEP_OK.
 void check(int32_t status);
 
+// A new library context (throws LibraryError): every subcommand starts with one.
+ContextPtr make_context();
+
 // Reads a count-then-fill byte getter: get(length*, buffer, capacity) is called for the length,
 // then to fill.
 template <class Get>

@@ -182,7 +182,8 @@ def cmd_full_stdout(tsep, cell):
     expect(err.startswith("tsep: error: ") and err.count("\n") == 1, f"stderr: {err!r}")
 
 
-def cmd_schema(schema_path, *files):
+def load_valid_documents(schema_path, files):
+    """The schema and the documents of files, each checked to be valid against it."""
     with open(schema_path, encoding="utf-8") as f:
         schema = json.load(f)
     expect(files, "no documents given")
@@ -193,6 +194,11 @@ def cmd_schema(schema_path, *files):
         errors = schema_check.validate(doc, schema)
         expect(not errors, f"{path}: " + "; ".join(errors))
         docs.append(doc)
+    return schema, docs
+
+
+def cmd_schema(schema_path, *files):
+    schema, docs = load_valid_documents(schema_path, files)
     # The validator must see real mistakes, or the check above proves nothing.
     unbounded = next(d for d in docs if d["verdict"] == "unbounded")
     bounded = next(d for d in docs if d["verdict"] != "unbounded")
@@ -346,16 +352,7 @@ def cmd_check_human(tsep, exit_code, lines, *args):
 
 
 def cmd_result_schema(schema_path, *files):
-    with open(schema_path, encoding="utf-8") as f:
-        schema = json.load(f)
-    expect(files, "no documents given")
-    docs = []
-    for path in files:
-        with open(path, encoding="utf-8") as f:
-            doc = json.load(f)
-        errors = schema_check.validate(doc, schema)
-        expect(not errors, f"{path}: " + "; ".join(errors))
-        docs.append(doc)
+    schema, docs = load_valid_documents(schema_path, files)
     separable = next(d for d in docs if d["verdict"] == "separable")
     stuck = next(d for d in docs if d["verdict"] == "not_separable")
     broken = []
