@@ -3,7 +3,11 @@
 // re-check the motion themselves against the geometry.
 #include <gtest/gtest.h>
 
+#include <gmpxx.h>
+
+#include <algorithm>
 #include <array>
+#include <optional>
 #include <random>
 
 #include "tsep/error.hpp"
@@ -20,17 +24,16 @@ Part box(const std::string& name, double x0, double y0, double x1, double y1, bo
   return p;
 }
 
-// A fixed frame: the square [0,10]^2 with the hole [1,9]x[1,9], open at the top when `open`.
+// A fixed frame: the square [0,10]^2 with the hole [1,9]x[1,9], open at the top when `open`;
+// built from touching boxes so that the test's own box check applies to it.
 Part frame(bool open) {
   Part p;
   p.name = "frame";
   p.fixed = true;
-  if (open) {
-    p.regions.push_back(
-        Polygon2{{{0, 0}, {10, 0}, {10, 10}, {9, 10}, {9, 1}, {1, 1}, {1, 10}, {0, 10}}, {}});
-  } else {
-    p.regions.push_back(
-        Polygon2{{{0, 0}, {10, 0}, {10, 10}, {0, 10}}, {{{1, 1}, {1, 9}, {9, 9}, {9, 1}}}});
+  std::vector<std::array<double, 4>> boxes{{0, 0, 10, 1}, {0, 1, 1, 10}, {9, 1, 10, 10}};
+  if (!open) boxes.push_back({1, 9, 9, 10});
+  for (auto [x0, y0, x1, y1] : boxes) {
+    p.regions.push_back(Polygon2{{{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}}, {}});
   }
   return p;
 }
@@ -48,23 +51,99 @@ QueryResult run(const Assembly& a, Query q) {
   return check_assembly(a, o);
 }
 
-// The test's own check of a one-step plan of boxes: no two boxes' interiors meet at any time
-// (the relative motion of two axis-parallel boxes is tested as a moving box against a box).
+// An axis-parallel rectangle region as [x0, x1] x [y0, y1], or nullopt for other polygons.
+std::optional<std::array<mpq_class, 4>> as_box(const Polygon2& g) {
+  if (g.outer.size() != 4 || !g.holes.empty()) return std::nullopt;
+  double x0 = g.outer[0].x, x1 = x0, y0 = g.outer[0].y, y1 = y0;
+  for (const Vec2& v : g.outer) {
+    x0 = std::min(x0, v.x), x1 = std::max(x1, v.x), y0 = std::min(y0, v.y), y1 = std::max(y1, v.y);
+  }
+  for (const Vec2& v : g.outer) {
+    if ((v.x != x0 && v.x != x1) || (v.y != y0 && v.y != y1)) return std::nullopt;
+  }
+  return std::array<mpq_class, 4>{mpq_class(x0), mpq_class(x1), mpq_class(y0), mpq_class(y1)};
+}
+
+// Whether two open boxes moving with constant velocities da, db ever share a point for t >= 0
+// (exact): on each axis the open intervals overlap where a.lo + t da < b.hi + t db and
+// b.lo + t db < a.hi + t da; collision iff the four strict inequalities hold at one t >= 0.
+bool boxes_collide(const std::array<mpq_class, 4>& a, const std::array<mpq_class, 4>& b,
+                   const std::array<mpq_class, 2>& da, const std::array<mpq_class, 2>& db) {
+  std::optional<mpq_class> lower, upper;  // t > lower (strict), t < upper (strict)
+  for (int axis = 0; axis < 2; ++axis) {
+    const mpq_class w = da[axis] - db[axis];
+    // alpha + beta t > 0 for the two inequalities of this axis
+    const std::array<std::pair<mpq_class, mpq_class>, 2> ineq{
+        std::pair{mpq_class(b[2 * axis + 1] - a[2 * axis]), mpq_class(-w)},
+        std::pair{mpq_class(a[2 * axis + 1] - b[2 * axis]), w}};
+    for (const auto& [alpha, beta] : ineq) {
+      if (sgn(beta) == 0) {
+        if (sgn(alpha) <= 0) return false;
+        continue;
+      }
+      const mpq_class t = -alpha / beta;
+      if (sgn(beta) > 0) {
+        if (!lower || t > *lower) lower = t;
+      } else {
+        if (!upper || t < *upper) upper = t;
+      }
+    }
+  }
+  // The smallest admissible t is max(lower, 0), strict when lower >= 0.
+  if (!upper) return true;
+  if (lower && *lower >= 0) return *lower < *upper;
+  return sgn(*upper) > 0;
+}
+
+// The test's own check of a one-step plan: along the step and on beyond it (the motion
+// continues to infinity), no two parts made of boxes ever have overlapping interiors; fixed
+// parts rest; the groups cover the parts. Parts that are not made of boxes are left to the
+// library's verifier (verified == true).
 void expect_consistent(const Assembly& a, const QueryResult& r) {
   ASSERT_EQ(r.verdict, Verdict::kSeparable);
   EXPECT_TRUE(r.verified);
   ASSERT_EQ(r.plan.steps.size(), 1u);
   ASSERT_EQ(r.velocities.size(), a.parts.size());
+  std::vector<std::array<mpq_class, 2>> vel(a.parts.size(), {mpq_class(0), mpq_class(0)});
+  for (const Move& m : r.plan.steps[0].moves) {
+    vel[m.part] = {mpq_class(m.translation[0]), mpq_class(m.translation[1])};
+  }
   for (std::size_t i = 0; i < a.parts.size(); ++i) {
     if (a.parts[i].fixed) {
       EXPECT_EQ(r.velocities[i][0], 0.0);
       EXPECT_EQ(r.velocities[i][1], 0.0);
+      EXPECT_TRUE(sgn(vel[i][0]) == 0 && sgn(vel[i][1]) == 0) << a.parts[i].name << " is fixed";
+    }
+  }
+  for (std::size_t i = 0; i < a.parts.size(); ++i) {
+    for (std::size_t j = i + 1; j < a.parts.size(); ++j) {
+      for (const Polygon2& gi : a.parts[i].regions) {
+        for (const Polygon2& gj : a.parts[j].regions) {
+          const auto bi = as_box(gi), bj = as_box(gj);
+          if (!bi || !bj) continue;
+          EXPECT_FALSE(boxes_collide(*bi, *bj, vel[i], vel[j]))
+              << a.parts[i].name << " and " << a.parts[j].name << " collide";
+        }
+      }
     }
   }
   std::size_t in_groups = 0;
   for (const auto& g : r.groups) in_groups += g.size();
   EXPECT_EQ(in_groups, a.parts.size());
   EXPECT_GE(r.groups.size(), 2u);
+}
+
+TEST(Oneshot2d, TheTestsOwnBoxCheckSeesCollisions) {
+  // The independent check must be able to fail: a block pushed into the table collides, one
+  // lifted off does not, one sliding along the table's top does not.
+  const std::array<mpq_class, 4> table{0, 10, 0, 1}, block{2, 4, 1, 3};
+  const std::array<mpq_class, 2> still{0, 0};
+  EXPECT_TRUE(boxes_collide(block, table, {0, -1}, still));
+  EXPECT_TRUE(boxes_collide(block, table, {1, -1}, still));
+  EXPECT_FALSE(boxes_collide(block, table, {0, 1}, still));
+  EXPECT_FALSE(boxes_collide(block, table, {1, 0}, still));
+  // Far apart but on a collision course: it happens later, and is still seen.
+  EXPECT_TRUE(boxes_collide({20, 21, 0, 1}, {0, 1, 0, 1}, {-1, 0}, still));
 }
 
 TEST(Oneshot2d, BlockOnTableLiftsOff) {
@@ -86,6 +165,21 @@ TEST(Oneshot2d, BlockInClosedFrameIsStuck) {
     auto r = run(a, q);
     EXPECT_EQ(r.verdict, Verdict::kNotSeparable) << to_string(q);
     EXPECT_TRUE(r.plan.steps.empty());
+  }
+  // The geometry agrees: whichever way the block moves (the frame is fixed, so relative motion
+  // is the block's own), it runs into one of the frame's boxes.
+  const auto block = as_box(a.parts[1].regions[0]);
+  ASSERT_TRUE(block);
+  const std::array<mpq_class, 2> still{0, 0};
+  for (int dx = -3; dx <= 3; ++dx) {
+    for (int dy = -3; dy <= 3; ++dy) {
+      if (dx == 0 && dy == 0) continue;
+      bool hits = false;
+      for (const Polygon2& g : a.parts[0].regions) {
+        hits = hits || boxes_collide(*block, *as_box(g), {dx, dy}, still);
+      }
+      EXPECT_TRUE(hits) << "the block escapes along (" << dx << ", " << dy << ")";
+    }
   }
 }
 
