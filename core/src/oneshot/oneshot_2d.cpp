@@ -335,12 +335,14 @@ std::vector<Cone> cones_of_arc(const DirectionArc& a) {
 }
 
 std::vector<Cone> cones_of(const PairSpace2& pr) {
+  // Every direction blocked: the relative velocity must be zero, as two equalities (the rank
+  // step of the unboundedness test decides them without an LP, unlike the three inequalities
+  // of the pair space's cone {0}).
+  if (pr.separating.empty()) return {Cone{{}, {{Q(1), Q(0)}, {Q(0), Q(1)}}}};
+  // Any other convex separate(i,j) (one arc of at most pi, or one direction) comes with its
+  // cone from the pair space; only the remaining pairs are cut into cones here.
+  if (pr.convex) return {Cone{pr.cone_normals, {}}};
   std::vector<Cone> out;
-  if (pr.separating.empty()) {
-    // Every direction blocked: the relative velocity must be zero.
-    out.push_back(Cone{{}, {{Q(1), Q(0)}, {Q(0), Q(1)}}});
-    return out;
-  }
   for (const DirectionArc& a : pr.separating) {
     for (Cone& c : cones_of_arc(a)) out.push_back(std::move(c));
   }
