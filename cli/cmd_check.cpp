@@ -161,8 +161,13 @@ std::string human_report(const tsep_result* result, const std::vector<std::strin
   }
   int32_t hands = -1;
   check(tsep_result_hands(&hands, result));
+  int32_t minimal = -1;
+  check(tsep_result_hands_minimal(&minimal, result));
   if (verdict == TSEP_VERDICT_SEPARABLE && hands >= 0) {
-    out += "hands: " + std::to_string(hands) + "\n";
+    out += "hands: " + std::to_string(hands);
+    if (minimal == 1) out += " (the fewest possible: proven)";
+    if (minimal == 0) out += " (the fewest not proven: a limit was hit)";
+    out += "\n";
   }
   int32_t group_count = 0;
   check(tsep_result_group_count(&group_count, result));
@@ -192,6 +197,11 @@ std::string human_report(const tsep_result* result, const std::vector<std::strin
          std::to_string(stats.door_tests) + ", visited " + std::to_string(stats.visited) +
          ", unboundedness tests " + std::to_string(stats.unboundedness_tests) + ", lp solves " +
          std::to_string(stats.lp_solves) + ", time " + ms(stats.seconds) + "\n";
+  if (query == "oneshot") {
+    out += "separated pairs (disjunctions): " + std::to_string(stats.disjunctions) +
+           ", left after the base-cell reduction: " + std::to_string(stats.disjunctions_left) +
+           "\n";
+  }
   return out;
 }
 
@@ -267,7 +277,10 @@ CLI::App* setup_check(CLI::App& app, CheckCommandOptions& options) {
          "--svg", options.svg,
          "Draw the assembly, the velocities and the parts along the plan into OUT.svg (2D)")
       ->type_name("OUT.svg");
-  cmd->add_flag("--min-hands", options.min_hands, "oneshot: prefer the fewest distinct velocities");
+  cmd->add_flag("--min-hands", options.min_hands,
+                "oneshot: the motion with the fewest distinct velocities, with the proof");
+  cmd->add_flag("--no-reduction", options.no_reduction,
+                "oneshot: skip the base-cell reduction of the disjunctions (for comparison)");
   return cmd;
 }
 
@@ -291,6 +304,7 @@ int run_check(const CheckCommandOptions& options) {
     query.time_limit = options.time_limit;
     query.max_cells = options.max_cells;
     query.min_hands = options.min_hands ? 1 : 0;
+    query.reduction = options.no_reduction ? 0 : 1;
     if (options.has_target) {
       query.target = resolve_part(assembly.get(), options.target, "--target", options.file);
     }

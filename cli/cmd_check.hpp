@@ -24,6 +24,7 @@ struct CheckCommandOptions {
   std::string plan_out;
   std::string svg;
   bool min_hands = false;
+  bool no_reduction = false;
 };
 
 // Registers the subcommand on app; the parsed values land in options.

@@ -64,6 +64,8 @@ tsep::QueryOptions query_options(const tsep_query_options& o, int32_t part_count
   q.target = o.target;
   require(o.min_hands == 0 || o.min_hands == 1, function, "options->min_hands is neither 0 nor 1");
   q.min_hands = o.min_hands == 1;
+  require(o.reduction == 0 || o.reduction == 1, function, "options->reduction is neither 0 nor 1");
+  q.reduction = o.reduction == 1;
   require(o.fixed_count >= 0, function, "options->fixed_count is negative");
   require(o.fixed_count == 0 || o.fixed_parts != nullptr, function, "options->fixed_parts is NULL");
   for (int32_t k = 0; k < o.fixed_count; ++k) {
@@ -109,6 +111,7 @@ int32_t tsep_query_options_init(tsep_query_options* options, size_t struct_size)
     defaults.min_hands = 0;
     defaults.fixed_parts = nullptr;
     defaults.fixed_count = 0;
+    defaults.reduction = 1;
     std::memcpy(options, &defaults, std::min(struct_size, sizeof(tsep_query_options)));
     return TSEP_OK;
   });
@@ -131,9 +134,13 @@ int32_t tsep_assembly_check(tsep_result** out, const tsep_assembly* assembly,
                                                 std::to_string(options->struct_size) +
                                                 "; call tsep_query_options_init first");
       }
-      given = *options;
-    } else {
-      tsep_query_options_init(&given, sizeof given);
+    }
+    // Defaults first, then the caller's fields as far as its struct reaches (an older caller's
+    // struct ends before the fields added later).
+    tsep_query_options_init(&given, sizeof given);
+    if (options != nullptr) {
+      std::memcpy(&given, options, std::min(options->struct_size, sizeof given));
+      given.struct_size = sizeof given;
     }
     const tsep::QueryOptions q = query_options(given, part_count, kFn);
     auto handle = std::make_unique<tsep_result>();
@@ -217,6 +224,16 @@ int32_t tsep_result_hands(int32_t* out, const tsep_result* result) {
     require(out != nullptr, kFn, "out is NULL");
     require(result != nullptr, kFn, "result is NULL");
     *out = result->result.hands < 0 ? -1 : result->result.hands;
+    return TSEP_OK;
+  });
+}
+
+int32_t tsep_result_hands_minimal(int32_t* out, const tsep_result* result) {
+  return guard([&] {
+    constexpr const char* kFn = "tsep_result_hands_minimal";
+    require(out != nullptr, kFn, "out is NULL");
+    require(result != nullptr, kFn, "result is NULL");
+    *out = result->result.hands < 0 ? -1 : result->result.hands_minimal;
     return TSEP_OK;
   });
 }
@@ -321,6 +338,9 @@ int32_t tsep_result_get_stats(tsep_result_stats* out, const tsep_result* result)
       out->unboundedness_tests = s.unboundedness_tests;
     if (size >= TSEP_FIELD_END(tsep_result_stats, lp_solves)) out->lp_solves = s.lp_solves;
     if (size >= TSEP_FIELD_END(tsep_result_stats, seconds)) out->seconds = s.seconds;
+    if (size >= TSEP_FIELD_END(tsep_result_stats, disjunctions)) out->disjunctions = s.disjunctions;
+    if (size >= TSEP_FIELD_END(tsep_result_stats, disjunctions_left))
+      out->disjunctions_left = s.disjunctions_left;
     return TSEP_OK;
   });
 }

@@ -38,9 +38,12 @@ QueryResult check_assembly(const Assembly& input, const QueryOptions& options) {
   if (options.query == Query::kOneshot && options.target >= 0) {
     throw UnsupportedError("a target part is not available yet with the oneshot query");
   }
-  if (options.min_hands) throw UnsupportedError("fewest hands is not available yet");
   r = options.query == Query::kSingle ? detail::single_2d(a, scene, options)
                                       : detail::oneshot_2d(a, scene, options);
+  // A single-handed motion has the fewest hands there are.
+  if (options.min_hands && options.query == Query::kSingle && r.verdict == Verdict::kSeparable) {
+    r.hands_minimal = 1;
+  }
   if (r.verdict == Verdict::kSeparable) {
     const std::string problem = detail::verify_plan_2d(scene, r);
     if (!problem.empty()) {

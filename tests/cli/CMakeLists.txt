@@ -90,8 +90,8 @@ set(_2d "${PROJECT_SOURCE_DIR}/examples/2d")
 set(_golden_check "${_golden}/check")
 set(_result_schema "${PROJECT_SOURCE_DIR}/docs/schema/tsep-result.schema.json")
 
-# Example assembly and its exit code for single and oneshot: 0 separable, 1 not separable
-# (examples/2d/README.md says why).
+# Example assembly and its exit code for single and oneshot (also for oneshot --min-hands, which
+# never changes the verdict): 0 separable, 1 not separable (examples/2d/README.md says why).
 set(_assemblies
   block_on_table:0:0 block_in_frame:1:1 open_frame_stack:0:0 two_wedges:0:0
   contract_example:1:1 two_hands:1:0 fig2_6a:0:0)
@@ -101,7 +101,8 @@ foreach(entry IN LISTS _assemblies)
   list(GET entry 0 name)
   list(GET entry 1 code_single)
   list(GET entry 2 code_oneshot)
-  foreach(query IN ITEMS single oneshot)
+  set(code_min_hands ${code_oneshot})
+  foreach(query IN ITEMS single oneshot min_hands)
     add_test(NAME cli.check.golden.${name}.${query}
       COMMAND ${_driver} check_golden ${_tsep} "${_2d}/${name}.json"
               "${_golden_check}/${name}.${query}.json" ${code_${query}} ${query}
@@ -126,9 +127,9 @@ add_test(NAME cli.check.target
 add_test(NAME cli.check.target_oneshot_unsupported
   COMMAND ${_driver} error ${_tsep} 64 "target part is not available yet" check "${_table}"
           --query oneshot --target block)
-add_test(NAME cli.check.min_hands_unsupported
-  COMMAND ${_driver} error ${_tsep} 64 "fewest hands is not available yet" check
-          "${_2d}/two_wedges.json" --query oneshot --min-hands)
+add_test(NAME cli.check.min_hands_human
+  COMMAND ${_driver} check_human ${_tsep} 0 "hands: 2 (the fewest possible: proven)"
+          "${_2d}/two_hands.json" --query oneshot --min-hands)
 # Within a tolerance of 0.5 the sunken block only touches the table.
 add_test(NAME cli.check.tolerance_makes_contact
   COMMAND ${_driver} check_run ${_tsep} 0 separable "${_data}/assembly_overlap.json"

@@ -310,9 +310,13 @@ VERDICT_EXIT = {"separable": 0, "not_separable": 1, "undecided": 2}
 def cmd_check_golden(tsep, assembly, golden, exit_code, query, schema_path):
     plan_path = os.path.join(os.environ.get("TMPDIR", "/tmp"),
                              f"tsep_plan_{os.getpid()}_{os.path.basename(golden)}")
+    # "min_hands": the oneshot query with --min-hands.
+    min_hands = query == "min_hands"
+    extra = ["--min-hands"] if min_hands else []
+    query = "oneshot" if min_hands else query
     try:
         rc, out, err = run([tsep, "check", assembly, "--query", query, "--json",
-                            "--plan-out", plan_path])
+                            "--plan-out", plan_path, *extra])
         doc = one_document(out, err, rc, exit_code)
         with open(plan_path, encoding="utf-8") as f:
             expect(f.read() == out, "the --plan-out file differs from stdout")
@@ -325,6 +329,10 @@ def cmd_check_golden(tsep, assembly, golden, exit_code, query, schema_path):
     expect(doc["query"] == query, f"query {doc['query']!r}")
     expect(VERDICT_EXIT[doc["verdict"]] == rc, "exit code and verdict disagree")
     check_plan(assembly, doc)
+    if min_hands and doc["verdict"] == "separable":
+        expect(doc["hands_minimal"] is True, "the fewest hands are not proven")
+    elif not min_hands:
+        expect(doc["hands_minimal"] is None, "hands_minimal without --min-hands")
     compare_golden(normalise(doc), golden)
 
 

@@ -376,7 +376,8 @@ namespace {
 TEST(Oneshot2d, BaseCellReducesTheSeparatedPair) {
   // Fig. 2.6 a: the fixed C lets A move only up and B only down; A and B are separated (a wall
   // between them), so their pair is a disjunction, but the base cell allows them only relative
-  // motions upwards: the reduction keeps one cone and a single unboundedness test decides.
+  // motions upwards, all of which separate them: the reduction drops the pair's constraints
+  // altogether and a single unboundedness test decides.
   Part c;
   c.name = "C";
   c.fixed = true;
@@ -388,7 +389,17 @@ TEST(Oneshot2d, BaseCellReducesTheSeparatedPair) {
   auto r = run(a, Query::kOneshot);
   expect_consistent(a, r);
   EXPECT_EQ(r.stats.unboundedness_tests, 1);
-  EXPECT_GE(r.stats.lp_solves, 3);     // the two cone tests of the reduction, then the cell
+  EXPECT_EQ(r.stats.disjunctions, 1);
+  EXPECT_EQ(r.stats.disjunctions_left, 0);
+  EXPECT_GE(r.stats.lp_solves, 2);  // the gap test of the reduction, then the cell
+  // Without the reduction the same answer, from the same single cell here (the base cell's
+  // direction happens to satisfy the disjunction), but the pair stays a disjunction.
+  QueryOptions o;
+  o.query = Query::kOneshot;
+  o.reduction = false;
+  auto plain = check_assembly(a, o);
+  EXPECT_EQ(plain.verdict, Verdict::kSeparable);
+  EXPECT_EQ(plain.stats.disjunctions_left, 1);
   EXPECT_GE(r.velocities[1][1], 0.0);  // A never moves down
   EXPECT_LE(r.velocities[2][1], 0.0);  // B never moves up
 }

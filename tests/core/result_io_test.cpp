@@ -58,8 +58,8 @@ TEST(ResultIo, ContractExampleDocument) {
   const ojson j = ojson::parse(text);
   EXPECT_EQ(keys(j), (std::vector<std::string>{"schema", "schema_version", "tool_version", "query",
                                                "dimension", "parts", "verdict", "reason", "groups",
-                                               "plan", "velocities", "hands", "disassembly",
-                                               "overlap", "verified", "stats"}));
+                                               "plan", "velocities", "hands", "hands_minimal",
+                                               "disassembly", "overlap", "verified", "stats"}));
   EXPECT_EQ(j["schema"], "tsep-result");
   EXPECT_EQ(j["schema_version"], 1);
   EXPECT_EQ(j["tool_version"], kVersionString);
@@ -75,6 +75,7 @@ TEST(ResultIo, ContractExampleDocument) {
             (std::vector<std::string>{"part", "translation"}));
   EXPECT_TRUE(j["velocities"].is_null());
   EXPECT_TRUE(j["hands"].is_null());
+  EXPECT_TRUE(j["hands_minimal"].is_null());
   EXPECT_TRUE(j["disassembly"].is_null());
   EXPECT_TRUE(j["overlap"].is_null());
   EXPECT_EQ(j["verified"], true);

@@ -226,6 +226,8 @@ typedef struct tsep_query_options {
   int32_t min_hands;          /* 1: oneshot with the fewest distinct velocities; default 0 */
   const int32_t* fixed_parts; /* borrowed for the call: parts held still besides the fixed ones */
   int32_t fixed_count;        /* entries of fixed_parts (default 0; fixed_parts may be NULL) */
+  int32_t reduction;          /* oneshot: 1 (default) base-cell reduction of the disjunctions
+                                 (2.2.4), 0 off (for comparison); added in 0.2 */
 } tsep_query_options;
 
 /* Fills *options with the defaults, as far as struct_size (the caller's sizeof) reaches; see
@@ -243,7 +245,7 @@ typedef struct tsep_result tsep_result;
  * names every overlapping pair and by how much). TSEP_ERROR_UNSUPPORTED: a query or dimension
  * this version cannot answer yet (the message says which are available).
  * TSEP_ERROR_INVALID_ARGUMENT: an unknown query, a NaN or infinite tolerance or time limit, a
- * negative limit, a part index out of range, min_hands neither 0 nor 1.
+ * negative limit, a part index out of range, min_hands or reduction neither 0 nor 1.
  * TSEP_ERROR_STRUCT_SIZE: options not initialised. TSEP_ERROR_INTERNAL: a plan failed its
  * independent exact verification (a bug). */
 TSEP_API int32_t tsep_assembly_check(tsep_result** out, const tsep_assembly* assembly,
@@ -267,6 +269,9 @@ TSEP_API int32_t tsep_result_part_count(int32_t* out, const tsep_result* result)
 /* Number of distinct non-zero velocities (oneshot, single); -1 for other queries and without a
  * plan. */
 TSEP_API int32_t tsep_result_hands(int32_t* out, const tsep_result* result);
+/* With min_hands: 1 when tsep_result_hands is the proven minimum, 0 when a limit stopped the
+ * proof (the motion is valid, fewer hands may exist); -1 without min_hands or without a plan. */
+TSEP_API int32_t tsep_result_hands_minimal(int32_t* out, const tsep_result* result);
 
 /* Groups of parts that are apart at the end of the plan (none unless separable). */
 TSEP_API int32_t tsep_result_group_count(int32_t* out, const tsep_result* result);
@@ -298,6 +303,8 @@ typedef struct tsep_result_stats {
   int64_t unboundedness_tests; /* cell tests (Chapter 4) */
   int64_t lp_solves;           /* LPs solved */
   double seconds;              /* wall time of the query */
+  int64_t disjunctions;        /* oneshot: pairs needing a disjunction (initially separated) */
+  int64_t disjunctions_left;   /* oneshot: of those, left after the base-cell reduction */
 } tsep_result_stats;
 
 /* Fills the fields of *out that fit in out->struct_size (which the caller sets); zeros where

@@ -34,6 +34,10 @@ struct QueryStats {
   long unboundedness_tests = 0;
   long lp_solves = 0;
   double seconds = 0.0;
+  // oneshot: pairs whose separating set is not convex (disjunctions of ONESHOT, the initially
+  // separated pairs) and how many of them are left after the base-cell reduction (2.2.4).
+  long disjunctions = 0;
+  long disjunctions_left = 0;
 };
 
 struct QueryOptions {
@@ -44,6 +48,7 @@ struct QueryOptions {
   std::vector<int> extra_fixed;  // parts held still in addition to the file's
   int target = -1;               // --target: only this part must come free
   bool min_hands = false;        // oneshot: fewest distinct non-zero velocities
+  bool reduction = true;         // oneshot: base-cell reduction of the disjunctions (2.2.4)
 };
 
 struct QueryResult {
@@ -54,6 +59,7 @@ struct QueryResult {
   Plan plan;
   std::vector<std::vector<double>> velocities;  // oneshot/single: one per part (else empty)
   int hands = -1;                               // -1: none
+  int hands_minimal = -1;  // min_hands: 1 hands is the proven minimum, 0 a limit stopped the proof
   bool verified = false;
   QueryStats stats;
 };

@@ -107,6 +107,8 @@ std::string result_json(const Assembly& assembly, const QueryResult& result) {
     j["velocities"] = std::move(v);
   }
   j["hands"] = result.hands < 0 ? ojson(nullptr) : ojson(result.hands);
+  // --min-hands: whether `hands` is the proven minimum (false: a limit stopped the proof).
+  j["hands_minimal"] = result.hands_minimal < 0 ? ojson(nullptr) : ojson(result.hands_minimal == 1);
   j["disassembly"] = nullptr;
   j["overlap"] = nullptr;
   j["verified"] = result.verified;
@@ -117,6 +119,10 @@ std::string result_json(const Assembly& assembly, const QueryResult& result) {
   stats["unboundedness_tests"] = result.stats.unboundedness_tests;
   stats["lp_solves"] = result.stats.lp_solves;
   stats["seconds"] = result.stats.seconds;
+  if (result.query == Query::kOneshot) {
+    stats["disjunctions"] = result.stats.disjunctions;
+    stats["disjunctions_left"] = result.stats.disjunctions_left;
+  }
   j["stats"] = std::move(stats);
   // Part names from CAD files need not be valid UTF-8: replace bad bytes instead of throwing.
   return j.dump(-1, ' ', false, ojson::error_handler_t::replace);

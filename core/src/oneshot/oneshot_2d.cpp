@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <map>
 #include <sstream>
 
@@ -307,31 +308,81 @@ QueryResult single_2d(const Assembly&, const Scene2& sc, const QueryOptions& opt
 
 namespace {
 
-// The convex cones whose union is an arc of directions (closed), each as normals n with the
-// cone = {x : n.x >= 0 for every n}, plus a flag for the line equality of a single direction.
+// A convex cone of relative velocities w = v_i - v_j: {w : n.w >= 0 for n in ge, n.w = 0 for
+// n in eq}.
 struct Cone {
-  std::vector<QPoint2> ge;  // n.x >= 0
-  std::vector<QPoint2> eq;  // n.x = 0
+  std::vector<QPoint2> ge;
+  std::vector<QPoint2> eq;
 };
 
-std::vector<Cone> cones_of_arc(const DirectionArc& a) {
-  if (a.full) return {Cone{}};
-  const QPoint2& f = a.from;
-  const QPoint2& t = a.to;
+QPoint2 perp(const QPoint2& a) { return {-a.y, a.x}; }   // perp(a).w = cross(a, w)
+QPoint2 rperp(const QPoint2& a) { return {a.y, -a.x}; }  // rperp(a).w = cross(w, a)
+
+// The counterclockwise arc from f to t: one direction, less than pi, exactly pi, more than pi.
+enum class ArcKind { kRay, kSmall, kHalf, kLarge };
+ArcKind kind_of(const QPoint2& f, const QPoint2& t) {
   const int c = sgn(cross(f, t));
-  if (c == 0 && sgn(dotp(f, t)) > 0) {
-    // A single direction d: the ray {s d : s >= 0}.
-    return {Cone{{f}, {{-f.y, f.x}}}};
+  if (c > 0) return ArcKind::kSmall;
+  if (c < 0) return ArcKind::kLarge;
+  return sgn(dotp(f, t)) > 0 ? ArcKind::kRay : ArcKind::kHalf;
+}
+
+// The closed cone of an arc of at most pi (or of one direction).
+Cone small_cone(const QPoint2& f, const QPoint2& t) {
+  switch (kind_of(f, t)) {
+    case ArcKind::kRay: return Cone{{f}, {perp(f)}};
+    case ArcKind::kHalf: return Cone{{perp(f)}, {}};
+    default: return Cone{{perp(f), rperp(t)}, {}};
   }
-  auto small = [](const QPoint2& s, const QPoint2& e) {
-    // An arc of at most pi from s to e: cross(s, x) >= 0 and cross(x, e) >= 0.
-    return Cone{{{-s.y, s.x}, {e.y, -e.x}}, {}};
+}
+
+// The alternatives whose union is a closed arc: the arc's cone, or for an arc of more than pi
+// the two half-planes (a1.w >= 0) or (a2.w >= 0) of the dissertation (2.2.1) whose union it is.
+std::vector<Cone> alternatives(const DirectionArc& a) {
+  if (kind_of(a.from, a.to) != ArcKind::kLarge) return {small_cone(a.from, a.to)};
+  return {Cone{{perp(a.from)}, {}}, Cone{{rperp(a.to)}, {}}};
+}
+
+// A region of relative velocities {w : n.w > 0 (strict), n.w >= 0 (ge), n.w = 0 (eq)}. Since
+// every constraint of the base cell is homogeneous, the base cell meets such a region iff it
+// meets it with n.w >= 1 for the strict rows (scale any solution): one LP.
+struct Region {
+  std::vector<QPoint2> strict, ge, eq;
+};
+
+// The non-zero directions of a closed arc as regions of pointed cones (each with a strict row
+// g.w > 0 that excludes w = 0): arcs of pi and more are cut into pieces of less than pi.
+std::vector<Region> nonzero_regions(const DirectionArc& a) {
+  auto pointed = [](const QPoint2& f, const QPoint2& t) {
+    if (kind_of(f, t) == ArcKind::kRay) return Region{{f}, {}, {perp(f)}};
+    return Region{{add(perp(f), rperp(t))}, {perp(f), rperp(t)}, {}};
   };
-  if (c > 0 || (c == 0 && sgn(dotp(f, t)) < 0)) return {small(f, t)};
-  // More than pi: split at m = -(f + t), which lies strictly inside the arc (f + t points into
-  // the blocked complement, an arc of less than pi).
-  const QPoint2 m = neg(add(f, t));
-  return {small(f, m), small(m, t)};
+  switch (kind_of(a.from, a.to)) {
+    case ArcKind::kRay:
+    case ArcKind::kSmall: return {pointed(a.from, a.to)};
+    case ArcKind::kHalf: {
+      const QPoint2 m = perp(a.from);
+      return {pointed(a.from, m), pointed(m, a.to)};
+    }
+    case ArcKind::kLarge: {
+      const QPoint2 m = neg(add(a.from, a.to));  // strictly inside the arc, less than pi from either end
+      return {pointed(a.from, m), pointed(m, a.to)};
+    }
+  }
+  return {};
+}
+
+// The open arc of directions strictly between g0 and g1 (counterclockwise) as regions; g0 and
+// g1 the same direction means everything but that direction.
+std::vector<Region> open_arc_regions(const QPoint2& g0, const QPoint2& g1) {
+  auto open_small = [](const QPoint2& f, const QPoint2& t) {
+    if (kind_of(f, t) == ArcKind::kHalf) return Region{{perp(f)}, {}, {}};
+    return Region{{perp(f), rperp(t)}, {}, {}};
+  };
+  const ArcKind kind = kind_of(g0, g1);
+  if (kind == ArcKind::kSmall || kind == ArcKind::kHalf) return {open_small(g0, g1)};
+  const QPoint2 m = kind == ArcKind::kRay ? neg(g0) : neg(add(g0, g1));
+  return {open_small(g0, m), Region{{m}, {}, {perp(m)}}, open_small(m, g1)};
 }
 
 std::vector<Cone> cones_of(const PairSpace2& pr) {
@@ -340,31 +391,35 @@ std::vector<Cone> cones_of(const PairSpace2& pr) {
   // of the pair space's cone {0}).
   if (pr.separating.empty()) return {Cone{{}, {{Q(1), Q(0)}, {Q(0), Q(1)}}}};
   // Any other convex separate(i,j) (one arc of at most pi, or one direction) comes with its
-  // cone from the pair space; only the remaining pairs are cut into cones here.
+  // cone from the pair space.
   if (pr.convex) return {Cone{pr.cone_normals, {}}};
   std::vector<Cone> out;
   for (const DirectionArc& a : pr.separating) {
-    for (Cone& c : cones_of_arc(a)) out.push_back(std::move(c));
+    for (Cone& c : alternatives(a)) out.push_back(std::move(c));
   }
   return out;
 }
 
+// Rows n.(v_i - v_j) (sense t, right-hand side b) appended to a list.
+void add_pair_row(std::vector<ExactCellRow>& rows, int i, int j, const QPoint2& n, RowType t,
+                  const Q& b) {
+  ExactCellRow r;
+  r.type = t;
+  r.b = b;
+  if (sgn(n.x) != 0) {
+    r.entries.emplace_back(2 * i, n.x);
+    r.entries.emplace_back(2 * j, -n.x);
+  }
+  if (sgn(n.y) != 0) {
+    r.entries.emplace_back(2 * i + 1, n.y);
+    r.entries.emplace_back(2 * j + 1, -n.y);
+  }
+  rows.push_back(std::move(r));
+}
+
 void add_cone_rows(ExactCell& cell, int i, int j, const Cone& cone) {
-  auto row = [&](const QPoint2& n, RowType t) {
-    ExactCellRow r;
-    r.type = t;
-    if (sgn(n.x) != 0) {
-      r.entries.emplace_back(2 * i, n.x);
-      r.entries.emplace_back(2 * j, -n.x);
-    }
-    if (sgn(n.y) != 0) {
-      r.entries.emplace_back(2 * i + 1, n.y);
-      r.entries.emplace_back(2 * j + 1, -n.y);
-    }
-    cell.rows.push_back(std::move(r));
-  };
-  for (const QPoint2& n : cone.ge) row(n, RowType::kGreaterEqual);
-  for (const QPoint2& n : cone.eq) row(n, RowType::kEqual);
+  for (const QPoint2& n : cone.ge) add_pair_row(cell.rows, i, j, n, RowType::kGreaterEqual, 0);
+  for (const QPoint2& n : cone.eq) add_pair_row(cell.rows, i, j, n, RowType::kEqual, 0);
 }
 
 bool full_pair(const PairSpace2& pr) {
@@ -386,75 +441,30 @@ double pair_distance(const PairSpace2& pr) {
   return best;
 }
 
-}  // namespace
-
-namespace {
-
-// A vector g with g.w > 0 for every non-zero w of a pointed cone (n1 + n2 for a sector below
-// pi, the direction itself for a ray); nullopt for a cone that is not pointed.
-std::optional<QPoint2> pointed_normal(const Cone& c) {
-  if (!c.eq.empty()) {
-    if (c.eq.size() == 1 && c.ge.size() == 1) return c.ge[0];  // a ray
-    return std::nullopt;                                       // {0}
-  }
-  if (c.ge.size() != 2) return std::nullopt;
-  if (sgn(cross(c.ge[0], c.ge[1])) == 0) return std::nullopt;  // a half-plane
-  return add(c.ge[0], c.ge[1]);
-}
-
-// Splits half-planes into two quarter-planes so that every cone is pointed (or {0}).
-std::vector<Cone> pointed_cones(std::vector<Cone> cones) {
-  std::vector<Cone> out;
-  for (Cone& c : cones) {
-    if (c.eq.empty() && c.ge.size() == 2 && sgn(cross(c.ge[0], c.ge[1])) == 0 &&
-        sgn(dotp(c.ge[0], c.ge[1])) > 0) {
-      // {n.w >= 0}: the quarter-planes on either side of n.
-      const QPoint2 n = c.ge[0];
-      const QPoint2 t{-n.y, n.x};  // along the boundary line
-      out.push_back(Cone{{n, t}, {}});
-      out.push_back(Cone{{n, neg(t)}, {}});
-    } else {
-      out.push_back(std::move(c));
-    }
-  }
-  return out;
-}
-
 enum class Compat { kCompatible, kIncompatible, kUnknown };
 
 LpSense sense_of(RowType t) {
   return t == RowType::kEqual ? LpSense::kEqual : LpSense::kGreaterEqual;
 }
 
-// The base cell as an LP, kept while the cones of the disjunctions are tested against it: each
-// test adds its rows after a checkpoint and rolls back, so it warm-starts from the base basis.
+// The base cell as an LP, kept while regions are tested against it: each test adds its rows
+// after a checkpoint and rolls back, so it warm-starts from the base basis.
 LinearProgram base_lp(const ExactCell& base) {
   LinearProgram lp(base.dimension);
   for (const ExactCellRow& r : base.rows) lp.add_row_q(r.entries, sense_of(r.type), r.b);
   return lp;
 }
 
-// Whether the base cell allows the pair a non-zero relative velocity inside the cone: the
-// feasibility of base, cone, g.w = 1, decided by LP and certified exactly (a witness or a
-// Farkas certificate); kUnknown when neither certificate could be confirmed.
-Compat compatible(LinearProgram& lp, int i, int j, const Cone& c, long& lp_solves) {
-  const auto g = pointed_normal(c);
-  if (!g) return Compat::kCompatible;  // {0} or not pointed: keep it (conservative)
+// Whether the base cell allows the pair (i, j) a relative velocity in the region, decided by
+// LP and certified exactly (a witness or a Farkas certificate); kUnknown when neither
+// certificate could be confirmed (callers then keep what they would have dropped).
+Compat meets(LinearProgram& lp, int i, int j, const Region& reg, long& lp_solves) {
   const int mark = lp.checkpoint();
-  ExactCell extra;
-  extra.dimension = lp.num_vars();
-  add_cone_rows(extra, i, j, c);
-  for (const ExactCellRow& r : extra.rows) lp.add_row_q(r.entries, sense_of(r.type), r.b);
-  std::vector<std::pair<int, Q>> norm;
-  if (sgn(g->x) != 0) {
-    norm.emplace_back(2 * i, g->x);
-    norm.emplace_back(2 * j, -g->x);
-  }
-  if (sgn(g->y) != 0) {
-    norm.emplace_back(2 * i + 1, g->y);
-    norm.emplace_back(2 * j + 1, -g->y);
-  }
-  lp.add_row_q(norm, LpSense::kEqual, Q(1));
+  std::vector<ExactCellRow> rows;
+  for (const QPoint2& n : reg.strict) add_pair_row(rows, i, j, n, RowType::kGreaterEqual, 1);
+  for (const QPoint2& n : reg.ge) add_pair_row(rows, i, j, n, RowType::kGreaterEqual, 0);
+  for (const QPoint2& n : reg.eq) add_pair_row(rows, i, j, n, RowType::kEqual, 0);
+  for (const ExactCellRow& r : rows) lp.add_row_q(r.entries, sense_of(r.type), r.b);
   ++lp_solves;
   std::optional<QVector> witness;
   const LpStatus st = lp.confirm_feasible(lp.solve(), witness);
@@ -468,12 +478,91 @@ Compat compatible(LinearProgram& lp, int i, int j, const Cone& c, long& lp_solve
   return answer;
 }
 
-}  // namespace
+bool misses_all(LinearProgram& lp, int i, int j, const std::vector<Region>& regs, long& n) {
+  return std::all_of(regs.begin(), regs.end(), [&](const Region& r) {
+    return meets(lp, i, j, r, n) == Compat::kIncompatible;
+  });
+}
 
-QueryResult oneshot_2d(const Assembly&, const Scene2& sc, const QueryOptions& opt) {
-  const auto t0 = Clock::now();
-  QueryResult res;
-  res.query = Query::kOneshot;
+// A separated pair's disjunction: the arcs of separate(i,j) still possible.
+struct Disjunction {
+  int pair;
+  std::vector<DirectionArc> arcs;
+  double distance;
+};
+
+// What the base cell leaves of a disjunction (2.2.4; the projection proj of the base cell into
+// the pair's space, intersected with separate(i,j), decided with cone LPs instead of computing
+// proj): kDrop when proj lies inside separate(i,j) (the pair can never collide, Fig. 2.6 a),
+// kConjunction with the cone when proj meets separate(i,j) in a convex set (Fig. 2.6 b), else
+// kKeep with the arcs that proj meets (Fig. 2.6 c).
+struct Reduced {
+  enum Kind { kDrop, kConjunction, kKeep } kind = kKeep;
+  Cone cone;
+  std::vector<DirectionArc> arcs;
+};
+
+Reduced reduce(LinearProgram& lp, const PairSpace2& pr, const std::vector<DirectionArc>& arcs,
+               long& n) {
+  const int i = pr.i, j = pr.j;
+  Reduced out;
+  // proj inside separate(i,j): proj meets none of the open gaps between the arcs (the arcs
+  // still listed; proj meets the dropped ones in w = 0 only).
+  bool gap_met = false;
+  for (std::size_t a = 0; a < arcs.size() && !gap_met; ++a) {
+    const QPoint2& g0 = arcs[a].to;
+    const QPoint2& g1 = arcs[(a + 1) % arcs.size()].from;
+    gap_met = !misses_all(lp, i, j, open_arc_regions(g0, g1), n);
+  }
+  if (!gap_met) {
+    out.kind = Reduced::kDrop;
+    return out;
+  }
+  for (const DirectionArc& a : arcs) {
+    if (!misses_all(lp, i, j, nonzero_regions(a), n)) out.arcs.push_back(a);
+  }
+  if (out.arcs.empty()) {
+    // proj meets separate(i,j) in w = 0 only: the pair keeps its relative position.
+    out.kind = Reduced::kConjunction;
+    out.cone = Cone{{}, {{Q(1), Q(0)}, {Q(0), Q(1)}}};
+    return out;
+  }
+  if (out.arcs.size() > 1) return out;
+  const DirectionArc& a = out.arcs[0];
+  if (kind_of(a.from, a.to) != ArcKind::kLarge) {
+    out.kind = Reduced::kConjunction;
+    out.cone = small_cone(a.from, a.to);
+    return out;
+  }
+  // One arc of more than pi, the union of H1 = {cross(f, w) >= 0} and H2 = {cross(w, t) >= 0}.
+  // proj meets it convexly iff proj misses H2 minus H1 (then the arc's part is proj n H1) or
+  // H1 minus H2; otherwise proj contains the whole gap and both sides of it.
+  const QPoint2 n1 = perp(a.from), n2 = rperp(a.to);
+  const bool only_h1 = misses_all(lp, i, j, {Region{{neg(n1)}, {n2}, {}}}, n);
+  const bool only_h2 = misses_all(lp, i, j, {Region{{neg(n2)}, {n1}, {}}}, n);
+  if (only_h1 || only_h2) {
+    out.kind = Reduced::kConjunction;
+    if (only_h1) out.cone.ge.push_back(n1);
+    if (only_h2) out.cone.ge.push_back(n2);
+  }
+  return out;
+}
+
+// One run of the m-handed search: Table 2.2 on the scene with extra homogeneous rows.
+struct OneshotRun {
+  std::optional<std::vector<QPoint2>> velocities;  // exact
+  bool limit = false;
+  long disjunctions = 0, disjunctions_left = 0;
+};
+
+bool over_limit(const QueryOptions& opt, Clock::time_point t0, const QueryStats& stats) {
+  return out_of_time(opt, t0) ||
+         (opt.max_cells > 0 && stats.unboundedness_tests >= opt.max_cells);
+}
+
+OneshotRun run_oneshot(const Scene2& sc, const QueryOptions& opt, Clock::time_point t0,
+                       const std::vector<ExactCellRow>& extra, QueryStats& stats) {
+  OneshotRun run;
   // Base cell: the fixed parts rest, the convex pairs (conjunctions) hold.
   ExactCell base;
   base.dimension = 2 * sc.k;
@@ -481,76 +570,64 @@ QueryResult oneshot_2d(const Assembly&, const Scene2& sc, const QueryOptions& op
     if (!sc.fixed[i]) continue;
     for (int c = 0; c < 2; ++c) base.rows.push_back({{{2 * i + c, Q(1)}}, RowType::kEqual, Q(0)});
   }
-  struct Disjunction {
-    int pair;
-    std::vector<Cone> cones;
-    double distance;
-  };
+  base.rows.insert(base.rows.end(), extra.begin(), extra.end());
   std::vector<Disjunction> disj;
   for (std::size_t p = 0; p < sc.pairs.size(); ++p) {
     const PairSpace2& pr = sc.pairs[p];
     if (full_pair(pr)) continue;
-    std::vector<Cone> cones = cones_of(pr);
-    if (cones.size() == 1) {
-      add_cone_rows(base, pr.i, pr.j, cones[0]);
+    if (pr.convex || pr.separating.empty()) {
+      add_cone_rows(base, pr.i, pr.j, cones_of(pr)[0]);
     } else {
-      disj.push_back({static_cast<int>(p), std::move(cones), pair_distance(pr)});
+      disj.push_back({static_cast<int>(p), pr.separating, pair_distance(pr)});
     }
   }
-  // Reduction by the base cell (2.2.4, Table 2.2 step 3): a cone of a disjunction in which the
-  // base cell allows the pair no non-zero relative velocity can be dropped (w = 0 lies in every
-  // cone); a disjunction left with one cone becomes a conjunction and joins the base cell,
-  // which may in turn reduce others. Repeated until nothing changes. Sound: no solution of the
-  // whole expression is lost, and every dropped cone is backed by an exact Farkas certificate.
-  for (auto& d : disj) d.cones = pointed_cones(std::move(d.cones));
-  for (bool changed = true; changed && !disj.empty();) {
+  run.disjunctions = static_cast<long>(disj.size());
+  // Reduction by the base cell (2.2.4, Table 2.2 step 3), repeated until nothing changes: a
+  // disjunction that became a conjunction joins the base cell, which may reduce others. Sound:
+  // no solution of the whole expression is lost, and every reduction rests on exact Farkas
+  // certificates.
+  for (bool changed = opt.reduction; changed && !disj.empty();) {
     changed = false;
     LinearProgram lp = base_lp(base);
     for (std::size_t q = 0; q < disj.size();) {
+      if (over_limit(opt, t0, stats)) break;
       const PairSpace2& pr = sc.pairs[disj[q].pair];
-      std::vector<Cone> keep;
-      for (const Cone& c : disj[q].cones) {
-        if (compatible(lp, pr.i, pr.j, c, res.stats.lp_solves) != Compat::kIncompatible) {
-          keep.push_back(c);
-        }
-      }
-      if (keep.size() <= 1) {
-        // One cone left: a conjunction. None: the pair must keep its relative position.
-        const Cone fixed = keep.empty() ? Cone{{}, {{Q(1), Q(0)}, {Q(0), Q(1)}}} : keep[0];
-        const std::size_t first = base.rows.size();
-        add_cone_rows(base, pr.i, pr.j, fixed);
-        // The base grew: the kept LP grows with it (rows only added, so its basis stays valid).
-        for (std::size_t r = first; r < base.rows.size(); ++r) {
-          lp.add_row_q(base.rows[r].entries, sense_of(base.rows[r].type), base.rows[r].b);
-        }
-        disj.erase(disj.begin() + static_cast<long>(q));
-        changed = true;
+      Reduced r = reduce(lp, pr, disj[q].arcs, stats.lp_solves);
+      if (r.kind == Reduced::kKeep) {
+        if (r.arcs.size() < disj[q].arcs.size()) changed = true;
+        disj[q].arcs = std::move(r.arcs);
+        ++q;
         continue;
       }
-      if (keep.size() < disj[q].cones.size()) changed = true;
-      disj[q].cones = std::move(keep);
-      ++q;
+      if (r.kind == Reduced::kConjunction) {
+        const std::size_t first = base.rows.size();
+        add_cone_rows(base, pr.i, pr.j, r.cone);
+        // The base grew: the kept LP grows with it (rows only added, so its basis stays valid).
+        for (std::size_t k = first; k < base.rows.size(); ++k) {
+          lp.add_row_q(base.rows[k].entries, sense_of(base.rows[k].type), base.rows[k].b);
+        }
+      }
+      disj.erase(disj.begin() + static_cast<long>(q));
+      changed = true;
     }
   }
+  run.disjunctions_left = static_cast<long>(disj.size());
   std::stable_sort(disj.begin(), disj.end(), [](const Disjunction& a, const Disjunction& b) {
     return a.distance < b.distance;
   });
-  std::optional<std::vector<QPoint2>> found;
-  bool limit = false;
   // Depth-first over the violated disjunctions only: a node's cell is tested; if its direction
   // satisfies every remaining disjunction the search is over, else every solution inside the
-  // cell lies in one of the cones of the first violated disjunction, which are branched on
-  // (complete: the union of the children is the cell intersected with that disjunction).
+  // cell lies in one of the alternatives of the first violated disjunction, which are branched
+  // on (complete: the union of the children is the cell intersected with that disjunction).
   std::function<bool(ExactCell&, std::vector<char>&)> dfs = [&](ExactCell& cell,
                                                                 std::vector<char>& used) -> bool {
-    if (out_of_time(opt, t0) ||
-        (opt.max_cells > 0 && res.stats.unboundedness_tests >= opt.max_cells)) {
-      limit = true;
+    if (over_limit(opt, t0, stats)) {
+      run.limit = true;
       return false;
     }
-    ++res.stats.unboundedness_tests;  // one per node of the branch-and-bound tree
+    ++stats.unboundedness_tests;  // one per node of the branch-and-bound tree
     UnboundedResult u = test_unboundedness_exact(cell, {});
-    res.stats.lp_solves += u.stats.lp_solves;
+    stats.lp_solves += u.stats.lp_solves;
     if (u.verdict != CellVerdict::kUnbounded) return false;
     std::vector<QPoint2> vel(sc.k);
     for (int i = 0; i < sc.k; ++i) {
@@ -566,29 +643,115 @@ QueryResult oneshot_2d(const Assembly&, const Scene2& sc, const QueryOptions& op
       }
     }
     if (violated < 0) {
-      found = vel;
+      run.velocities = vel;
       return true;
     }
     used[violated] = 1;
     const PairSpace2& pr = sc.pairs[disj[violated].pair];
-    for (const Cone& c : disj[violated].cones) {
-      const std::size_t mark = cell.rows.size();
-      add_cone_rows(cell, pr.i, pr.j, c);
-      const bool ok = dfs(cell, used);
-      cell.rows.resize(mark);
-      if (ok || limit) {
-        used[violated] = 0;
-        return ok;
+    bool ok = false;
+    for (const DirectionArc& arc : disj[violated].arcs) {
+      for (const Cone& c : alternatives(arc)) {
+        const std::size_t mark = cell.rows.size();
+        add_cone_rows(cell, pr.i, pr.j, c);
+        ok = dfs(cell, used);
+        cell.rows.resize(mark);
+        if (ok || run.limit) break;
       }
+      if (ok || run.limit) break;
     }
     used[violated] = 0;
-    return false;
+    return ok;
   };
+  if (over_limit(opt, t0, stats)) {
+    run.limit = true;
+    return run;
+  }
   std::vector<char> used(disj.size(), 0);
   dfs(base, used);
-  res.stats.seconds = since(t0);
-  if (!found) {
-    if (limit) {
+  return run;
+}
+
+int hands_of(const std::vector<QPoint2>& vel) {
+  std::vector<QPoint2> distinct;
+  for (const QPoint2& v : vel) {
+    if (is_zero(v)) continue;
+    if (std::none_of(distinct.begin(), distinct.end(), [&](const QPoint2& d) { return same(d, v); })) {
+      distinct.push_back(v);
+    }
+  }
+  return static_cast<int>(distinct.size());
+}
+
+// A one-shot motion with at most m hands (m >= 2), or nullopt when there is none (exhaustive,
+// exact) or a limit was hit (limit set). Depth first over the assignments of the parts to the
+// resting class 0 and the moving classes 1..m (classes opened in order, so that no assignment
+// is tried twice under another labelling); parts of one class share one velocity. Every node
+// runs the m-handed search with these equalities: no motion prunes the subtree, a motion with
+// at most m hands ends the search. A complete assignment leaves at most m non-zero velocities,
+// so the search is complete.
+std::optional<std::vector<QPoint2>> fewer_hands(const Scene2& sc, const QueryOptions& opt,
+                                                Clock::time_point t0, int m, QueryStats& stats,
+                                                bool& limit) {
+  std::vector<int> order;
+  for (int i = 0; i < sc.k; ++i) {
+    if (!sc.fixed[i]) order.push_back(i);
+  }
+  std::vector<int> cls(sc.k, -1), rep(m + 1, -1);
+  for (int i = 0; i < sc.k; ++i) {
+    if (sc.fixed[i]) cls[i] = 0;
+  }
+  std::function<std::optional<std::vector<QPoint2>>(std::size_t, int)> dfs =
+      [&](std::size_t pos, int used) -> std::optional<std::vector<QPoint2>> {
+    std::vector<ExactCellRow> rows;
+    for (std::size_t q = 0; q < pos; ++q) {
+      const int a = order[q];
+      if (cls[a] > 0 && rep[cls[a]] == a) continue;  // the class's velocity itself is free
+      for (int c = 0; c < 2; ++c) {
+        // v_a = 0 (resting) or v_a = v_rep (the first part of its class).
+        ExactCellRow r;
+        r.type = RowType::kEqual;
+        r.entries.emplace_back(2 * a + c, Q(1));
+        if (cls[a] > 0) r.entries.emplace_back(2 * rep[cls[a]] + c, Q(-1));
+        rows.push_back(std::move(r));
+      }
+    }
+    OneshotRun run = run_oneshot(sc, opt, t0, rows, stats);
+    if (run.limit) {
+      limit = true;
+      return std::nullopt;
+    }
+    if (!run.velocities) return std::nullopt;
+    if (hands_of(*run.velocities) <= m) return run.velocities;
+    if (pos == order.size()) {
+      throw InternalError("fewest hands: a complete assignment with more than m velocities");
+    }
+    const int a = order[pos];
+    for (int c = 0; c <= std::min(used, m); ++c) {
+      cls[a] = c;
+      const bool opened = c == used;
+      if (opened) rep[c] = a;
+      auto found = dfs(pos + 1, opened ? used + 1 : used);
+      if (opened) rep[c] = -1;
+      cls[a] = -1;
+      if (found || limit) return found;
+    }
+    return std::nullopt;
+  };
+  return dfs(0, 1);
+}
+
+}  // namespace
+
+QueryResult oneshot_2d(const Assembly& assembly, const Scene2& sc, const QueryOptions& opt) {
+  const auto t0 = Clock::now();
+  QueryResult res;
+  res.query = Query::kOneshot;
+  OneshotRun run = run_oneshot(sc, opt, t0, {}, res.stats);
+  res.stats.disjunctions = run.disjunctions;
+  res.stats.disjunctions_left = run.disjunctions_left;
+  if (!run.velocities) {
+    res.stats.seconds = since(t0);
+    if (run.limit) {
       res.verdict = Verdict::kUndecided;
       res.reason = opt.max_cells > 0 && res.stats.unboundedness_tests >= opt.max_cells
                        ? "cell_limit"
@@ -598,7 +761,44 @@ QueryResult oneshot_2d(const Assembly&, const Scene2& sc, const QueryOptions& op
     }
     return res;
   }
-  auto vel = double_velocities(sc, *found);
+  std::vector<QPoint2> best = *run.velocities;
+  if (opt.min_hands) {
+    // Fewest hands: a motion with h hands is known; look for one with at most h - 1 until
+    // there is none (then h is the minimum: no motion with h - 1 means none with fewer) or a
+    // limit is hit (then h is only an upper bound). One hand is the single-handed query.
+    bool proven = false;
+    for (bool limit = false; !limit;) {
+      const int h = hands_of(best);
+      if (h <= 1) {
+        proven = true;
+        break;
+      }
+      std::optional<std::vector<QPoint2>> fewer;
+      if (h == 2) {
+        QueryOptions o1 = opt;
+        o1.query = Query::kSingle;
+        QueryResult one = single_2d(assembly, sc, o1);
+        if (one.verdict == Verdict::kUndecided) {
+          limit = true;
+        } else if (one.verdict == Verdict::kSeparable) {
+          fewer.emplace();
+          for (const auto& v : one.velocities) {
+            fewer->push_back({to_rational(v[0]), to_rational(v[1])});
+          }
+        }
+      } else {
+        fewer = fewer_hands(sc, opt, t0, h - 1, res.stats, limit);
+      }
+      if (limit) break;
+      if (!fewer) {
+        proven = true;
+        break;
+      }
+      best = *fewer;
+    }
+    res.hands_minimal = proven ? 1 : 0;
+  }
+  auto vel = double_velocities(sc, best);
   if (!vel) throw InternalError("oneshot: no double velocities for the exact direction");
   res.verdict = Verdict::kSeparable;
   fill_motion(sc, *vel, res);
