@@ -1083,7 +1083,7 @@ TEST(AssemblyArguments, BadValuesAreInvalidArgument) {
   // Every options field is checked and named.
   const int32_t bad_part[1] = {2};
   const int32_t good_part[1] = {1};
-  std::vector<tsep_query_options> bad(10, query_options(TSEP_QUERY_SINGLE));
+  std::vector<tsep_query_options> bad(11, query_options(TSEP_QUERY_SINGLE));
   bad[0].query = 6;
   bad[1].query = -1;
   bad[2].tolerance = std::numeric_limits<double>::quiet_NaN();
@@ -1096,6 +1096,7 @@ TEST(AssemblyArguments, BadValuesAreInvalidArgument) {
   bad[8].fixed_count = 1;
   bad[9].fixed_parts = nullptr;
   bad[9].fixed_count = 1;
+  bad[10].reduction = 2;
   for (size_t k = 0; k < bad.size(); ++k) {
     SCOPED_TRACE(k);
     tsep_result* r = reinterpret_cast<tsep_result*>(context.get());
@@ -1135,6 +1136,7 @@ TEST(AssemblyArguments, QueryOptionsInitSetsSizeAndDefaults) {
   EXPECT_EQ(options.min_hands, 0);
   EXPECT_EQ(options.fixed_parts, nullptr);
   EXPECT_EQ(options.fixed_count, 0);
+  EXPECT_EQ(options.reduction, 1);
 
   // An older client's struct that ends after struct_size: nothing past it is written.
   struct {
@@ -1161,6 +1163,14 @@ TEST(AssemblyArguments, QueryOptionsStructSizeIsChecked) {
   EXPECT_EQ(tsep_assembly_check(&result, a.get(), &options), TSEP_ERROR_STRUCT_SIZE);
   EXPECT_NE(std::string(tsep_last_error_message()).find("tsep_query_options_init"),
             std::string::npos);
+  // A client of the first version: its struct ends after fixed_count, so the later fields
+  // (reduction) are not read but take their defaults, whatever lies beyond the struct.
+  options.struct_size = offsetof(tsep_query_options, fixed_count) + sizeof options.fixed_count;
+  options.reduction = 7;
+  ASSERT_EQ(tsep_assembly_check(&result, a.get(), &options), TSEP_OK);
+  QueryResultPtr first_version(result);
+  EXPECT_EQ(int_of(tsep_result_verdict, result), TSEP_VERDICT_SEPARABLE);
+  options.reduction = 1;
   // A newer client's larger struct is accepted.
   options.struct_size = sizeof options + 64;
   ASSERT_EQ(tsep_assembly_check(&result, a.get(), &options), TSEP_OK);
@@ -1194,6 +1204,31 @@ TEST(AssemblyArguments, ResultStatsFillOnlyWhatFits) {
   EXPECT_GE(stats.visited, 0);
   EXPECT_GE(stats.lp_solves, 0);
   EXPECT_GE(stats.seconds, 0.0);
+  EXPECT_EQ(stats.disjunctions, 0);  // the block and the frame are not separated
+  EXPECT_EQ(stats.disjunctions_left, 0);
+}
+
+TEST(AssemblyQuery, FewestHandsAreReportedAsProven) {
+  ContextPtr context = make_context();
+  AssemblyPtr a = block_on_table(context.get());
+  QueryResultPtr plain = run_query(a.get(), TSEP_QUERY_ONESHOT);
+  EXPECT_EQ(int_of(tsep_result_hands_minimal, plain.get()), -1);  // not asked
+  tsep_query_options options = query_options(TSEP_QUERY_ONESHOT);
+  options.min_hands = 1;
+  tsep_result* raw = nullptr;
+  ASSERT_EQ(tsep_assembly_check(&raw, a.get(), &options), TSEP_OK);
+  QueryResultPtr fewest(raw);
+  EXPECT_EQ(int_of(tsep_result_hands, fewest.get()), 1);
+  EXPECT_EQ(int_of(tsep_result_hands_minimal, fewest.get()), 1);
+  int32_t i32 = 0;
+  EXPECT_INVALID(tsep_result_hands_minimal(nullptr, fewest.get()));
+  EXPECT_INVALID(tsep_result_hands_minimal(&i32, nullptr));
+  // Not separable: no hands, nothing to be minimal.
+  AssemblyPtr stuck = block_in_frame(context.get());
+  ASSERT_EQ(tsep_assembly_check(&raw, stuck.get(), &options), TSEP_OK);
+  QueryResultPtr none(raw);
+  EXPECT_EQ(int_of(tsep_result_hands, none.get()), -1);
+  EXPECT_EQ(int_of(tsep_result_hands_minimal, none.get()), -1);
 }
 
 TEST(AssemblyCountThenFill, NamesGroupsVelocitiesAndText) {

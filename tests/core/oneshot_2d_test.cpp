@@ -404,5 +404,48 @@ TEST(Oneshot2d, BaseCellReducesTheSeparatedPair) {
   EXPECT_LE(r.velocities[2][1], 0.0);  // B never moves up
 }
 
+
+TEST(Oneshot2d, ReductionDropsAPairWhoseAllowedDirectionsStraddleTheArcsMiddle) {
+  // The fixed C has a V-notch opening to the left, filled by the triangle A: A can only leave
+  // to the left, within about 31 degrees of (-1, 0). The fixed B lies far to the right of C, so
+  // A and B are separated: separate(A, B) is everything but a narrow gap towards B. The base
+  // cell's projection (A's cone) lies inside separate(A, B) around the middle of the arc, so the
+  // pair can never collide and its disjunction is dropped (a split of the arc at its middle
+  // into two cones would have kept both). The fixed pair (C, B) is dropped as well.
+  Part c;
+  c.name = "C";
+  c.fixed = true;
+  c.regions.push_back(Polygon2{{{0, -3}, {10, -3}, {10, 3}, {0, 3}, {5, 0}}, {}});
+  Part a_part;
+  a_part.name = "A";
+  a_part.regions.push_back(Polygon2{{{0, 3}, {0, -3}, {5, 0}}, {}});
+  Assembly a = make({c, a_part, box("B", 12, -1, 14, 1, true)});
+  auto r = run(a, Query::kOneshot);
+  ASSERT_EQ(r.verdict, Verdict::kSeparable);
+  EXPECT_TRUE(r.verified);
+  EXPECT_EQ(r.stats.disjunctions, 2);
+  EXPECT_EQ(r.stats.disjunctions_left, 0);
+  EXPECT_EQ(r.stats.unboundedness_tests, 1);
+  EXPECT_LT(r.velocities[1][0], 0.0);  // A leaves to the left
+  EXPECT_LE(std::abs(r.velocities[1][1]) * 5.0, -r.velocities[1][0] * 3.0);  // inside the V
+}
+
+TEST(Oneshot2d, FewestHandsOfFreeBlocksIsOne) {
+  // Three free blocks on a fixed table, pairwise separated: any one of them leaves alone, so
+  // the fewest hands are one, whatever the first motion found had.
+  Assembly a = make({box("table", 0, 0, 12, 1, true), box("a", 1, 1, 3, 3), box("b", 4, 1, 6, 3),
+                     box("c", 7, 1, 9, 2)});
+  QueryOptions o;
+  o.query = Query::kOneshot;
+  o.min_hands = true;
+  auto r = check_assembly(a, o);
+  expect_consistent(a, r);
+  EXPECT_EQ(r.hands, 1);
+  EXPECT_EQ(r.hands_minimal, 1);
+  auto plain = run(a, Query::kOneshot);
+  EXPECT_EQ(plain.hands_minimal, -1);
+  EXPECT_GE(plain.hands, 1);
+}
+
 }  // namespace
 }  // namespace tsep
