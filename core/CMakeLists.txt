@@ -6,6 +6,7 @@ add_library(tsep_core STATIC
   src/lp/linear_program.cpp
   src/unbounded/unbounded.cpp
   src/unbounded/cell.cpp
+  src/unbounded/double_direction.cpp
   src/io/cell_io.cpp
 )
 add_library(tsep::core ALIAS tsep_core)

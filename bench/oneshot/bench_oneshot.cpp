@@ -53,6 +53,7 @@ struct Run {
   tsep::Query query;
   bool reduction;
   bool min_hands;
+  bool naive = false;  // every cell of the disjunctive normal form instead of branch and bound
 };
 
 void measure(std::ostream& out, const std::string& family, const tsep::Assembly& a,
@@ -61,12 +62,15 @@ void measure(std::ostream& out, const std::string& family, const tsep::Assembly&
   o.query = run.query;
   o.reduction = run.reduction;
   o.min_hands = run.min_hands;
+  o.branch_and_bound = !run.naive;
+  o.time_limit = 600.0;
   const auto t0 = std::chrono::steady_clock::now();
   const tsep::QueryResult r = tsep::check_assembly(a, o);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   out << "{\"family\":\"" << family << "\",\"k\":" << a.parts.size() << ",\"query\":\""
       << tsep::to_string(run.query) << "\",\"reduction\":" << (run.reduction ? "true" : "false")
-      << ",\"min_hands\":" << (run.min_hands ? "true" : "false") << ",\"verdict\":\""
+      << ",\"min_hands\":" << (run.min_hands ? "true" : "false")
+      << ",\"search\":\"" << (run.naive ? "naive_dnf" : "branch_and_bound") << "\",\"verdict\":\""
       << tsep::to_string(r.verdict) << "\",\"verified\":" << (r.verified ? "true" : "false")
       << ",\"hands\":" << r.hands << ",\"hands_minimal\":" << r.hands_minimal
       << ",\"disjunctions\":" << r.stats.disjunctions
@@ -113,6 +117,9 @@ int main(int argc, char** argv) {
                            {tsep::Query::kOneshot, true, false},
                            {tsep::Query::kOneshot, false, false}};
   if (min_hands) runs.push_back({tsep::Query::kOneshot, true, true});
+  std::vector<Run> file_runs = runs;
+  file_runs.push_back({tsep::Query::kOneshot, false, false, true});
+  file_runs.push_back({tsep::Query::kOneshot, true, false, true});
   try {
     for (int k = 2; k <= max_k; k *= 2) {
       const tsep::Assembly a = chevrons(k);
@@ -120,7 +127,7 @@ int main(int argc, char** argv) {
     }
     for (const std::string& f : files) {
       const tsep::Assembly a = tsep::read_assembly_file(f);
-      for (const Run& r : runs) measure(out, base_name(f), a, r);
+      for (const Run& r : file_runs) measure(out, base_name(f), a, r);
     }
   } catch (const std::exception& e) {
     std::cerr << "tsep_bench_oneshot: " << e.what() << "\n";

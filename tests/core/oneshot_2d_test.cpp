@@ -305,7 +305,8 @@ TEST(Oneshot2d, TwoHandsNeeded) {
 
 TEST(Oneshot2d, QueriesNotYetAvailableAreRefused) {
   Assembly a = make({box("table", 0, 0, 10, 1, true), box("block", 2, 1, 4, 3)});
-  EXPECT_THROW(run(a, Query::kSequence), UnsupportedError);
+  EXPECT_THROW(run(a, Query::kDisassemble), UnsupportedError);
+  EXPECT_THROW(run(a, Query::kExpand), UnsupportedError);
   Assembly one = make({box("only", 0, 0, 1, 1)});
   auto r = run(one, Query::kOneshot);
   EXPECT_EQ(r.verdict, Verdict::kSeparable);
@@ -445,6 +446,22 @@ TEST(Oneshot2d, FewestHandsOfFreeBlocksIsOne) {
   auto plain = run(a, Query::kOneshot);
   EXPECT_EQ(plain.hands_minimal, -1);
   EXPECT_GE(plain.hands, 1);
+}
+
+
+TEST(Oneshot2d, StraightChannelOpenAtBothEndsIsAConjunction) {
+  // A block between two fixed rails can leave to the left or to the right: separate(block,
+  // rails) is two opposite directions, whose cone with w = 0 is a line, so the pair is a
+  // conjunction (n.w = 0), not a disjunction.
+  Part rails = box("rails", 0, 0, 10, 1, true);
+  rails.regions.push_back(Polygon2{{{0, 3}, {10, 3}, {10, 4}, {0, 4}}, {}});
+  Assembly a = make({rails, box("block", 2, 1, 4, 3)});
+  auto r = run(a, Query::kOneshot);
+  expect_consistent(a, r);
+  EXPECT_EQ(r.stats.disjunctions, 0);
+  EXPECT_EQ(r.stats.unboundedness_tests, 1);
+  EXPECT_EQ(r.velocities[1][1], 0.0);  // along the channel
+  EXPECT_NE(r.velocities[1][0], 0.0);
 }
 
 }  // namespace

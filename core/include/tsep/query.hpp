@@ -49,6 +49,8 @@ struct QueryOptions {
   int target = -1;               // --target: only this part must come free
   bool min_hands = false;        // oneshot: fewest distinct non-zero velocities
   bool reduction = true;         // oneshot: base-cell reduction of the disjunctions (2.2.4)
+  bool branch_and_bound = true;  // oneshot: false = test every cell of the disjunctive normal
+                                 // form (the naive approach, for benchmarks only)
 };
 
 struct QueryResult {

@@ -12,6 +12,7 @@
 #include "lp/linear_program.hpp"
 #include "oneshot/scene_2d.hpp"
 #include "tsep/error.hpp"
+#include "unbounded/double_direction.hpp"
 #include "unbounded/exact_cell.hpp"
 
 namespace tsep::detail {
@@ -179,23 +180,39 @@ QueryResult single_2d(const Assembly&, const Scene2& sc, const QueryOptions& opt
   }
   std::sort(crit.begin(), crit.end(), angle_less);
   crit.erase(std::unique(crit.begin(), crit.end(), same_direction), crit.end());
-  // Candidates: one direction inside each open region first (its doubles are robust), then the
-  // critical directions themselves.
-  std::vector<QPoint2> cand;
+  // Candidates: one direction inside each open region first, then the critical directions
+  // themselves. A region's candidate may be any direction strictly inside it (the blocking graph
+  // is constant there), so it is rounded to doubles and kept if still inside; a critical
+  // direction must be exact: its primitive integer vector, when that is a double vector.
+  struct Candidate {
+    QPoint2 u;
+    bool region;
+    QPoint2 lo, hi;  // region: strictly between lo and hi (counterclockwise); lo == hi: all but lo
+  };
+  std::vector<Candidate> cand;
   if (crit.empty()) {
-    cand.push_back({Q(1), Q(0)});
+    cand.push_back({{Q(1), Q(0)}, false, {}, {}});
   } else {
     for (std::size_t a = 0; a < crit.size(); ++a) {
       const QPoint2& c0 = crit[a];
       const QPoint2& c1 = crit[(a + 1) % crit.size()];
       if (crit.size() > 1 && sgn(cross(c0, c1)) > 0) {
-        cand.push_back(add(c0, c1));  // strictly between two directions less than pi apart
+        cand.push_back({add(c0, c1), true, c0, c1});  // between two directions less than pi apart
       } else {
-        cand.push_back({-c0.y, c0.x});  // a quarter turn: inside a region of at least pi
+        cand.push_back({{-c0.y, c0.x}, true, c0, c1});  // a quarter turn: a region of at least pi
       }
     }
-    cand.insert(cand.end(), crit.begin(), crit.end());
+    for (const QPoint2& c : crit) cand.push_back({c, false, {}, {}});
   }
+  // Strictly inside the open region from lo to hi (counterclockwise; lo == hi: all but lo).
+  auto inside = [](const QPoint2& u, const QPoint2& lo, const QPoint2& hi) {
+    if (same_direction(u, lo) || same_direction(u, hi)) return false;
+    if (same_direction(lo, hi)) return true;
+    // Angles measured from lo: u must come before hi.
+    auto rel = [&](const QPoint2& v) { return QPoint2{dotp(lo, v), cross(lo, v)}; };
+    return angle_less(rel(u), rel(hi));
+  };
+  bool unrepresentable = false;  // a critical direction that separates has no double form
   auto blocked = [&](int mover, int rest, const QPoint2& u) {
     return mover < rest ? !direction_in(sc.pair(mover, rest).separating, u)
                         : !direction_in(sc.pair(rest, mover).separating, neg(u));
@@ -209,20 +226,27 @@ QueryResult single_2d(const Assembly&, const Scene2& sc, const QueryOptions& opt
     if (best_set.empty() || set.size() < best_set.size()) return true;
     return set.size() == best_set.size() && axis(u) && !axis(best_dir);
   };
-  for (const QPoint2& u0 : cand) {
+  for (const Candidate& c : cand) {
     if (out_of_time(opt, t0)) {
       res.verdict = Verdict::kUndecided;
       res.reason = "time_limit";
       res.stats.seconds = since(t0);
       return res;
     }
-    // A double direction for the candidate, checked below exactly as the exact one would be.
-    Q largest = std::max(Q(abs(u0.x)), Q(abs(u0.y)));
-    QPoint2 u{to_rational(to_double(u0.x / largest)), to_rational(to_double(u0.y / largest))};
-    if (!same_direction(u, u0)) {
-      // Rounding moved a critical direction: keep the exact one if it is a double already.
-      u = {to_rational(to_double(u0.x)), to_rational(to_double(u0.y))};
-      if (!same(u, u0)) continue;
+    const QPoint2& u0 = c.u;
+    QPoint2 u;
+    bool exact_only = false;  // evaluated exactly, but not representable as doubles
+    if (c.region) {
+      const Q largest = std::max(Q(abs(u0.x)), Q(abs(u0.y)));
+      u = {to_rational(to_double(u0.x / largest)), to_rational(to_double(u0.y / largest))};
+      if (!inside(u, c.lo, c.hi)) {
+        u = u0;
+        exact_only = true;
+      }
+    } else {
+      const QVector p = primitive_integer_vector(QVector{u0.x, u0.y});
+      u = {p[0], p[1]};
+      exact_only = to_rational(to_double(u.x)) != u.x || to_rational(to_double(u.y)) != u.y;
     }
     if (opt.target >= 0) {
       // The target must end up alone: it leaves by itself, or everything else leaves it.
@@ -242,7 +266,9 @@ QueryResult single_2d(const Assembly&, const Scene2& sc, const QueryOptions& opt
           if (b != t) set.push_back(b);
         }
       }
-      if (!set.empty() && better(set, u)) {
+      if (!set.empty() && exact_only) {
+        unrepresentable = true;
+      } else if (!set.empty() && better(set, u)) {
         best_set = set;
         best_dir = u;
       }
@@ -284,13 +310,19 @@ QueryResult single_2d(const Assembly&, const Scene2& sc, const QueryOptions& opt
         if (in[b]) set.push_back(b);
       }
       if (static_cast<int>(set.size()) == sc.k) continue;
-      if (better(set, u)) {
+      if (exact_only) {
+        unrepresentable = true;
+      } else if (better(set, u)) {
         best_set = set;
         best_dir = u;
       }
     }
   }
   res.stats.seconds = since(t0);
+  if (best_set.empty() && unrepresentable) {
+    // Never a wrong "not separable": a separating direction exists, only not in doubles.
+    throw InternalError("single: the only separating directions have no double representation");
+  }
   if (best_set.empty()) {
     res.verdict = Verdict::kNotSeparable;
     res.groups = {};
@@ -420,6 +452,19 @@ void add_pair_row(std::vector<ExactCellRow>& rows, int i, int j, const QPoint2& 
 void add_cone_rows(ExactCell& cell, int i, int j, const Cone& cone) {
   for (const QPoint2& n : cone.ge) add_pair_row(cell.rows, i, j, n, RowType::kGreaterEqual, 0);
   for (const QPoint2& n : cone.eq) add_pair_row(cell.rows, i, j, n, RowType::kEqual, 0);
+}
+
+// separate(i,j) made of two opposite single directions (a part in a straight channel open at
+// both ends): with w = 0 the line through them, a conjunction n.w = 0.
+std::optional<Cone> line_of(const PairSpace2& pr) {
+  if (pr.separating.size() != 2) return std::nullopt;
+  const DirectionArc& a = pr.separating[0];
+  const DirectionArc& b = pr.separating[1];
+  if (a.full || b.full || kind_of(a.from, a.to) != ArcKind::kRay ||
+      kind_of(b.from, b.to) != ArcKind::kRay || kind_of(a.from, b.from) != ArcKind::kHalf) {
+    return std::nullopt;
+  }
+  return Cone{{}, {perp(a.from)}};
 }
 
 bool full_pair(const PairSpace2& pr) {
@@ -577,6 +622,8 @@ OneshotRun run_oneshot(const Scene2& sc, const QueryOptions& opt, Clock::time_po
     if (full_pair(pr)) continue;
     if (pr.convex || pr.separating.empty()) {
       add_cone_rows(base, pr.i, pr.j, cones_of(pr)[0]);
+    } else if (const auto line = line_of(pr)) {
+      add_cone_rows(base, pr.i, pr.j, *line);  // two opposite directions: a line, convex
     } else {
       disj.push_back({static_cast<int>(p), pr.separating, pair_distance(pr)});
     }
@@ -612,6 +659,42 @@ OneshotRun run_oneshot(const Scene2& sc, const QueryOptions& opt, Clock::time_po
     }
   }
   run.disjunctions_left = static_cast<long>(disj.size());
+  // Velocities in doubles for the exact direction found in `cell`: its own nearest doubles when
+  // they stay valid, else the most interior direction of the cell narrowed to alternatives that
+  // the exact direction satisfies (so that every disjunction still holds), checked exactly.
+  auto representable = [&](const ExactCell& cell, const std::vector<QPoint2>& vel) {
+    if (auto v = double_velocities(sc, vel)) return *v;
+    ExactCell c = cell;
+    for (const Disjunction& d : disj) {
+      const PairSpace2& pr = sc.pairs[d.pair];
+      const QPoint2 w = sub(vel[pr.i], vel[pr.j]);
+      for (const DirectionArc& arc : d.arcs) {
+        for (const Cone& alt : alternatives(arc)) {
+          const bool holds =
+              std::all_of(alt.ge.begin(), alt.ge.end(),
+                          [&](const QPoint2& n) { return sgn(dotp(n, w)) >= 0; }) &&
+              std::all_of(alt.eq.begin(), alt.eq.end(),
+                          [&](const QPoint2& n) { return sgn(dotp(n, w)) == 0; });
+          if (holds) {
+            add_cone_rows(c, pr.i, pr.j, alt);
+            goto next_disjunction;
+          }
+        }
+      }
+    next_disjunction:;
+    }
+    QVector hint(2 * sc.k);
+    for (int i = 0; i < sc.k; ++i) {
+      hint[2 * i] = vel[i].x;
+      hint[2 * i + 1] = vel[i].y;
+    }
+    if (auto d = double_direction(c, hint)) {
+      std::vector<QPoint2> v(sc.k);
+      for (int i = 0; i < sc.k; ++i) v[i] = {(*d)[2 * i], (*d)[2 * i + 1]};
+      if (velocities_valid(sc, v)) return v;
+    }
+    return vel;
+  };
   std::stable_sort(disj.begin(), disj.end(), [](const Disjunction& a, const Disjunction& b) {
     return a.distance < b.distance;
   });
@@ -643,7 +726,7 @@ OneshotRun run_oneshot(const Scene2& sc, const QueryOptions& opt, Clock::time_po
       }
     }
     if (violated < 0) {
-      run.velocities = vel;
+      run.velocities = representable(cell, vel);
       return true;
     }
     used[violated] = 1;
@@ -664,6 +747,43 @@ OneshotRun run_oneshot(const Scene2& sc, const QueryOptions& opt, Clock::time_po
   };
   if (over_limit(opt, t0, stats)) {
     run.limit = true;
+    return run;
+  }
+  if (!opt.branch_and_bound) {
+    // The naive evaluation, for comparison only: every cell of the disjunctive normal form (one
+    // alternative per disjunction) is tested until one is unbounded; 2^n cells for n
+    // disjunctions when none is.
+    std::function<bool(ExactCell&, std::size_t)> leaves = [&](ExactCell& cell,
+                                                             std::size_t q) -> bool {
+      if (q == disj.size()) {
+        if (over_limit(opt, t0, stats)) {
+          run.limit = true;
+          return false;
+        }
+        ++stats.unboundedness_tests;
+        UnboundedResult u = test_unboundedness_exact(cell, {});
+        stats.lp_solves += u.stats.lp_solves;
+        if (u.verdict != CellVerdict::kUnbounded) return false;
+        std::vector<QPoint2> vel(sc.k);
+        for (int i = 0; i < sc.k; ++i) {
+          vel[i] = {Q(u.direction_exact[2 * i]), Q(u.direction_exact[2 * i + 1])};
+        }
+        run.velocities = representable(cell, vel);
+        return true;
+      }
+      const PairSpace2& pr = sc.pairs[disj[q].pair];
+      for (const DirectionArc& arc : disj[q].arcs) {
+        for (const Cone& c : alternatives(arc)) {
+          const std::size_t mark = cell.rows.size();
+          add_cone_rows(cell, pr.i, pr.j, c);
+          const bool ok = leaves(cell, q + 1);
+          cell.rows.resize(mark);
+          if (ok || run.limit) return ok;
+        }
+      }
+      return false;
+    };
+    leaves(base, 0);
     return run;
   }
   std::vector<char> used(disj.size(), 0);

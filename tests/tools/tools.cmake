@@ -1,0 +1,19 @@
+# Python tests of the tsep command with an independent exact plan checker (plan_check_2d.py):
+# the checker's own unit tests (and those of single_oracle_2d.py, an independent decision of
+# --query single), and invariance_test.py (the 2D examples rotated, mirrored, translated,
+# reordered and given a tolerance, plus seeded random assemblies; verdicts compared, every plan
+# checked exactly). Included at the end of tests/cli/CMakeLists.txt.
+# Part of tsep; GPL-3.0-or-later.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+
+# -B: no __pycache__ in the source tree.
+add_test(NAME tools.plan_check_unit
+  COMMAND "${Python3_EXECUTABLE}" -B "${CMAKE_CURRENT_LIST_DIR}/plan_check_2d_test.py")
+# The files of failing cases are copied to invariance-repro/ in the build folder, and each
+# failure prints the command that reproduces it.
+add_test(NAME tools.invariance
+  COMMAND "${Python3_EXECUTABLE}" -B "${CMAKE_CURRENT_LIST_DIR}/invariance_test.py"
+          "$<TARGET_FILE:tsep_cli>" "${PROJECT_SOURCE_DIR}/examples/2d"
+          --repro-dir "${CMAKE_CURRENT_BINARY_DIR}/invariance-repro")
+# About 30 s on two cores; generous for a loaded machine.
+set_tests_properties(tools.invariance PROPERTIES TIMEOUT 600)
