@@ -233,7 +233,8 @@ CLI::App* setup_check(CLI::App& app, CheckCommandOptions& options) {
   for (const auto& entry : kQueries) names.emplace_back(entry.first);
   cmd->add_option("--query", options.query,
                   "single: one subset along one direction; oneshot: every part its own velocity; "
-                  "sequence, disassemble, expand, overlap: later versions")
+                  "sequence: any sequence of translations; disassemble, expand, overlap: later "
+                  "versions")
       ->check(CLI::IsMember(names))
       ->type_name("QUERY")
       ->capture_default_str();

@@ -3,4 +3,5 @@
 # works in exact rationals (GMP) and includes no CGAL.
 target_sources(tsep_core PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/src/geometry/convex_pieces_2d.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/src/cspace/pair_space_2d.cpp)
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/cspace/pair_space_2d.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/cspace/floorgraph_2d.cpp)

@@ -1,6 +1,9 @@
-# Sources of the queries: one-shot (Chapter 2), plans and their verification.
+# Sources of the queries: one-shot (Chapter 2), sequences (Chapter 3), plans and their
+# verification.
 target_sources(tsep_core PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/src/query.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/oneshot/oneshot_2d.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/sequence/dgraph_search.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/sequence/sequence_2d.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/plan/verify_2d.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/plan/svg_2d.cpp)

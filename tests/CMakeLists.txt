@@ -1,4 +1,6 @@
 include(GoogleTest)
 add_subdirectory(core)
 add_subdirectory(capi)
-add_subdirectory(cli)
+if(TSEP_BUILD_CLI)
+  add_subdirectory(cli)  # the command's tests (and tests/tools) need the command
+endif()

@@ -19,27 +19,35 @@ QueryResult check_assembly(const Assembly& input, const QueryOptions& options) {
     throw std::invalid_argument("target part out of range");
   }
   QueryResult r;
-  if (a.parts.size() < 2 && (options.query == Query::kSingle || options.query == Query::kOneshot)) {
+  if (a.parts.size() < 2 && (options.query == Query::kSingle || options.query == Query::kOneshot ||
+                             options.query == Query::kSequence)) {
     // Nothing to separate: one part (or none) is trivially apart from the rest.
     r.query = options.query;
     r.verdict = Verdict::kSeparable;
     for (int i = 0; i < static_cast<int>(a.parts.size()); ++i) r.groups.push_back({i});
-    r.velocities.assign(a.parts.size(), std::vector<double>(2, 0.0));
-    r.hands = 0;
+    if (options.query != Query::kSequence) {
+      r.velocities.assign(a.parts.size(), std::vector<double>(2, 0.0));
+      r.hands = 0;
+    }
     r.verified = true;
     return r;
   }
   // The placement is validated first, so that a bad file is reported as such whatever is asked.
   detail::Scene2 scene = detail::build_scene_2d(a, options);
-  if (options.query != Query::kSingle && options.query != Query::kOneshot) {
+  if (options.query != Query::kSingle && options.query != Query::kOneshot &&
+      options.query != Query::kSequence) {
     throw UnsupportedError(std::string("query '") + to_string(options.query) +
-                           "' is not available yet (available: single, oneshot)");
+                           "' is not available yet (available: single, oneshot, sequence)");
   }
-  if (options.query == Query::kOneshot && options.target >= 0) {
-    throw UnsupportedError("a target part is not available yet with the oneshot query");
+  if (options.query != Query::kSingle && options.target >= 0) {
+    throw UnsupportedError(std::string("a target part is not available yet with the ") +
+                           to_string(options.query) + " query");
   }
-  r = options.query == Query::kSingle ? detail::single_2d(a, scene, options)
-                                      : detail::oneshot_2d(a, scene, options);
+  switch (options.query) {
+    case Query::kSingle: r = detail::single_2d(a, scene, options); break;
+    case Query::kOneshot: r = detail::oneshot_2d(a, scene, options); break;
+    default: r = detail::sequence_2d(a, scene, options); break;
+  }
   // A single-handed motion has the fewest hands there are.
   if (options.min_hands && options.query == Query::kSingle && r.verdict == Verdict::kSeparable) {
     r.hands_minimal = 1;

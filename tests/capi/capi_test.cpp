@@ -1284,6 +1284,24 @@ TEST(AssemblyCountThenFill, NamesGroupsVelocitiesAndText) {
       "");
 }
 
+TEST(AssemblyQuery, SequenceThroughTheCApi) {
+  // The block on the table leaves along an unbounded direction of the initial D-node: a
+  // one-step plan, no velocities or hands (sequence plans are not one-shot motions).
+  ContextPtr context = make_context();
+  AssemblyPtr a = block_on_table(context.get());
+  QueryResultPtr r = run_query(a.get(), TSEP_QUERY_SEQUENCE);
+  EXPECT_EQ(int_of(tsep_result_query, r.get()), TSEP_QUERY_SEQUENCE);
+  EXPECT_EQ(int_of(tsep_result_verdict, r.get()), TSEP_VERDICT_SEPARABLE);
+  EXPECT_EQ(int_of(tsep_result_verified, r.get()), 1);
+  EXPECT_EQ(int_of(tsep_result_hands, r.get()), -1);
+  EXPECT_GE(int_of(tsep_result_step_count, r.get()), 1);
+  tsep_result_stats stats{};
+  stats.struct_size = sizeof stats;
+  ASSERT_EQ(tsep_result_get_stats(&stats, r.get()), TSEP_OK);
+  EXPECT_GE(stats.cells, 1);  // D-nodes
+  EXPECT_GE(stats.unboundedness_tests, 1);
+}
+
 TEST(AssemblyQuery, BlockOnTableIsSeparable) {
   ContextPtr context = make_context();
   AssemblyPtr a = block_on_table(context.get());
@@ -1409,8 +1427,7 @@ TEST(AssemblyQuery, OverlapIsBadInputNamingBothParts) {
 TEST(AssemblyQuery, LaterQueriesAreUnsupported) {
   ContextPtr context = make_context();
   AssemblyPtr a = block_on_table(context.get());
-  for (int32_t q :
-       {TSEP_QUERY_SEQUENCE, TSEP_QUERY_DISASSEMBLE, TSEP_QUERY_EXPAND, TSEP_QUERY_OVERLAP}) {
+  for (int32_t q : {TSEP_QUERY_DISASSEMBLE, TSEP_QUERY_EXPAND, TSEP_QUERY_OVERLAP}) {
     SCOPED_TRACE(q);
     tsep_query_options o = query_options(q);
     tsep_result* r = reinterpret_cast<tsep_result*>(context.get());

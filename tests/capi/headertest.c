@@ -50,7 +50,7 @@ static int check_block_on_table(tsep_context* context) {
       failed = 1;
     }
   }
-  options.query = TSEP_QUERY_SEQUENCE;
+  options.query = TSEP_QUERY_EXPAND;
   tsep_result_destroy(result);
   result = NULL;
   if (assembly != NULL &&

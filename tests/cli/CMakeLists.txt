@@ -90,19 +90,27 @@ set(_2d "${PROJECT_SOURCE_DIR}/examples/2d")
 set(_golden_check "${_golden}/check")
 set(_result_schema "${PROJECT_SOURCE_DIR}/docs/schema/tsep-result.schema.json")
 
-# Example assembly and its exit code for single and oneshot (also for oneshot --min-hands, which
-# never changes the verdict): 0 separable, 1 not separable (examples/2d/README.md says why).
+# Example assembly and its exit code for single, oneshot (also for oneshot --min-hands, which
+# never changes the verdict) and sequence: 0 separable, 1 not separable (examples/2d/README.md
+# says why). "x": not run (fig6_3b_interlocked needs the D-node reduction of issue 4 to finish
+# the sequence search in test time).
 set(_assemblies
-  block_on_table:0:0 block_in_frame:1:1 open_frame_stack:0:0 two_wedges:0:0
-  contract_example:1:1 two_hands:1:0 fig2_6a:0:0)
+  block_on_table:0:0:0 block_in_frame:1:1:1 open_frame_stack:0:0:0 two_wedges:0:0:0
+  contract_example:1:1:1 two_hands:1:0:0 fig2_6a:0:0:0 l_channel:1:1:0 l_pocket_closed:1:1:1
+  fig2_2_three_hands:1:0:0 fig6_1_four_hands:1:0:0 fig6_2_k4:1:0:0 fig6_3a_separable:1:0:0
+  fig6_3b_interlocked:1:1:x fig2_6b:0:0:0 fig2_6c:0:0:0 trapped_key:1:1:1)
 set(_golden_check_files "")
 foreach(entry IN LISTS _assemblies)
   string(REPLACE ":" ";" entry "${entry}")
   list(GET entry 0 name)
   list(GET entry 1 code_single)
   list(GET entry 2 code_oneshot)
+  list(GET entry 3 code_sequence)
   set(code_min_hands ${code_oneshot})
-  foreach(query IN ITEMS single oneshot min_hands)
+  foreach(query IN ITEMS single oneshot min_hands sequence)
+    if(code_${query} STREQUAL "x")
+      continue()
+    endif()
     add_test(NAME cli.check.golden.${name}.${query}
       COMMAND ${_driver} check_golden ${_tsep} "${_2d}/${name}.json"
               "${_golden_check}/${name}.${query}.json" ${code_${query}} ${query}
@@ -191,7 +199,7 @@ add_test(NAME cli.check.plan_out_unwritable
 # Usage errors and what this version cannot answer yet: exit 64, one line on stderr.
 add_test(NAME cli.check.usage.default_query
   COMMAND ${_driver} error ${_tsep} 64 "'disassemble' is not available yet" check "${_table}")
-foreach(query IN ITEMS sequence expand overlap)
+foreach(query IN ITEMS expand overlap)
   add_test(NAME cli.check.usage.query_${query}
     COMMAND ${_driver} error ${_tsep} 64 "'${query}' is not available yet" check "${_table}"
             --query ${query} --json)
@@ -227,3 +235,4 @@ add_test(NAME cli.check.usage.missing_file_argument
 add_test(NAME cli.check.help COMMAND ${_tsep} check --help)
 set_tests_properties(cli.check.help PROPERTIES PASS_REGULAR_EXPRESSION
   "--query.*--json.*--tolerance.*--time-limit.*--max-cells.*--target.*--fixed.*--before.*--plan-out.*--svg.*--min-hands")
+include(${PROJECT_SOURCE_DIR}/tests/tools/tools.cmake)

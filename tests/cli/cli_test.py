@@ -262,6 +262,9 @@ def check_plan(assembly_path, doc, extra_fixed=()):
     expect(doc["verified"] is True, "a separable plan that is not verified")
     expect(doc["reason"] is None, "a reason for a decided verdict")
     steps = doc["plan"]["steps"]
+    if doc["query"] == "sequence":
+        check_sequence_plan(names, held, doc)
+        return
     expect(len(steps) == 1, f"{len(steps)} steps, single and oneshot plans have one")
     d = doc["dimension"]
     vel = {n: [Fraction(x) for x in v] for n, v in doc["velocities"].items()}
@@ -294,6 +297,33 @@ def check_plan(assembly_path, doc, extra_fixed=()):
            f"groups {doc['groups']} do not partition the parts into at least two")
     for g in doc["groups"]:
         expect(len({tuple(vel[n]) for n in g}) == 1, f"group {g} mixes velocities")
+
+
+def check_sequence_plan(names, held, doc):
+    """A sequence plan: steps of moves of named, non-fixed parts (each at most once per step,
+    never all zero); no velocities or hands; the groups partition the parts into at least two,
+    and within a group every part makes the same last move (they leave together)."""
+    expect(doc["velocities"] is None and doc["hands"] is None,
+           "velocities or hands in a sequence answer")
+    steps = doc["plan"]["steps"]
+    expect(len(steps) >= 1, "a separable sequence plan without steps")
+    d = doc["dimension"]
+    for k, step in enumerate(steps):
+        seen = set()
+        expect(step["moves"], f"step {k} moves nothing")
+        for move in step["moves"]:
+            part, t = move["part"], [Fraction(x) for x in move["translation"]]
+            expect(part in names and part not in seen, f"step {k}: bad or repeated move of {part!r}")
+            expect(part not in held, f"step {k}: fixed part {part!r} moves")
+            expect(len(t) == d and any(x != 0 for x in t), f"step {k}: {part} has a bad translation")
+            seen.add(part)
+    last = {m["part"]: tuple(Fraction(x) for x in m["translation"]) for m in steps[-1]["moves"]}
+    zero = tuple([Fraction(0)] * d)
+    flat = [n for g in doc["groups"] for n in g]
+    expect(sorted(flat) == sorted(names) and len(doc["groups"]) >= 2,
+           f"groups {doc['groups']} do not partition the parts into at least two")
+    for g in doc["groups"]:
+        expect(len({last.get(n, zero) for n in g}) == 1, f"group {g} does not leave together")
 
 
 def one_document(out, err, rc, exit_code):

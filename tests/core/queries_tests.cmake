@@ -1,2 +1,3 @@
 # Tests of the queries.
 target_sources(tsep_core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/oneshot_2d_test.cpp)
+target_sources(tsep_core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/sequence_2d_test.cpp)

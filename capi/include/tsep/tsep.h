@@ -227,7 +227,7 @@ typedef struct tsep_query_options {
   const int32_t* fixed_parts; /* borrowed for the call: parts held still besides the fixed ones */
   int32_t fixed_count;        /* entries of fixed_parts (default 0; fixed_parts may be NULL) */
   int32_t reduction;          /* oneshot: 1 (default) base-cell reduction of the disjunctions
-                                 (2.2.4), 0 off (for comparison); added in 0.2 */
+                               * (2.2.4), 0 off (for comparison); added in 0.2 */
 } tsep_query_options;
 
 /* Fills *options with the defaults, as far as struct_size (the caller's sizeof) reaches; see

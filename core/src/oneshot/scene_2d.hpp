@@ -31,6 +31,11 @@ Scene2 build_scene_2d(const Assembly& assembly, const QueryOptions& options);
 QueryResult single_2d(const Assembly& assembly, const Scene2& scene, const QueryOptions& options);
 QueryResult oneshot_2d(const Assembly& assembly, const Scene2& scene, const QueryOptions& options);
 
+// Separability by any sequence of translations (Chapter 3, sequence/sequence_2d.cpp): the
+// D-graph search over the pairs' floorgraphs; the plan goes through the door cells and out along
+// the last cell's unbounded direction.
+QueryResult sequence_2d(const Assembly& assembly, const Scene2& scene, const QueryOptions& options);
+
 // Independent exact check of a plan (plan/verify_2d.cpp): along every step, the relative
 // motion of every pair avoids the interior of its obstacle (with the tolerance), and after the
 // last step parts of different groups are apart along the last step's relative directions.

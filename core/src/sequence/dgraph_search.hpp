@@ -1,0 +1,57 @@
+// C-space expansion (Chapter 3): the D-graph search over tuples of floorgraph nodes, one per
+// pair of parts. Dimension-independent: a pair's floorgraph cells come as rows over the
+// composite coordinates (dim per part), so 2D and 3D assemblies share this search unchanged.
+#pragma once
+
+#include <chrono>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "tsep/query.hpp"
+#include "unbounded/exact_cell.hpp"
+
+namespace tsep::detail {
+
+// The floorgraph of one pair, embedded in composite space (3.3.2): every cell is a set of rows
+// over the composite coordinates x (part p's coordinates at dim*p ... dim*p + dim - 1).
+struct EmbeddedFloorgraph {
+  int i = -1, j = -1;                              // the pair's parts
+  std::vector<std::vector<ExactCellRow>> cells;    // rows of each cell
+  std::vector<std::vector<int>> neighbors;         // cells that intersect (floorgraph edges)
+  int initial = -1;                                // a cell containing the initial placement
+};
+
+struct DgraphProblem {
+  int parts = 0;
+  int dim = 2;
+  std::vector<char> fixed;                  // held still (rows x_p = 0)
+  std::vector<EmbeddedFloorgraph> pairs;    // one per pair of parts
+  // Exact collision check of the straight motion between two composite placements (the
+  // geometry's own test), used when a door point must be moved off its door cell onto a grid
+  // of doubles; empty: such moves are not tried.
+  std::function<bool(const QVector&, const QVector&)> segment_free;
+};
+
+struct DgraphResult {
+  enum class Status { kSeparable, kNotSeparable, kLimit } status = Status::kNotSeparable;
+  std::string reason;  // kLimit: time_limit or cell_limit
+  // kSeparable: the placements threaded through the door cells, waypoints[0] = 0 (the initial
+  // placement), each consecutive pair inside one D-node cell, and the unbounded direction of the
+  // last D-node's cell (a primitive integer vector: every row holds homogeneously), which the
+  // last waypoint may follow forever.
+  std::vector<QVector> waypoints;
+  QVector direction;
+  QueryStats stats;  // cells (T), door_tests (D), visited (V), unboundedness_tests, lp_solves
+};
+
+// Depth-first D-graph search (Table 3.1): from the D-node of the initial placement, every
+// successor (one floorgraph node switched to a neighbour) not seen before whose door cell is
+// non-empty is a new D-node, tested for unboundedness at once; the first unbounded one ends the
+// search. Every door verdict is exact (a rational witness, or exact infeasibility), every cell
+// verdict carries the certificate of the unboundedness test, so "not separable" is a proof that
+// the free component of the initial placement is bounded. Limits give kLimit, never kNotSeparable.
+DgraphResult search_dgraph(const DgraphProblem& problem, const QueryOptions& options,
+                           std::chrono::steady_clock::time_point start);
+
+}  // namespace tsep::detail

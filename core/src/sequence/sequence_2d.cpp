@@ -1,0 +1,161 @@
+// General separability of 2D assemblies by sequences of translations (Chapter 3): the pairs'
+// floorgraphs embedded in composite space, the D-graph search, and the plan threaded through the
+// door cells and out along the last cell's unbounded direction.
+#include <chrono>
+
+#include "cspace/floorgraph_2d.hpp"
+#include "oneshot/scene_2d.hpp"
+#include "sequence/dgraph_search.hpp"
+#include "tsep/error.hpp"
+
+namespace tsep::detail {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// Row n.(p_i - p_j) (=, >=) c over the composite coordinates.
+ExactCellRow embed(int i, int j, const QPoint2& n, const Q& c, RowType t) {
+  ExactCellRow r;
+  r.type = t;
+  r.b = c;
+  if (sgn(n.x) != 0) {
+    r.entries.emplace_back(2 * i, n.x);
+    r.entries.emplace_back(2 * j, -n.x);
+  }
+  if (sgn(n.y) != 0) {
+    r.entries.emplace_back(2 * i + 1, n.y);
+    r.entries.emplace_back(2 * j + 1, -n.y);
+  }
+  return r;
+}
+
+EmbeddedFloorgraph embed_floorgraph(const PairSpace2& pr, const Floorgraph2& fg) {
+  EmbeddedFloorgraph e;
+  e.i = pr.i;
+  e.j = pr.j;
+  for (const FloorCell2& cell : fg.cells) {
+    std::vector<ExactCellRow> rows;
+    for (const auto& r : cell.ge) rows.push_back(embed(pr.i, pr.j, r.n, r.c, RowType::kGreaterEqual));
+    for (const auto& r : cell.eq) rows.push_back(embed(pr.i, pr.j, r.n, r.c, RowType::kEqual));
+    e.cells.push_back(std::move(rows));
+  }
+  e.neighbors = fg.neighbors;
+  const std::vector<int> at_origin = cells_containing(fg, QPoint2{Q(0), Q(0)});
+  if (at_origin.empty()) {
+    throw InternalError("floorgraph: the initial placement of a valid pair lies in no cell");
+  }
+  e.initial = at_origin.front();
+  return e;
+}
+
+bool is_double(const Q& q) { return to_rational(to_double(q)) == q; }
+
+}  // namespace
+
+QueryResult sequence_2d(const Assembly&, const Scene2& sc, const QueryOptions& opt) {
+  const auto t0 = Clock::now();
+  QueryResult res;
+  res.query = Query::kSequence;
+  DgraphProblem problem;
+  problem.parts = sc.k;
+  problem.dim = 2;
+  problem.fixed = sc.fixed;
+  for (const PairSpace2& pr : sc.pairs) {
+    problem.pairs.push_back(embed_floorgraph(pr, build_floorgraph_2d(pr)));
+  }
+  problem.segment_free = [&sc](const QVector& from, const QVector& to) {
+    for (const PairSpace2& pr : sc.pairs) {
+      const QPoint2 a{from[2 * pr.i] - from[2 * pr.j], from[2 * pr.i + 1] - from[2 * pr.j + 1]};
+      const QPoint2 b{to[2 * pr.i] - to[2 * pr.j], to[2 * pr.i + 1] - to[2 * pr.j + 1]};
+      if (!segment_avoids_obstacle(pr.obstacle, a, b, sc.tolerance)) return false;
+    }
+    return true;
+  };
+  DgraphResult found = search_dgraph(problem, opt, t0);
+  res.stats = found.stats;
+  if (found.status != DgraphResult::Status::kSeparable) {
+    res.verdict = found.status == DgraphResult::Status::kLimit ? Verdict::kUndecided
+                                                               : Verdict::kNotSeparable;
+    res.reason = found.reason;
+    res.stats.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+    return res;
+  }
+  const int n = 2 * sc.k;
+  auto part_point = [](const QVector& x, int p) { return QPoint2{x[2 * p], x[2 * p + 1]}; };
+  // Steps through the door cells: straight segments between consecutive waypoints, each inside
+  // one convex D-node cell. Translations must be doubles; the verification below is the judge.
+  for (std::size_t a = 1; a < found.waypoints.size(); ++a) {
+    PlanStep step;
+    for (int p = 0; p < sc.k; ++p) {
+      const Q dx = found.waypoints[a][2 * p] - found.waypoints[a - 1][2 * p];
+      const Q dy = found.waypoints[a][2 * p + 1] - found.waypoints[a - 1][2 * p + 1];
+      if (sgn(dx) == 0 && sgn(dy) == 0) continue;
+      if (!is_double(dx) || !is_double(dy)) {
+        throw InternalError("sequence: a waypoint step is not representable in doubles");
+      }
+      step.moves.push_back({p, {to_double(dx), to_double(dy)}});
+    }
+    if (!step.moves.empty()) res.plan.steps.push_back(std::move(step));
+  }
+  // The last step: along the unbounded direction u from the last waypoint, far enough that
+  // every pair with distinct velocities lies beyond its obstacle (then moving on never brings
+  // them back): T, a power of two, with T |w|^2 > max_v w.v - w.x0 for each such pair.
+  const QVector& last = found.waypoints.back();
+  const QVector& u = found.direction;
+  for (int c = 0; c < n; ++c) {
+    if (!is_double(u[c])) throw InternalError("sequence: the direction is not a double vector");
+  }
+  Q need = 1;
+  for (const PairSpace2& pr : sc.pairs) {
+    const QPoint2 ui = part_point(u, pr.i), uj = part_point(u, pr.j);
+    const QPoint2 w{ui.x - uj.x, ui.y - uj.y};
+    if (sgn(w.x) == 0 && sgn(w.y) == 0) continue;
+    const QPoint2 xi = part_point(last, pr.i), xj = part_point(last, pr.j);
+    const Q wx = w.x * (xi.x - xj.x) + w.y * (xi.y - xj.y);
+    Q extent;
+    bool first = true;
+    for (const ObstaclePiece2& piece : pr.obstacle) {
+      for (const QPoint2& v : piece.vertices) {
+        const Q d = w.x * v.x + w.y * v.y;
+        if (first || d > extent) extent = d;
+        first = false;
+      }
+    }
+    if (first) continue;
+    const Q t = (extent - wx) / (w.x * w.x + w.y * w.y);
+    if (t >= need) need = t;
+  }
+  double scale = 1.0;
+  while (Q(scale) <= need) scale *= 2.0;
+  PlanStep out;
+  for (int p = 0; p < sc.k; ++p) {
+    const QPoint2 up = part_point(u, p);
+    if (sgn(up.x) == 0 && sgn(up.y) == 0) continue;
+    out.moves.push_back({p, {to_double(up.x) * scale, to_double(up.y) * scale}});
+  }
+  res.plan.steps.push_back(std::move(out));
+  // Groups: parts with equal components of u leave together; the resting parts first.
+  std::vector<char> done(sc.k, 0);
+  for (int pass = 0; pass < 2; ++pass) {
+    for (int p = 0; p < sc.k; ++p) {
+      const QPoint2 up = part_point(u, p);
+      const bool rests = sgn(up.x) == 0 && sgn(up.y) == 0;
+      if (done[p] || rests != (pass == 0)) continue;
+      std::vector<int> g;
+      for (int q = p; q < sc.k; ++q) {
+        const QPoint2 uq = part_point(u, q);
+        if (!done[q] && uq.x == up.x && uq.y == up.y) {
+          g.push_back(q);
+          done[q] = 1;
+        }
+      }
+      res.groups.push_back(std::move(g));
+    }
+  }
+  res.verdict = Verdict::kSeparable;
+  res.stats.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+  return res;
+}
+
+}  // namespace tsep::detail
