@@ -41,6 +41,9 @@ from fractions import Fraction
 
 import schema_check
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "tools"))
+import plan_check_2d  # noqa: E402  (tests/tools: the independent exact plan checker)
+
 
 class Failure(Exception):
     pass
@@ -359,6 +362,11 @@ def cmd_check_golden(tsep, assembly, golden, exit_code, query, schema_path):
     expect(doc["query"] == query, f"query {doc['query']!r}")
     expect(VERDICT_EXIT[doc["verdict"]] == rc, "exit code and verdict disagree")
     check_plan(assembly, doc)
+    if doc["verdict"] == "separable":
+        # The collision check of an independent program (exact fractions, its own convex pieces).
+        with open(assembly, encoding="utf-8") as f:
+            problem = plan_check_2d.check_plan(json.load(f), doc)
+        expect(problem is None, f"the independent plan check fails: {problem}")
     if min_hands and doc["verdict"] == "separable":
         expect(doc["hands_minimal"] is True, "the fewest hands are not proven")
     elif not min_hands:
