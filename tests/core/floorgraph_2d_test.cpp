@@ -16,7 +16,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
+#include <optional>
 #include <cstdio>
 #include <deque>
 #include <random>
@@ -25,6 +27,9 @@
 
 #include "exact/exact_simplex.hpp"
 #include "geometry_test_shapes.hpp"
+#include "tsep/assembly.hpp"
+#include "tsep/error.hpp"
+#include "tsep/query.hpp"
 
 namespace tsep::detail {
 namespace {
@@ -532,6 +537,341 @@ TEST(Floorgraph2d, LargerStarPairs) {
         std::chrono::duration<double, std::milli>(t2 - t1).count());
     check_floorgraph(ps, g, Q(1));
   }
+}
+
+
+// ---------------------------------------------------------------------------------------------
+// Dilation by the diamond K = {|k_x| + |k_y| <= tol}: the sound model of a contact tolerance
+// (penetration depth at most tol), replacing the relaxation of each piece on its own.
+
+// A point y of the closed cell with |x - y|_1 <= tol (x in cell (+) K), by the exact simplex.
+std::optional<QPoint2> point_within_diamond(const FloorCell2& cell, const QPoint2& x,
+                                            const Q& tol) {
+  std::vector<ExactRow> rows;
+  add_rows(cell, rows);
+  for (int sx : {1, -1}) {
+    for (int sy : {1, -1}) {  // sx (x.x - y.x) + sy (x.y - y.y) <= tol
+      rows.push_back({{{0, Q(-sx)}, {1, Q(-sy)}}, ExactSense::kLessEqual, tol - sx * x.x - sy * x.y});
+    }
+  }
+  const auto y = exact_feasible_point(2, rows, {ExactBounds{}, ExactBounds{}});
+  if (!y) return std::nullopt;
+  return QPoint2{(*y)[0], (*y)[1]};
+}
+
+// The exact squared distance from x to a closed cell (x, the projections of x on the rows'
+// lines and the crossings of two rows' lines are the candidates; those in the cell count).
+std::optional<Q> dist2_to_cell(const FloorCell2& c, const QPoint2& x) {
+  std::vector<FloorCell2::Row> lines = c.ge;
+  lines.insert(lines.end(), c.eq.begin(), c.eq.end());
+  std::vector<QPoint2> cand{x};
+  for (const auto& r : lines) {
+    const Q t = (r.n.x * x.x + r.n.y * x.y - r.c) / (r.n.x * r.n.x + r.n.y * r.n.y);
+    cand.push_back({x.x - t * r.n.x, x.y - t * r.n.y});
+  }
+  for (std::size_t a = 0; a < lines.size(); ++a) {
+    for (std::size_t b = a + 1; b < lines.size(); ++b) {
+      const auto& p = lines[a];
+      const auto& q = lines[b];
+      const Q det = p.n.x * q.n.y - p.n.y * q.n.x;
+      if (sgn(det) == 0) continue;
+      cand.push_back({(p.c * q.n.y - p.n.y * q.c) / det, (p.n.x * q.c - q.n.x * p.c) / det});
+    }
+  }
+  std::optional<Q> best;
+  for (const QPoint2& p : cand) {
+    if (!cell_contains(c, p)) continue;
+    const Q d2 = (p.x - x.x) * (p.x - x.x) + (p.y - x.y) * (p.y - x.y);
+    if (!best || d2 < *best) best = d2;
+  }
+  return best;
+}
+
+// The squared penetration depth dist(x, F)^2, F covered by the cells of the tol-0 floorgraph g.
+Q depth2(const Floorgraph2& g, const QPoint2& x) {
+  std::optional<Q> best;
+  for (const FloorCell2& c : g.cells) {
+    const auto d = dist2_to_cell(c, x);
+    if (d && (!best || *d < *best)) best = d;
+  }
+  EXPECT_TRUE(best.has_value());
+  return best.value_or(Q(0));
+}
+
+// ps0: a pair at tolerance 0; checks the dilation of its floorgraph by tol exactly: at the
+// samples, x lies in dilated cell k iff base cell k has a point within the diamond of x (and
+// that point is free: strictly inside no unrelaxed piece), and then x is not strictly inside a
+// relaxed piece either (the per-piece model is weaker); cells miss the open relaxed pieces
+// (certificates); bounded, adjacency and drawing vertices as for every floorgraph.
+void check_dilation(const char* name, const PairSpace2& ps0, double tol_d, const Q& step) {
+  ASSERT_EQ(ps0.tolerance, 0.0);
+  const Q tol = to_rational(tol_d);
+  PairSpace2 ps_tol = ps0;
+  ps_tol.tolerance = tol_d;
+  const Floorgraph2 base = build_floorgraph_2d(ps0);
+  const Floorgraph2 g = dilate_floorgraph_2d(base, tol);
+  ASSERT_EQ(g.cells.size(), base.cells.size()) << name;
+  std::vector<QPoint2> pts = samples(ps0, step);
+  const Q eps(1, 1024);
+  for (const FloorCell2& c : base.cells) {
+    for (const QPoint2& v : c.vertices) {
+      for (const QPoint2& k : {pt(tol, 0), pt(-tol, 0), pt(0, tol), pt(0, -tol)}) {
+        pts.push_back({v.x + k.x, v.y + k.y});                      // on the boundary
+        pts.push_back({v.x + k.x + k.x * eps, v.y + k.y + k.y * eps});  // just beyond
+      }
+      for (const QPoint2& k : {pt(1, 1), pt(1, -1), pt(-1, 1), pt(-1, -1)}) {
+        pts.push_back({v.x + k.x * tol / 2, v.y + k.y * tol / 2});
+        pts.push_back({v.x + k.x * (tol / 2 + eps), v.y + k.y * (tol / 2 + eps)});
+      }
+    }
+  }
+  int inside = 0;
+  for (const QPoint2& x : pts) {
+    bool any = false;
+    for (std::size_t k = 0; k < g.cells.size(); ++k) {
+      const bool in = cell_contains(g.cells[k], x);
+      const auto y = point_within_diamond(base.cells[k], x, tol);
+      EXPECT_EQ(in, y.has_value()) << name << ": cell " << k << ", x = (" << x.x << ", " << x.y
+                                   << ")";
+      if (y) {
+        EXPECT_TRUE(free_point(ps0, *y)) << name;
+      }
+      any = any || in;
+    }
+    if (any) {
+      ++inside;
+      EXPECT_TRUE(free_point(ps_tol, x)) << name << ": x = (" << x.x << ", " << x.y << ")";
+    }
+  }
+  EXPECT_GT(inside, 0);
+  for (std::size_t a = 0; a < g.cells.size(); ++a) {
+    const FloorCell2& c = g.cells[a];
+    EXPECT_TRUE(c.eq.empty());
+    for (const ObstaclePiece2& p : ps0.obstacle)
+      EXPECT_TRUE(misses_open_piece(c, p, tol_d)) << name << ": cell " << a << " meets a piece";
+    EXPECT_EQ(c.bounded, base.cells[a].bounded);
+    EXPECT_EQ(c.bounded, !unbounded_by_simplex(c)) << name << ": cell " << a;
+    EXPECT_GE(c.vertices.size(), 3u);
+    for (const QPoint2& v : c.vertices) EXPECT_TRUE(cell_contains(c, v));
+    const auto& nb = g.neighbors[a];
+    EXPECT_TRUE(std::is_sorted(nb.begin(), nb.end()));
+    // Dilated cells meet at least where the cells did.
+    for (int b : base.neighbors[a]) EXPECT_TRUE(std::binary_search(nb.begin(), nb.end(), b));
+    for (std::size_t b = 0; b < g.cells.size(); ++b) {
+      if (a == b) continue;
+      std::vector<ExactRow> rows;
+      add_rows(g.cells[a], rows);
+      add_rows(g.cells[b], rows);
+      EXPECT_EQ(std::binary_search(nb.begin(), nb.end(), static_cast<int>(b)), feasible(rows))
+          << name << ": cells " << a << ", " << b;
+    }
+  }
+  std::printf("[ dilate ] %s, tol %g: %zu cells, %d samples inside\n", name, tol_d,
+              g.cells.size(), inside);
+}
+
+TEST(Floorgraph2dDilate, CellsAreMinkowskiSumsWithTheDiamond) {
+  const Part slot =
+      part_of({Polygon2{{{0, 0}, {3, 0}, {3, 3}, {2, 3}, {2, 1}, {1, 1}, {1, 3}, {0, 3}}, {}}});
+  const Part peg = part_of({rect(1, 1, 2, 4)});
+  check_dilation("peg in slot", pair_of(peg, slot), 1.0 / 64, Q(1, 4));
+  check_dilation("one hexagon", pair_of({box(0, 0, 1, 1)}, {poly({{0, 0}, {2, 0}, {3, 2}, {2, 4}, {0, 4}, {-1, 2}})}),
+                 1.0 / 16, Q(1, 4));
+  // Zero-clearance slots (segment and ray cells) and touching pieces (a free line).
+  check_dilation("touching pieces", pair_of({box(0, 0, 1, 1)}, {box(0, 0, 2, 2), box(3, 0, 5, 2)}),
+                 1.0 / 16, Q(1, 4));
+  check_dilation("slanted slot",
+                 pair_of({poly({{0, 0}, {1, 0}, {2, 1}, {1, 1}})},
+                         {poly({{-3, 0}, {0, 0}, {1, 1}, {-3, 1}}), poly({{1, 0}, {5, 0}, {5, 1}, {2, 1}})}),
+                 1.0 / 32, Q(1, 4));
+  check_dilation("block in a closed frame",
+                 pair_of(part_of({rect(4, 4, 6, 6)}),
+                         part_of({Polygon2{rect_ring(0, 0, 10, 10), {rect_ring(3, 3, 7, 7, true)}}})),
+                 1.0 / 16, Q(1, 2));
+  // No obstacle: the plane stays the plane.
+  const Floorgraph2 plane = dilate_floorgraph_2d(build_floorgraph_2d(pair_of({box(0, 0, 1, 1)}, {})), Q(1, 8));
+  ASSERT_EQ(plane.cells.size(), 1u);
+  EXPECT_TRUE(plane.cells[0].ge.empty());
+  EXPECT_FALSE(plane.cells[0].bounded);
+  // tol 0: unchanged.
+  const PairSpace2 hex = pair_of(peg, slot);
+  EXPECT_EQ(dilate_floorgraph_2d(build_floorgraph_2d(hex), Q(0)).cells.size(),
+            build_floorgraph_2d(hex).cells.size());
+  // Random box unions.
+  std::mt19937 rng(777);
+  std::uniform_int_distribution<int> coord(0, 6), size(1, 3);
+  for (int round = 0; round < 6; ++round) {
+    std::vector<ConvexPolygon2> pj, pi{box(0, 0, size(rng), size(rng))};
+    for (int k = 0; k < 3; ++k) {
+      const int x = coord(rng), y = coord(rng);
+      pj.push_back(box(x, y, x + size(rng), y + size(rng)));
+    }
+    check_dilation(("random boxes " + std::to_string(round)).c_str(), pair_of(pi, pj),
+                   round % 2 ? 1.0 / 16 : 1.0 / 8, Q(1, 2));
+  }
+}
+
+// Two frame boxes overlapping by 1 in CO(i,j) (pieces [-10,40] x [-10,40], [39,80] x [-10,40]):
+// x = (39.5, 15) is 1/2 inside each piece but 25 deep in their union. Relaxing each piece by
+// tol = 1 frees it (the old, unsound model); the dilated floorgraph does not.
+TEST(Floorgraph2dDilate, OverlapStraddlingTwoPiecesIsNotFree) {
+  const std::vector<ConvexPolygon2> frame{box(0, 0, 40, 40), box(49, 0, 80, 40)};
+  const std::vector<ConvexPolygon2> moving{box(0, 0, 10, 10)};
+  const QPoint2 x = pt(Q(79, 2), 15);
+  const PairSpace2 relaxed = pair_of(moving, frame, 1.0);
+  EXPECT_FALSE(cells_containing(build_floorgraph_2d(relaxed), x).empty());
+  const PairSpace2 ps0 = pair_of(moving, frame);
+  const Floorgraph2 base = build_floorgraph_2d(ps0);
+  EXPECT_EQ(depth2(base, x), 625);
+  const Floorgraph2 g = dilate_floorgraph_2d(base, Q(1));
+  EXPECT_TRUE(cells_containing(g, x).empty());
+  EXPECT_FALSE(cells_containing(g, pt(40, 41)).empty());  // 1 deep along the axis: allowed
+  check_dilation("straddling pieces", ps0, 1.0, Q(1));
+}
+
+// A start placement within tol of F, but diagonally beyond the diamond (tol / sqrt 2 <
+// depth <= tol), gets a segment cell to its nearest free point; beyond tol, none.
+TEST(Floorgraph2dDilate, StartCellForDiagonalOverlaps) {
+  const std::vector<ConvexPolygon2> diamond{poly({{0, -40}, {40, 0}, {0, 40}, {-40, 0}})};
+  const std::vector<ConvexPolygon2> moving{box(0, 0, 1, 1)};
+  const PairSpace2 ps0 = pair_of(moving, diamond);  // the edge x + y = 40 stays an edge
+  const Floorgraph2 base = build_floorgraph_2d(ps0);
+  const Q tol(1, 16);
+  const Floorgraph2 g = dilate_floorgraph_2d(base, tol);
+  {
+    const Q s(5, 128);  // depth s sqrt 2 = 0.0552: in (tol / sqrt 2, tol]
+    const QPoint2 x = pt(20 - s, 20 - s);
+    EXPECT_EQ(depth2(base, x), 2 * s * s);
+    EXPECT_TRUE(cells_containing(g, x).empty());
+    Floorgraph2 h = g;
+    ASSERT_TRUE(add_start_cell_2d(h, base, x, tol));
+    ASSERT_EQ(h.cells.size(), g.cells.size() + 1);
+    const FloorCell2& seg = h.cells.back();
+    EXPECT_TRUE(cell_contains(seg, x));
+    EXPECT_TRUE(cell_contains(seg, pt(20, 20)));
+    EXPECT_TRUE(seg.bounded);
+    EXPECT_EQ(cells_containing(h, x), std::vector<int>{static_cast<int>(g.cells.size())});
+    EXPECT_FALSE(h.neighbors.back().empty());
+    for (std::size_t a = 0; a < h.cells.size(); ++a) {
+      for (std::size_t b = 0; b < h.cells.size(); ++b) {
+        if (a == b) continue;
+        std::vector<ExactRow> rows;
+        add_rows(h.cells[a], rows);
+        add_rows(h.cells[b], rows);
+        const auto& nb = h.neighbors[a];
+        EXPECT_EQ(std::binary_search(nb.begin(), nb.end(), static_cast<int>(b)), feasible(rows));
+      }
+    }
+    for (int k = 0; k <= 8; ++k) {  // the segment: every point within tol of F
+      const Q t(k, 8);
+      EXPECT_LE(depth2(base, pt(20 - s + t * s, 20 - s + t * s)), tol * tol);
+    }
+  }
+  {
+    const QPoint2 x = pt(20 - tol, 20 - tol);  // depth tol sqrt 2
+    Floorgraph2 h = g;
+    EXPECT_FALSE(add_start_cell_2d(h, base, x, tol));
+    EXPECT_EQ(h.cells.size(), g.cells.size());
+  }
+  {
+    const QPoint2 x = pt(20 - tol / 4, 20 - tol / 4);  // inside the diamond's reach
+    Floorgraph2 h = g;
+    EXPECT_TRUE(add_start_cell_2d(h, base, x, tol));
+    EXPECT_EQ(h.cells.size(), g.cells.size());
+  }
+}
+
+// The sequence query with a tolerance: every placement of the plan has penetration depth at
+// most tol in every pair (sampled along every step, exact distances to the tol-0 free set).
+void expect_plan_within_tolerance(const Assembly& a) {
+  QueryOptions o;
+  o.query = Query::kSequence;
+  o.time_limit = 30;
+  const QueryResult r = check_assembly(a, o);
+  ASSERT_EQ(r.verdict, Verdict::kSeparable);
+  const std::size_t k = a.parts.size();
+  std::vector<std::vector<ConvexPolygon2>> pieces;
+  for (const Part& p : a.parts) pieces.push_back(convex_pieces_2d(p));
+  const Q tol = to_rational(a.tolerance);
+  std::vector<QPoint2> pos(k, pt(0, 0));
+  std::vector<std::vector<QPoint2>> after_steps{pos};
+  for (const PlanStep& s : r.plan.steps) {
+    for (const Move& m : s.moves) {
+      pos[m.part].x += to_rational(m.translation[0]);
+      pos[m.part].y += to_rational(m.translation[1]);
+    }
+    after_steps.push_back(pos);
+  }
+  for (std::size_t i = 0; i < k; ++i) {
+    for (std::size_t j = i + 1; j < k; ++j) {
+      const Floorgraph2 base = build_floorgraph_2d(build_pair_space_2d(
+          static_cast<int>(i), static_cast<int>(j), pieces[i], pieces[j], 0.0));
+      Q worst = 0;
+      for (std::size_t s = 1; s < after_steps.size(); ++s) {
+        const auto& p0 = after_steps[s - 1];
+        const auto& p1 = after_steps[s];
+        const QPoint2 x0 = {p0[i].x - p0[j].x, p0[i].y - p0[j].y};
+        const QPoint2 x1 = {p1[i].x - p1[j].x, p1[i].y - p1[j].y};
+        for (int t = 0; t <= 64; ++t) {
+          const Q u(t, 64);
+          const Q d2 = depth2(base, {x0.x + u * (x1.x - x0.x), x0.y + u * (x1.y - x0.y)});
+          worst = std::max(worst, d2);
+        }
+      }
+      EXPECT_LE(worst, tol * tol) << a.parts[i].name << ", " << a.parts[j].name
+                                  << ": depth^2 " << worst.get_d();
+    }
+  }
+}
+
+// examples/2d/fig6_1_four_hands.json with tolerance 1/64: relaxing the pieces one by one let
+// P3 and P4 overlap by about 0.0377 > 1/64 (found by tests/tools/plan_check_2d.py).
+TEST(Floorgraph2dDilate, SequencePlanOfFourHandsWithTolerance) {
+  const Assembly a = parse_assembly_json(R"({
+  "format": "tsep-assembly", "version": 1, "dimension": 2, "units": "mm", "tolerance": 0.015625,
+  "parts": [
+    {"name": "F", "fixed": true, "polygon": {"outer": [[-20, -7], [28, -7], [28, 0], [23, 0], [22, -5], [20, -5], [21, 0], [11, 0], [10, -3], [8, -3], [9, 0], [3, 0], [5, -2], [3, -2], [1, 0], [-10, 0], [-10, -2], [-12, -2], [-12, 0], [-20, 0]]}},
+    {"name": "P1", "polygon": {"outer": [[0, 0], [1, 0], [3, -2], [5, -2], [3, 0], [4, 0], [8, 4], [4, 4]]}},
+    {"name": "P2", "polygon": {"outer": [[-2, 0], [0, 0], [4, 4], [8, 4], [4, 0], [9, 0], [8, -3], [10, -3], [11, 0], [14, 0], [8, 6], [-8, 6]]}},
+    {"name": "P3", "polygon": {"outer": [[-16, 0], [-12, 0], [-12, -2], [-10, -2], [-10, 0], [-2, 0], [-8, 6], [8, 6], [14, 0], [16, 0], [24, 8], [-8, 8]]}},
+    {"name": "P4", "polygon": {"outer": [[-18, 0], [-16, 0], [-8, 8], [24, 8], [16, 0], [21, 0], [20, -5], [22, -5], [23, 0], [26, 0], [26, 10], [-18, 10]]}}
+  ]})");
+  expect_plan_within_tolerance(a);
+}
+
+// The start overlaps a slanted edge by 5/128 sqrt 2 = 0.055 <= tol = 1/16, beyond the diamond's
+// diagonal reach tol / sqrt 2: the start cell makes the placement valid, and the block leaves.
+// Straddling two frame pieces by 1/2 each with tol 1 is an overlap of about 20 (rejected).
+TEST(Floorgraph2dDilate, SequenceStartPlacementsWithTolerance) {
+  Part frame;
+  frame.name = "frame";
+  frame.fixed = true;
+  frame.regions.push_back(Polygon2{{{0, 0}, {40, 0}, {0, 40}}, {}});
+  const double s = 5.0 / 128;
+  Part block;
+  block.name = "block";
+  block.regions.push_back(Polygon2{{{20 - s, 20 - s}, {30, 20 - s}, {30, 30}, {20 - s, 30}}, {}});
+  Assembly a;
+  a.dimension = 2;
+  a.tolerance = 1.0 / 16;
+  a.parts = {frame, block};
+  expect_plan_within_tolerance(a);
+
+  Part two;
+  two.name = "two";
+  two.fixed = true;
+  two.regions.push_back(Polygon2{{{0, 0}, {40, 0}, {40, 40}, {0, 40}}, {}});
+  two.regions.push_back(Polygon2{{{49, 0}, {80, 0}, {80, 40}, {49, 40}}, {}});
+  Part wide;
+  wide.name = "wide";
+  wide.regions.push_back(Polygon2{{{39.5, 15}, {49.5, 15}, {49.5, 25}, {39.5, 25}}, {}});
+  Assembly b;
+  b.dimension = 2;
+  b.tolerance = 1.0;
+  b.parts = {two, wide};
+  QueryOptions o;
+  o.query = Query::kSequence;
+  EXPECT_THROW(check_assembly(b, o), BadInputError);
 }
 
 }  // namespace

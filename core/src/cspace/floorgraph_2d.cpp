@@ -22,6 +22,8 @@
 // 5. Shrinking. Grown cells overlap (3.3.1 allows a covering), which multiplies neighbours: a
 //    cell gives up its part beyond a row of an overlapping cell when the others cover that
 //    part, so that cells meet mostly along obstacle edge lines extended as rays (Fig. 3.6).
+// For a contact tolerance, dilate_floorgraph_2d dilates the cells of the floorgraph at
+// tolerance 0 by a diamond of radius tol (the penetration-depth model; see the header).
 // Adjacency is an exact separating-axis test. Every decision is the sign of a rational
 // expression; no floating point is involved.
 #include "cspace/floorgraph_2d.hpp"
@@ -1172,6 +1174,133 @@ Floorgraph2 build_floorgraph_2d(const PairSpace2& pair, const Floorgraph2Options
   }
   for (auto& nb : out.neighbors) std::sort(nb.begin(), nb.end());
   return out;
+}
+
+namespace {
+
+Q abs_q(const Q& v) { return sgn(v) < 0 ? Q(-v) : v; }
+
+// The adjacency of cells (exact), ascending.
+std::vector<std::vector<int>> adjacency(const std::vector<Region>& cells) {
+  const std::size_t n = cells.size();
+  std::vector<std::vector<int>> nb(n);
+  for (std::size_t a = 0; a < n; ++a) {
+    for (std::size_t b = a + 1; b < n; ++b) {
+      if (!intersects(cells[a], cells[b])) continue;
+      nb[a].push_back(static_cast<int>(b));
+      nb[b].push_back(static_cast<int>(a));
+    }
+  }
+  for (auto& v : nb) std::sort(v.begin(), v.end());
+  return nb;
+}
+
+// A box around the drawing vertices of g, grown by margin.
+std::vector<QPoint2> drawing_box(const Floorgraph2& g, const Q& margin) {
+  Q x0 = -1, x1 = 1, y0 = -1, y1 = 1;
+  for (const FloorCell2& c : g.cells) {
+    for (const QPoint2& v : c.vertices) {
+      x0 = std::min(x0, v.x), x1 = std::max(x1, v.x);
+      y0 = std::min(y0, v.y), y1 = std::max(y1, v.y);
+    }
+  }
+  x0 -= margin, x1 += margin, y0 -= margin, y1 += margin;
+  return {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}};
+}
+
+Region region_of(const FloorCell2& c) {
+  Region r = make_region(c.ge, c.eq);
+  if (r.g.empty) throw InternalError("floorgraph_2d: empty cell");
+  return r;
+}
+
+}  // namespace
+
+Floorgraph2 dilate_floorgraph_2d(const Floorgraph2& g, const Q& tol) {
+  if (sgn(tol) < 0) throw InternalError("floorgraph_2d: negative dilation");
+  if (sgn(tol) == 0) return g;
+  std::vector<Region> cells;
+  for (const FloorCell2& c : g.cells) {
+    const Region base = region_of(c);
+    std::vector<QPoint2> normals;
+    for (const Row& r : c.ge) normals.push_back(r.n);
+    for (const Row& r : c.eq) {
+      normals.push_back(r.n);
+      normals.push_back({-r.n.x, -r.n.y});
+    }
+    for (int sx : {1, -1})
+      for (int sy : {1, -1}) normals.push_back({Q(sx), Q(sy)});
+    // h_K(n) = max over K of n.k = tol max(|n_x|, |n_y|) (at K's vertices (+-tol, 0), (0, +-tol)).
+    std::vector<Row> ge;
+    for (const QPoint2& n : normals) {
+      const Span s = project(base.g, n);
+      if (!s.min) continue;  // unbounded below on the cell: no facet of the sum
+      ge.push_back({n, *s.min - tol * std::max(abs_q(n.x), abs_q(n.y))});
+    }
+    Region r = make_region(std::move(ge), {});
+    if (r.g.empty) throw InternalError("floorgraph_2d: empty dilated cell");
+    simplify(r.ge, r.eq, r.g);
+    cells.push_back(std::move(r));
+  }
+  Floorgraph2 out;
+  const std::vector<QPoint2> box = drawing_box(g, tol + 1);
+  for (const Region& r : cells) {
+    FloorCell2 c;
+    c.ge = r.ge;
+    c.eq = r.eq;
+    c.bounded = r.g.rays.empty();
+    c.vertices = draw(r, box);
+    out.cells.push_back(std::move(c));
+  }
+  out.neighbors = adjacency(cells);
+  return out;
+}
+
+bool add_start_cell_2d(Floorgraph2& dilated, const Floorgraph2& base, const QPoint2& x,
+                       const Q& tol) {
+  if (!cells_containing(dilated, x).empty()) return true;
+  // A nearest point of the union of base's cells: per cell, x itself, a vertex, or the
+  // projection of x on the line of a row (the nearest point of a convex polygon, segment, ray
+  // or line lies on a face, and is the projection on its line or a vertex).
+  std::optional<QPoint2> best;
+  Q best_d2;
+  auto consider = [&](const FloorCell2& c, const QPoint2& p) {
+    if (!cell_contains(c, p)) return;
+    const QPoint2 d = p - x;
+    Q d2 = dot2(d, d);
+    if (!best || d2 < best_d2) best = p, best_d2 = std::move(d2);
+  };
+  for (const FloorCell2& c : base.cells) {
+    const Region r = region_of(c);
+    consider(c, x);
+    for (const QPoint2& p : r.g.pts) consider(c, p);
+    auto project_on = [&](const Row& row) {
+      const Q t = slack(row, x) / dot2(row.n, row.n);
+      consider(c, x - scaled(row.n, t));
+    };
+    for (const Row& row : c.ge) project_on(row);
+    for (const Row& row : c.eq) project_on(row);
+  }
+  if (!best || best_d2 > tol * tol) return false;
+  if (*best == x) throw InternalError("floorgraph_2d: a free start outside its dilated cell");
+  const QPoint2 d = *best - x;
+  const QPoint2 n = perp(d);
+  FloorCell2 seg;
+  seg.eq.push_back({n, dot2(n, x)});
+  seg.ge.push_back({d, dot2(d, x)});
+  seg.ge.push_back({{-d.x, -d.y}, -dot2(d, *best)});
+  seg.bounded = true;
+  seg.vertices = {x, *best};
+  const Region sr = region_of(seg);
+  const int k = static_cast<int>(dilated.cells.size());
+  dilated.neighbors.emplace_back();
+  for (int b = 0; b < k; ++b) {
+    if (!intersects(sr, region_of(dilated.cells[b]))) continue;
+    dilated.neighbors[b].push_back(k);  // k is the largest index: stays ascending
+    dilated.neighbors[k].push_back(b);
+  }
+  dilated.cells.push_back(std::move(seg));
+  return true;
 }
 
 bool cell_contains(const FloorCell2& cell, const QPoint2& x) {

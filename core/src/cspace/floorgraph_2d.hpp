@@ -51,6 +51,29 @@ struct Floorgraph2Options {
 };
 Floorgraph2 build_floorgraph_2d(const PairSpace2& pair, const Floorgraph2Options& options);
 
+// The floorgraph g of a pair at tolerance 0 dilated by the diamond K = {|k_x| + |k_y| <= tol}
+// (tol > 0; tol = 0 returns g): cell k of the result is cell k of g (+) K, exactly, with the
+// same indices. The sound model of a contact tolerance: a placement is allowed iff its
+// penetration depth dist(x, F) <= tol (F: the free set at tolerance 0), and every point of a
+// dilated cell is within |k|_2 <= |k|_1 <= tol of its cell, so of F. K is inscribed in the disk
+// of radius tol (rational, unlike the disk): conservative, it allows the full tol along the
+// axes but only tol/sqrt(2) diagonally. (Relaxing each convex obstacle piece separately instead
+// is not sound: an overlap straddling two pieces can be deeper than tol.) Rows: the cell's
+// normals and K's four (+-1, +-1), each at offset min over the cell of n.x - tol max(|n_x|, |n_y|)
+// (normals unbounded below on the cell give no row; an equation gives two rows); the minima
+// are taken exactly over the cell's vertices and recession rays. bounded, the adjacency
+// (exact) and the drawing vertices are recomputed. Every dilated cell is 2D.
+Floorgraph2 dilate_floorgraph_2d(const Floorgraph2& g, const Q& tol);
+
+// A start cell for a placement x in no cell of dilated (the dilation of base by tol) but within
+// Euclidean distance tol of F: the segment from x to a nearest point f of the cells of base
+// (exact: a vertex or a projection on a row's line; every point of the segment is within
+// |x - f| <= tol of F), appended to dilated with its adjacency. Returns true when x already lies
+// in a cell or the segment was added; false when dist(x, F) > tol (x overlaps beyond the
+// tolerance), leaving dilated unchanged.
+bool add_start_cell_2d(Floorgraph2& dilated, const Floorgraph2& base, const QPoint2& x,
+                       const Q& tol);
+
 // Whether the cell contains x (exact).
 bool cell_contains(const FloorCell2& cell, const QPoint2& x);
 

@@ -2,6 +2,7 @@
 // floorgraphs embedded in composite space, the D-graph search, and the plan threaded through the
 // door cells and out along the last cell's unbounded direction.
 #include <chrono>
+#include <string>
 
 #include "cspace/floorgraph_2d.hpp"
 #include "oneshot/scene_2d.hpp"
@@ -53,7 +54,7 @@ bool is_double(const Q& q) { return to_rational(to_double(q)) == q; }
 
 }  // namespace
 
-QueryResult sequence_2d(const Assembly&, const Scene2& sc, const QueryOptions& opt) {
+QueryResult sequence_2d(const Assembly& assembly, const Scene2& sc, const QueryOptions& opt) {
   const auto t0 = Clock::now();
   QueryResult res;
   res.query = Query::kSequence;
@@ -61,8 +62,27 @@ QueryResult sequence_2d(const Assembly&, const Scene2& sc, const QueryOptions& o
   problem.parts = sc.k;
   problem.dim = 2;
   problem.fixed = sc.fixed;
+  // With a tolerance, a placement is allowed iff its penetration depth is at most tol: the
+  // floorgraph at tolerance 0 (F exactly) dilated by the diamond of radius tol (sound, see
+  // dilate_floorgraph_2d), not the floorgraph of the pieces relaxed one by one (unsound where an
+  // overlap straddles two pieces).
+  const Q tol = to_rational(sc.tolerance);
   for (const PairSpace2& pr : sc.pairs) {
-    problem.pairs.push_back(embed_floorgraph(pr, build_floorgraph_2d(pr)));
+    if (sgn(tol) == 0) {
+      problem.pairs.push_back(embed_floorgraph(pr, build_floorgraph_2d(pr)));
+      continue;
+    }
+    PairSpace2 exact = pr;  // the pieces are stored unrelaxed; the floorgraph reads the tolerance
+    exact.tolerance = 0.0;
+    const Floorgraph2 base = build_floorgraph_2d(exact);
+    Floorgraph2 fg = dilate_floorgraph_2d(base, tol);
+    if (!add_start_cell_2d(fg, base, QPoint2{Q(0), Q(0)}, tol)) {
+      throw BadInputError("initial placement overlaps beyond the tolerance " +
+                          std::to_string(sc.tolerance) + ": \"" + assembly.parts[pr.i].name +
+                          "\" and \"" + assembly.parts[pr.j].name +
+                          "\" (an overlap straddling convex pieces)");
+    }
+    problem.pairs.push_back(embed_floorgraph(pr, fg));
   }
   problem.segment_free = [&sc](const QVector& from, const QVector& to) {
     for (const PairSpace2& pr : sc.pairs) {
