@@ -85,6 +85,66 @@ TEST(Sequence2d, LChannelNeedsTwoTranslations) {
   EXPECT_GE(r.stats.unboundedness_tests, 2);
 }
 
+// The assembly under the linear map (x, y) -> (a x + b y, c x + d y) (determinant > 0, so the
+// orientation of the rings is kept); integer entries keep every vertex an integer.
+Assembly mapped(Assembly a, double m00, double m01, double m10, double m11) {
+  auto f = [&](Vec2& v) { v = Vec2{m00 * v.x + m01 * v.y, m10 * v.x + m11 * v.y}; };
+  for (Part& p : a.parts) {
+    for (Polygon2& poly : p.regions) {
+      for (Vec2& v : poly.outer) f(v);
+      for (auto& h : poly.holes) {
+        for (Vec2& v : h) f(v);
+      }
+    }
+  }
+  return a;
+}
+
+// The L-channel rotated by atan(4/3) and scaled by 5: every wall slanted, the block's free
+// placements are segments on lines like 3x + 4y = c (implicit equalities no rounding keeps).
+TEST(Sequence2d, RotatedLChannelPlanIsExact) {
+  const Assembly a = mapped(l_channel(false), 3, -4, 4, 3);
+  const QueryResult r = run(a, Query::kSequence);
+  ASSERT_EQ(r.verdict, Verdict::kSeparable);
+  EXPECT_TRUE(r.verified);
+  ASSERT_GE(r.plan.steps.size(), 2u);
+  const auto pos = positions(r, 2);
+  bool at_bend = false;  // the bend (4, 0) rotated: (12, 16)
+  for (const auto& p : pos) at_bend = at_bend || (p[1][0] == 12.0 && p[1][1] == 16.0);
+  EXPECT_TRUE(at_bend);
+  // Back in the channel's own coordinates: x = 4 (the vertical arm), y >= 7 (above the frame).
+  const double x = (3 * pos.back()[1][0] + 4 * pos.back()[1][1]) / 25;
+  const double y = (-4 * pos.back()[1][0] + 3 * pos.back()[1][1]) / 25;
+  EXPECT_NEAR(x, 4.0, 1e-9);
+  EXPECT_GE(y, 7.0 - 1e-9);
+  for (const auto& p : pos) EXPECT_EQ(p[0][0] == 0.0 && p[0][1] == 0.0, true);  // frame fixed
+}
+
+// A parallelogram block in a zero-clearance slot along the 3-4-5 direction (4, 3) that bends
+// upwards: the L-channel under (x, y) -> (4x, 3x + 5y). The block slides by (16, 12) to the bend,
+// then up; its free placements in the slanted arm satisfy 3x - 4y = 0 exactly.
+TEST(Sequence2d, ParallelogramInSlantedSlotBends) {
+  const Assembly a = mapped(l_channel(false), 4, 0, 3, 5);
+  EXPECT_EQ(run(a, Query::kOneshot).verdict, Verdict::kNotSeparable);
+  const QueryResult r = run(a, Query::kSequence);
+  ASSERT_EQ(r.verdict, Verdict::kSeparable);
+  EXPECT_TRUE(r.verified);
+  ASSERT_GE(r.plan.steps.size(), 2u);
+  const auto pos = positions(r, 2);
+  bool at_bend = false;
+  for (const auto& p : pos) {
+    at_bend = at_bend || (p[1][0] == 16.0 && p[1][1] == 12.0);
+    // Inside the slanted arm the block stays on the line 3x = 4y; in the vertical arm x = 16.
+    EXPECT_TRUE(3 * p[1][0] == 4 * p[1][1] || p[1][0] == 16.0);
+  }
+  EXPECT_TRUE(at_bend);
+  EXPECT_EQ(pos.back()[1][0], 16.0);
+  EXPECT_GE(pos.back()[1][1], 47.0);
+  // The closed version is proved stuck.
+  EXPECT_EQ(run(mapped(l_channel(true), 4, 0, 3, 5), Query::kSequence).verdict,
+            Verdict::kNotSeparable);
+}
+
 TEST(Sequence2d, ClosedLPocketIsProvedNotSeparable) {
   const Assembly a = l_channel(true);
   const QueryResult r = run(a, Query::kSequence);

@@ -67,7 +67,10 @@ class Search {
     nodes_.push_back({s0, -1});
     index_.emplace(s0, 0);
     ++res_.stats.cells;
-    if (unbounded(0)) return finish(0);
+    if (unbounded(0)) {
+      if (finish(0)) return res_;
+      unfinished_ = true;
+    }
     std::deque<int> list{0};
     while (!list.empty()) {
       if (over_limit()) return limit();
@@ -92,12 +95,18 @@ class Search {
           nodes_.push_back({t, s});
           index_.emplace(std::move(t), id);
           ++res_.stats.cells;
-          if (unbounded(id)) return finish(id);
+          if (unbounded(id)) {
+            if (finish(id)) return res_;
+            unfinished_ = true;  // no plan in doubles through it: look for another one
+          }
           fresh.push_back(id);
         }
       }
       // The new successors go to the front, in the order found (depth first, Table 3.1).
       list.insert(list.begin(), fresh.begin(), fresh.end());
+    }
+    if (unfinished_) {
+      throw InternalError("sequence: no plan with waypoints representable in doubles was found");
     }
     res_.status = DgraphResult::Status::kNotSeparable;
     return res_;
@@ -183,7 +192,9 @@ class Search {
   // A point of the door cell between two D-nodes, preferring one whose coordinates are doubles
   // on a coarse grid (the plan is written in doubles, as differences of waypoints, and must be
   // exactly the plan that is verified). `prev` is the waypoint before it.
-  QVector door_point(const Tuple& a, const Tuple& b, const QVector& prev) {
+  // nullopt when no such point is found (e.g. the door is a single non-dyadic point) or the door
+  // is empty.
+  std::optional<QVector> door_point(const Tuple& a, const Tuple& b, const QVector& prev) {
     LinearProgram lp = cell_lp(a);
     const std::vector<ExactCellRow> rows_b = rows_of(b);
     for (const ExactCellRow& r : rows_b) lp.add_row_q(r.entries, sense_of(r.type), r.b);
@@ -206,7 +217,7 @@ class Search {
       ++res_.stats.lp_solves;
       if (lp.solve_exact() == LpStatus::kOptimal) exact = lp.exact_witness();
     }
-    if (!exact) throw InternalError("D-graph: no point in an open door cell");
+    if (!exact) return std::nullopt;
     // No vertex was on the grid. First the most interior grid point of the door cell itself.
     ExactCell door;
     door.dimension = dimension_;
@@ -214,6 +225,9 @@ class Search {
     door.rows.insert(door.rows.end(), rows_b.begin(), rows_b.end());
     ++res_.stats.lp_solves;
     if (auto d = double_point(door, *exact); d && on_grid(*d)) return *d;
+    // A lower-dimensional door (zero-clearance contacts, facets between cells): a grid point
+    // exactly on the door's implicit equalities, by integer linear algebra, checked exactly.
+    if (auto d = grid_point(door, *exact, 40, &res_.stats.lp_solves); d && on_grid(*d)) return *d;
     // A lower-dimensional door (a facet between two cells): step just past it into the next
     // D-node's cell, towards that cell's most interior point, onto the grid, and check the
     // motion from the previous waypoint with the geometry's own exact collision test.
@@ -236,20 +250,65 @@ class Search {
         }
       }
     }
-    return *exact;
+    return std::nullopt;
   }
 
-  DgraphResult finish(int id) {
+  // The plan to the unbounded D-node `id`: the waypoints along the search tree's path; when a
+  // door on it has no grid point, a shortest path over the D-nodes found so far whose every door
+  // has one (breadth first, each door's point found from the waypoint before it). false when
+  // neither works or the cell's direction has no double form (the search then goes on for
+  // another unbounded D-node).
+  bool finish(int id) {
+    if (!all_doubles(res_.direction)) return false;  // double_direction found none
     std::vector<int> path;
     for (int v = id; v >= 0; v = nodes_[v].pred) path.push_back(v);
     std::reverse(path.begin(), path.end());
-    res_.waypoints.assign(1, QVector(dimension_, Q(0)));
-    for (std::size_t a = 1; a < path.size(); ++a) {
-      res_.waypoints.push_back(
-          door_point(nodes_[path[a - 1]].tuple, nodes_[path[a]].tuple, res_.waypoints.back()));
+    std::vector<QVector> wp(1, QVector(dimension_, Q(0)));
+    bool ok = true;
+    for (std::size_t a = 1; a < path.size() && ok; ++a) {
+      auto d = door_point(nodes_[path[a - 1]].tuple, nodes_[path[a]].tuple, wp.back());
+      if (d) {
+        wp.push_back(std::move(*d));
+      } else {
+        ok = false;
+      }
     }
+    if (!ok) {
+      std::vector<int> from(nodes_.size(), -2);
+      std::vector<QVector> at(nodes_.size());
+      from[0] = -1;
+      at[0] = QVector(dimension_, Q(0));
+      std::deque<int> queue{0};
+      while (!queue.empty() && from[id] == -2) {
+        if (over_limit()) return false;
+        const int u = queue.front();
+        queue.pop_front();
+        const Tuple tuple = nodes_[u].tuple;
+        for (std::size_t q = 0; q < p_.pairs.size() && from[id] == -2; ++q) {
+          for (int next : p_.pairs[q].neighbors[tuple[q]]) {
+            Tuple t = tuple;
+            t[q] = next;
+            const auto it = index_.find(t);
+            if (it == index_.end() || from[it->second] != -2) continue;
+            auto d = door_point(tuple, t, at[u]);
+            if (!d) continue;
+            from[it->second] = u;
+            at[it->second] = std::move(*d);
+            queue.push_back(it->second);
+            if (it->second == id) break;
+          }
+        }
+      }
+      if (from[id] == -2) return false;
+      path.clear();
+      for (int v = id; v >= 0; v = from[v]) path.push_back(v);
+      std::reverse(path.begin(), path.end());
+      wp.clear();
+      for (int v : path) wp.push_back(at[v]);
+    }
+    res_.waypoints = std::move(wp);
     res_.status = DgraphResult::Status::kSeparable;
-    return res_;
+    return true;
   }
 
   const DgraphProblem& p_;
@@ -260,6 +319,7 @@ class Search {
   std::vector<Node> nodes_;
   std::unordered_map<Tuple, int, TupleHash> index_;
   DgraphResult res_;
+  bool unfinished_ = false;  // an unbounded D-node was found but no plan in doubles through it
 };
 
 }  // namespace

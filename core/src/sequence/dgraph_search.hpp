@@ -51,6 +51,11 @@ struct DgraphResult {
 // search. Every door verdict is exact (a rational witness, or exact infeasibility), every cell
 // verdict carries the certificate of the unboundedness test, so "not separable" is a proof that
 // the free component of the initial placement is bounded. Limits give kLimit, never kNotSeparable.
+// Waypoints are on the grid of multiples of 2^-40 below 2^12 (their differences are exact
+// doubles), found exactly also in lower-dimensional doors (grid_point: implicit equalities and
+// integer linear algebra); when an unbounded D-node has no such plan (a door that is a single
+// non-dyadic point on every path found), the search goes on for another one, and InternalError
+// is thrown if it ends without a plan (never kNotSeparable: the component is unbounded).
 DgraphResult search_dgraph(const DgraphProblem& problem, const QueryOptions& options,
                            std::chrono::steady_clock::time_point start);
 

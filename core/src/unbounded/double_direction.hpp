@@ -22,6 +22,17 @@ std::optional<QVector> double_direction(const ExactCell& cell, const QVector& hi
 // points are exact doubles too), checked exactly.
 std::optional<QVector> double_point(const ExactCell& cell, const QVector& hint);
 
+// A point of the cell with coordinates multiples of 2^-g for some g <= max_g (coarser grids
+// first), found exactly also in lower-dimensional cells: the rows tight at every point (the
+// implicit equalities) are detected from the exact witness by an LP per tight row (a row is loose
+// once an exact LP witness has positive slack on it); the grid points exactly on the affine set
+// of those equalities form a lattice (integer column echelon form by extended gcd); the lattice
+// points nearest the most interior point of the cell within that set (float LP, only a guide) are
+// checked exactly against every row. `witness` is an exact point of the cell. nullopt when no
+// such point is found (e.g. the cell is a single non-dyadic point). lp_solves counts the LPs.
+std::optional<QVector> grid_point(const ExactCell& cell, const QVector& witness, int max_g,
+                                  long* lp_solves = nullptr);
+
 // x rounded to the nearest multiples of 2^-g (exact).
 QVector snap_to_grid(const QVector& x, int g);
 
