@@ -67,7 +67,10 @@ import plan_check_2d  # noqa: E402
 import single_oracle_2d  # noqa: E402
 
 QUERIES = {"single": ["--query", "single"], "oneshot": ["--query", "oneshot"],
-           "minhands": ["--query", "oneshot", "--min-hands"]}
+           "minhands": ["--query", "oneshot", "--min-hands"],
+           "sequence": ["--query", "sequence"]}
+# A shorter time limit per query where expansions can be long (undecided is only a note).
+TIME_LIMIT = {"sequence": 2.0}
 EXIT_OF_VERDICT = {"separable": 0, "not_separable": 1, "undecided": 2}
 
 # ---- transformations ------------------------------------------------------------------------
@@ -543,6 +546,12 @@ def check_oracles(case, report):
     if decided.get("single") == "separable" and decided.get("oneshot") == "not_separable":
         report.fail(case, "single is separable but oneshot is not separable (a single-handed "
                           "plan is a one-shot plan)", case.runs["oneshot"])
+    if decided.get("oneshot") == "separable" and decided.get("sequence") == "not_separable":
+        report.fail(case, "oneshot is separable but sequence is not separable (a one-shot plan "
+                          "is a plan of one step)", case.runs["sequence"])
+    if decided.get("sequence") == "not_separable" and decided.get("single") == "separable":
+        report.fail(case, "single is separable but sequence is not separable",
+                    case.runs["sequence"])
     if "minhands" in decided and "oneshot" in decided and \
             decided["minhands"] != decided["oneshot"]:
         report.fail(case, f"oneshot says {decided['oneshot']}, oneshot --min-hands says "
@@ -786,8 +795,9 @@ def main(argv):
     runs = []
     for case in cases:
         for query, qargs in queries.items():
+            limit = min(args.time_limit, TIME_LIMIT.get(query, args.time_limit))
             run = Run(case.path, query, [args.tsep, "check", case.path, "--json", *qargs,
-                                         "--time-limit", repr(args.time_limit)])
+                                         "--time-limit", repr(limit)])
             case.runs[query] = run
             runs.append(run)
     with concurrent.futures.ThreadPoolExecutor(max_workers=args.jobs) as pool:
