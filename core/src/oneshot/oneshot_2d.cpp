@@ -362,9 +362,12 @@ ArcKind kind_of(const QPoint2& f, const QPoint2& t) {
 // The closed cone of an arc of at most pi (or of one direction).
 Cone small_cone(const QPoint2& f, const QPoint2& t) {
   switch (kind_of(f, t)) {
-    case ArcKind::kRay: return Cone{{f}, {perp(f)}};
-    case ArcKind::kHalf: return Cone{{perp(f)}, {}};
-    default: return Cone{{perp(f), rperp(t)}, {}};
+    case ArcKind::kRay:
+      return Cone{{f}, {perp(f)}};
+    case ArcKind::kHalf:
+      return Cone{{perp(f)}, {}};
+    default:
+      return Cone{{perp(f), rperp(t)}, {}};
   }
 }
 
@@ -391,13 +394,15 @@ std::vector<Region> nonzero_regions(const DirectionArc& a) {
   };
   switch (kind_of(a.from, a.to)) {
     case ArcKind::kRay:
-    case ArcKind::kSmall: return {pointed(a.from, a.to)};
+    case ArcKind::kSmall:
+      return {pointed(a.from, a.to)};
     case ArcKind::kHalf: {
       const QPoint2 m = perp(a.from);
       return {pointed(a.from, m), pointed(m, a.to)};
     }
     case ArcKind::kLarge: {
-      const QPoint2 m = neg(add(a.from, a.to));  // strictly inside the arc, less than pi from either end
+      const QPoint2 m =
+          neg(add(a.from, a.to));  // strictly inside the arc, less than pi from either end
       return {pointed(a.from, m), pointed(m, a.to)};
     }
   }
@@ -435,18 +440,7 @@ std::vector<Cone> cones_of(const PairSpace2& pr) {
 // Rows n.(v_i - v_j) (sense t, right-hand side b) appended to a list.
 void add_pair_row(std::vector<ExactCellRow>& rows, int i, int j, const QPoint2& n, RowType t,
                   const Q& b) {
-  ExactCellRow r;
-  r.type = t;
-  r.b = b;
-  if (sgn(n.x) != 0) {
-    r.entries.emplace_back(2 * i, n.x);
-    r.entries.emplace_back(2 * j, -n.x);
-  }
-  if (sgn(n.y) != 0) {
-    r.entries.emplace_back(2 * i + 1, n.y);
-    r.entries.emplace_back(2 * j + 1, -n.y);
-  }
-  rows.push_back(std::move(r));
+  rows.push_back(pair_row_2d(i, j, n, b, t));
 }
 
 void add_cone_rows(ExactCell& cell, int i, int j, const Cone& cone) {
@@ -601,8 +595,7 @@ struct OneshotRun {
 };
 
 bool over_limit(const QueryOptions& opt, Clock::time_point t0, const QueryStats& stats) {
-  return out_of_time(opt, t0) ||
-         (opt.max_cells > 0 && stats.unboundedness_tests >= opt.max_cells);
+  return out_of_time(opt, t0) || (opt.max_cells > 0 && stats.unboundedness_tests >= opt.max_cells);
 }
 
 OneshotRun run_oneshot(const Scene2& sc, const QueryOptions& opt, Clock::time_point t0,
@@ -670,11 +663,10 @@ OneshotRun run_oneshot(const Scene2& sc, const QueryOptions& opt, Clock::time_po
       const QPoint2 w = sub(vel[pr.i], vel[pr.j]);
       for (const DirectionArc& arc : d.arcs) {
         for (const Cone& alt : alternatives(arc)) {
-          const bool holds =
-              std::all_of(alt.ge.begin(), alt.ge.end(),
-                          [&](const QPoint2& n) { return sgn(dotp(n, w)) >= 0; }) &&
-              std::all_of(alt.eq.begin(), alt.eq.end(),
-                          [&](const QPoint2& n) { return sgn(dotp(n, w)) == 0; });
+          const bool holds = std::all_of(alt.ge.begin(), alt.ge.end(),
+                                         [&](const QPoint2& n) { return sgn(dotp(n, w)) >= 0; }) &&
+                             std::all_of(alt.eq.begin(), alt.eq.end(),
+                                         [&](const QPoint2& n) { return sgn(dotp(n, w)) == 0; });
           if (holds) {
             add_cone_rows(c, pr.i, pr.j, alt);
             goto next_disjunction;
@@ -754,7 +746,7 @@ OneshotRun run_oneshot(const Scene2& sc, const QueryOptions& opt, Clock::time_po
     // alternative per disjunction) is tested until one is unbounded; 2^n cells for n
     // disjunctions when none is.
     std::function<bool(ExactCell&, std::size_t)> leaves = [&](ExactCell& cell,
-                                                             std::size_t q) -> bool {
+                                                              std::size_t q) -> bool {
       if (q == disj.size()) {
         if (over_limit(opt, t0, stats)) {
           run.limit = true;
@@ -795,7 +787,8 @@ int hands_of(const std::vector<QPoint2>& vel) {
   std::vector<QPoint2> distinct;
   for (const QPoint2& v : vel) {
     if (is_zero(v)) continue;
-    if (std::none_of(distinct.begin(), distinct.end(), [&](const QPoint2& d) { return same(d, v); })) {
+    if (std::none_of(distinct.begin(), distinct.end(),
+                     [&](const QPoint2& d) { return same(d, v); })) {
       distinct.push_back(v);
     }
   }
@@ -927,6 +920,21 @@ QueryResult oneshot_2d(const Assembly& assembly, const Scene2& sc, const QueryOp
 }
 
 // ---- Scene ------------------------------------------------------------------------------
+
+ExactCellRow pair_row_2d(int i, int j, const QPoint2& n, const Q& b, RowType t) {
+  ExactCellRow r;
+  r.type = t;
+  r.b = b;
+  if (sgn(n.x) != 0) {
+    r.entries.emplace_back(2 * i, n.x);
+    r.entries.emplace_back(2 * j, -n.x);
+  }
+  if (sgn(n.y) != 0) {
+    r.entries.emplace_back(2 * i + 1, n.y);
+    r.entries.emplace_back(2 * j + 1, -n.y);
+  }
+  return r;
+}
 
 Scene2 build_scene_2d(const Assembly& a, const QueryOptions& opt) {
   Scene2 sc;

@@ -6,6 +6,7 @@
 
 #include "cspace/pair_space_2d.hpp"
 #include "tsep/query.hpp"
+#include "unbounded/exact_cell.hpp"
 
 namespace tsep::detail {
 
@@ -20,6 +21,11 @@ struct Scene2 {
   int pair_index(int i, int j) const { return i * k - i * (i + 1) / 2 + (j - i - 1); }
   const PairSpace2& pair(int i, int j) const { return pairs[pair_index(i, j)]; }
 };
+
+// The row n.(p_i - p_j) (sense t, right-hand side b) of a pair's constraint, embedded in the
+// composite coordinates (p_q at 2q, 2q + 1): how pairwise constraints enter composite space
+// (2.2.2, 3.2).
+ExactCellRow pair_row_2d(int i, int j, const QPoint2& n, const Q& b, RowType t);
 
 // Pieces and pair spaces of a normalized 2D assembly. The file's fixed parts and
 // options.extra_fixed are held still; when none is, the first part is (only relative motion

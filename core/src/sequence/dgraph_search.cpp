@@ -9,8 +9,8 @@
 #include <unordered_map>
 
 #include "lp/linear_program.hpp"
-#include "unbounded/double_direction.hpp"
 #include "tsep/error.hpp"
+#include "unbounded/double_direction.hpp"
 
 namespace tsep::detail {
 
@@ -61,7 +61,8 @@ class Search {
   DgraphResult run() {
     Tuple s0;
     for (const EmbeddedFloorgraph& g : p_.pairs) {
-      if (g.initial < 0) throw InternalError("D-graph: a pair has no cell for the initial placement");
+      if (g.initial < 0)
+        throw InternalError("D-graph: a pair has no cell for the initial placement");
       s0.push_back(g.initial);
     }
     nodes_.push_back({s0, -1});
@@ -184,8 +185,8 @@ class Search {
 
   DgraphResult limit() {
     res_.status = DgraphResult::Status::kLimit;
-    res_.reason = opt_.max_cells > 0 && res_.stats.cells >= opt_.max_cells ? "cell_limit"
-                                                                          : "time_limit";
+    res_.reason =
+        opt_.max_cells > 0 && res_.stats.cells >= opt_.max_cells ? "cell_limit" : "time_limit";
     return res_;
   }
 

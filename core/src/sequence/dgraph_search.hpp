@@ -16,17 +16,17 @@ namespace tsep::detail {
 // The floorgraph of one pair, embedded in composite space (3.3.2): every cell is a set of rows
 // over the composite coordinates x (part p's coordinates at dim*p ... dim*p + dim - 1).
 struct EmbeddedFloorgraph {
-  int i = -1, j = -1;                              // the pair's parts
-  std::vector<std::vector<ExactCellRow>> cells;    // rows of each cell
-  std::vector<std::vector<int>> neighbors;         // cells that intersect (floorgraph edges)
-  int initial = -1;                                // a cell containing the initial placement
+  int i = -1, j = -1;                            // the pair's parts
+  std::vector<std::vector<ExactCellRow>> cells;  // rows of each cell
+  std::vector<std::vector<int>> neighbors;       // cells that intersect (floorgraph edges)
+  int initial = -1;                              // a cell containing the initial placement
 };
 
 struct DgraphProblem {
   int parts = 0;
   int dim = 2;
-  std::vector<char> fixed;                  // held still (rows x_p = 0)
-  std::vector<EmbeddedFloorgraph> pairs;    // one per pair of parts
+  std::vector<char> fixed;                // held still (rows x_p = 0)
+  std::vector<EmbeddedFloorgraph> pairs;  // one per pair of parts
   // Exact collision check of the straight motion between two composite placements (the
   // geometry's own test), used when a door point must be moved off its door cell onto a grid
   // of doubles; empty: such moves are not tried.

@@ -15,30 +15,17 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-// Row n.(p_i - p_j) (=, >=) c over the composite coordinates.
-ExactCellRow embed(int i, int j, const QPoint2& n, const Q& c, RowType t) {
-  ExactCellRow r;
-  r.type = t;
-  r.b = c;
-  if (sgn(n.x) != 0) {
-    r.entries.emplace_back(2 * i, n.x);
-    r.entries.emplace_back(2 * j, -n.x);
-  }
-  if (sgn(n.y) != 0) {
-    r.entries.emplace_back(2 * i + 1, n.y);
-    r.entries.emplace_back(2 * j + 1, -n.y);
-  }
-  return r;
-}
-
 EmbeddedFloorgraph embed_floorgraph(const PairSpace2& pr, const Floorgraph2& fg) {
   EmbeddedFloorgraph e;
   e.i = pr.i;
   e.j = pr.j;
   for (const FloorCell2& cell : fg.cells) {
     std::vector<ExactCellRow> rows;
-    for (const auto& r : cell.ge) rows.push_back(embed(pr.i, pr.j, r.n, r.c, RowType::kGreaterEqual));
-    for (const auto& r : cell.eq) rows.push_back(embed(pr.i, pr.j, r.n, r.c, RowType::kEqual));
+    for (const auto& r : cell.ge) {
+      rows.push_back(pair_row_2d(pr.i, pr.j, r.n, r.c, RowType::kGreaterEqual));
+    }
+    for (const auto& r : cell.eq)
+      rows.push_back(pair_row_2d(pr.i, pr.j, r.n, r.c, RowType::kEqual));
     e.cells.push_back(std::move(rows));
   }
   e.neighbors = fg.neighbors;
@@ -95,8 +82,8 @@ QueryResult sequence_2d(const Assembly& assembly, const Scene2& sc, const QueryO
   DgraphResult found = search_dgraph(problem, opt, t0);
   res.stats = found.stats;
   if (found.status != DgraphResult::Status::kSeparable) {
-    res.verdict = found.status == DgraphResult::Status::kLimit ? Verdict::kUndecided
-                                                               : Verdict::kNotSeparable;
+    res.verdict =
+        found.status == DgraphResult::Status::kLimit ? Verdict::kUndecided : Verdict::kNotSeparable;
     res.reason = found.reason;
     res.stats.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
     return res;

@@ -47,8 +47,8 @@ struct IntLattice {
   std::vector<std::vector<Z>> kernel;
 };
 
-std::optional<IntLattice> integer_solutions(std::vector<std::vector<Z>> a, const std::vector<Z>& beta,
-                                            int n) {
+std::optional<IntLattice> integer_solutions(std::vector<std::vector<Z>> a,
+                                            const std::vector<Z>& beta, int n) {
   const int m = static_cast<int>(a.size());
   std::vector<std::vector<Z>> u(n, std::vector<Z>(n, Z(0)));
   for (int i = 0; i < n; ++i) u[i][i] = 1;

@@ -11,9 +11,9 @@ namespace tsep::detail {
 
 // A non-zero vector d of doubles (as exact rationals) with a.d >= 0 for every >= row and a.d = 0
 // for every = row of the cell (right-hand sides ignored: the recession cone). Tried in order: the
-// hint itself scaled and rounded; then the most interior direction by LP (the smallest slack over the >= rows
-// maximised), with the equalities x_a = x_b and x_a = 0 substituted first so that they hold
-// exactly after rounding. Every candidate is checked exactly; nullopt when none passes.
+// hint itself scaled and rounded; then the most interior direction by LP (the smallest slack over
+// the >= rows maximised), with the equalities x_a = x_b and x_a = 0 substituted first so that they
+// hold exactly after rounding. Every candidate is checked exactly; nullopt when none passes.
 std::optional<QVector> double_direction(const ExactCell& cell, const QVector& hint);
 
 // The same for a point of the cell itself (right-hand sides respected): the hint, else the most
