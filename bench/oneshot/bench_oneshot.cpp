@@ -69,8 +69,8 @@ void measure(std::ostream& out, const std::string& family, const tsep::Assembly&
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   out << "{\"family\":\"" << family << "\",\"k\":" << a.parts.size() << ",\"query\":\""
       << tsep::to_string(run.query) << "\",\"reduction\":" << (run.reduction ? "true" : "false")
-      << ",\"min_hands\":" << (run.min_hands ? "true" : "false")
-      << ",\"search\":\"" << (run.naive ? "naive_dnf" : "branch_and_bound") << "\",\"verdict\":\""
+      << ",\"min_hands\":" << (run.min_hands ? "true" : "false") << ",\"search\":\""
+      << (run.naive ? "naive_dnf" : "branch_and_bound") << "\",\"verdict\":\""
       << tsep::to_string(r.verdict) << "\",\"verified\":" << (r.verified ? "true" : "false")
       << ",\"hands\":" << r.hands << ",\"hands_minimal\":" << r.hands_minimal
       << ",\"disjunctions\":" << r.stats.disjunctions

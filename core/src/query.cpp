@@ -44,9 +44,15 @@ QueryResult check_assembly(const Assembly& input, const QueryOptions& options) {
                            to_string(options.query) + " query");
   }
   switch (options.query) {
-    case Query::kSingle: r = detail::single_2d(a, scene, options); break;
-    case Query::kOneshot: r = detail::oneshot_2d(a, scene, options); break;
-    default: r = detail::sequence_2d(a, scene, options); break;
+    case Query::kSingle:
+      r = detail::single_2d(a, scene, options);
+      break;
+    case Query::kOneshot:
+      r = detail::oneshot_2d(a, scene, options);
+      break;
+    default:
+      r = detail::sequence_2d(a, scene, options);
+      break;
   }
   // A single-handed motion has the fewest hands there are.
   if (options.min_hands && options.query == Query::kSingle && r.verdict == Verdict::kSeparable) {

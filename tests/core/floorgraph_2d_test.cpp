@@ -18,9 +18,9 @@
 
 #include <algorithm>
 #include <chrono>
-#include <optional>
 #include <cstdio>
 #include <deque>
+#include <optional>
 #include <random>
 #include <set>
 #include <string>
@@ -539,7 +539,6 @@ TEST(Floorgraph2d, LargerStarPairs) {
   }
 }
 
-
 // ---------------------------------------------------------------------------------------------
 // Dilation by the diamond K = {|k_x| + |k_y| <= tol}: the sound model of a contact tolerance
 // (penetration depth at most tol), replacing the relaxation of each piece on its own.
@@ -551,7 +550,8 @@ std::optional<QPoint2> point_within_diamond(const FloorCell2& cell, const QPoint
   add_rows(cell, rows);
   for (int sx : {1, -1}) {
     for (int sy : {1, -1}) {  // sx (x.x - y.x) + sy (x.y - y.y) <= tol
-      rows.push_back({{{0, Q(-sx)}, {1, Q(-sy)}}, ExactSense::kLessEqual, tol - sx * x.x - sy * x.y});
+      rows.push_back(
+          {{{0, Q(-sx)}, {1, Q(-sy)}}, ExactSense::kLessEqual, tol - sx * x.x - sy * x.y});
     }
   }
   const auto y = exact_feasible_point(2, rows, {ExactBounds{}, ExactBounds{}});
@@ -616,7 +616,7 @@ void check_dilation(const char* name, const PairSpace2& ps0, double tol_d, const
   for (const FloorCell2& c : base.cells) {
     for (const QPoint2& v : c.vertices) {
       for (const QPoint2& k : {pt(tol, 0), pt(-tol, 0), pt(0, tol), pt(0, -tol)}) {
-        pts.push_back({v.x + k.x, v.y + k.y});                      // on the boundary
+        pts.push_back({v.x + k.x, v.y + k.y});                          // on the boundary
         pts.push_back({v.x + k.x + k.x * eps, v.y + k.y + k.y * eps});  // just beyond
       }
       for (const QPoint2& k : {pt(1, 1), pt(1, -1), pt(-1, 1), pt(-1, -1)}) {
@@ -631,8 +631,8 @@ void check_dilation(const char* name, const PairSpace2& ps0, double tol_d, const
     for (std::size_t k = 0; k < g.cells.size(); ++k) {
       const bool in = cell_contains(g.cells[k], x);
       const auto y = point_within_diamond(base.cells[k], x, tol);
-      EXPECT_EQ(in, y.has_value()) << name << ": cell " << k << ", x = (" << x.x << ", " << x.y
-                                   << ")";
+      EXPECT_EQ(in, y.has_value())
+          << name << ": cell " << k << ", x = (" << x.x << ", " << x.y << ")";
       if (y) {
         EXPECT_TRUE(free_point(ps0, *y)) << name;
       }
@@ -666,8 +666,8 @@ void check_dilation(const char* name, const PairSpace2& ps0, double tol_d, const
           << name << ": cells " << a << ", " << b;
     }
   }
-  std::printf("[ dilate ] %s, tol %g: %zu cells, %d samples inside\n", name, tol_d,
-              g.cells.size(), inside);
+  std::printf("[ dilate ] %s, tol %g: %zu cells, %d samples inside\n", name, tol_d, g.cells.size(),
+              inside);
 }
 
 TEST(Floorgraph2dDilate, CellsAreMinkowskiSumsWithTheDiamond) {
@@ -675,21 +675,26 @@ TEST(Floorgraph2dDilate, CellsAreMinkowskiSumsWithTheDiamond) {
       part_of({Polygon2{{{0, 0}, {3, 0}, {3, 3}, {2, 3}, {2, 1}, {1, 1}, {1, 3}, {0, 3}}, {}}});
   const Part peg = part_of({rect(1, 1, 2, 4)});
   check_dilation("peg in slot", pair_of(peg, slot), 1.0 / 64, Q(1, 4));
-  check_dilation("one hexagon", pair_of({box(0, 0, 1, 1)}, {poly({{0, 0}, {2, 0}, {3, 2}, {2, 4}, {0, 4}, {-1, 2}})}),
-                 1.0 / 16, Q(1, 4));
+  check_dilation(
+      "one hexagon",
+      pair_of({box(0, 0, 1, 1)}, {poly({{0, 0}, {2, 0}, {3, 2}, {2, 4}, {0, 4}, {-1, 2}})}),
+      1.0 / 16, Q(1, 4));
   // Zero-clearance slots (segment and ray cells) and touching pieces (a free line).
   check_dilation("touching pieces", pair_of({box(0, 0, 1, 1)}, {box(0, 0, 2, 2), box(3, 0, 5, 2)}),
                  1.0 / 16, Q(1, 4));
-  check_dilation("slanted slot",
-                 pair_of({poly({{0, 0}, {1, 0}, {2, 1}, {1, 1}})},
-                         {poly({{-3, 0}, {0, 0}, {1, 1}, {-3, 1}}), poly({{1, 0}, {5, 0}, {5, 1}, {2, 1}})}),
-                 1.0 / 32, Q(1, 4));
-  check_dilation("block in a closed frame",
-                 pair_of(part_of({rect(4, 4, 6, 6)}),
-                         part_of({Polygon2{rect_ring(0, 0, 10, 10), {rect_ring(3, 3, 7, 7, true)}}})),
-                 1.0 / 16, Q(1, 2));
+  check_dilation(
+      "slanted slot",
+      pair_of({poly({{0, 0}, {1, 0}, {2, 1}, {1, 1}})},
+              {poly({{-3, 0}, {0, 0}, {1, 1}, {-3, 1}}), poly({{1, 0}, {5, 0}, {5, 1}, {2, 1}})}),
+      1.0 / 32, Q(1, 4));
+  check_dilation(
+      "block in a closed frame",
+      pair_of(part_of({rect(4, 4, 6, 6)}),
+              part_of({Polygon2{rect_ring(0, 0, 10, 10), {rect_ring(3, 3, 7, 7, true)}}})),
+      1.0 / 16, Q(1, 2));
   // No obstacle: the plane stays the plane.
-  const Floorgraph2 plane = dilate_floorgraph_2d(build_floorgraph_2d(pair_of({box(0, 0, 1, 1)}, {})), Q(1, 8));
+  const Floorgraph2 plane =
+      dilate_floorgraph_2d(build_floorgraph_2d(pair_of({box(0, 0, 1, 1)}, {})), Q(1, 8));
   ASSERT_EQ(plane.cells.size(), 1u);
   EXPECT_TRUE(plane.cells[0].ge.empty());
   EXPECT_FALSE(plane.cells[0].bounded);
@@ -804,8 +809,8 @@ void expect_plan_within_tolerance(const Assembly& a) {
   }
   for (std::size_t i = 0; i < k; ++i) {
     for (std::size_t j = i + 1; j < k; ++j) {
-      const Floorgraph2 base = build_floorgraph_2d(build_pair_space_2d(
-          static_cast<int>(i), static_cast<int>(j), pieces[i], pieces[j], 0.0));
+      const Floorgraph2 base = build_floorgraph_2d(
+          build_pair_space_2d(static_cast<int>(i), static_cast<int>(j), pieces[i], pieces[j], 0.0));
       Q worst = 0;
       for (std::size_t s = 1; s < after_steps.size(); ++s) {
         const auto& p0 = after_steps[s - 1];
@@ -818,8 +823,8 @@ void expect_plan_within_tolerance(const Assembly& a) {
           worst = std::max(worst, d2);
         }
       }
-      EXPECT_LE(worst, tol * tol) << a.parts[i].name << ", " << a.parts[j].name
-                                  << ": depth^2 " << worst.get_d();
+      EXPECT_LE(worst, tol * tol) << a.parts[i].name << ", " << a.parts[j].name << ": depth^2 "
+                                  << worst.get_d();
     }
   }
 }

@@ -405,7 +405,6 @@ TEST(Oneshot2d, BaseCellReducesTheSeparatedPair) {
   EXPECT_LE(r.velocities[2][1], 0.0);  // B never moves up
 }
 
-
 TEST(Oneshot2d, ReductionDropsAPairWhoseAllowedDirectionsStraddleTheArcsMiddle) {
   // The fixed C has a V-notch opening to the left, filled by the triangle A: A can only leave
   // to the left, within about 31 degrees of (-1, 0). The fixed B lies far to the right of C, so
@@ -427,7 +426,7 @@ TEST(Oneshot2d, ReductionDropsAPairWhoseAllowedDirectionsStraddleTheArcsMiddle) 
   EXPECT_EQ(r.stats.disjunctions, 2);
   EXPECT_EQ(r.stats.disjunctions_left, 0);
   EXPECT_EQ(r.stats.unboundedness_tests, 1);
-  EXPECT_LT(r.velocities[1][0], 0.0);  // A leaves to the left
+  EXPECT_LT(r.velocities[1][0], 0.0);                                        // A leaves to the left
   EXPECT_LE(std::abs(r.velocities[1][1]) * 5.0, -r.velocities[1][0] * 3.0);  // inside the V
 }
 
@@ -447,7 +446,6 @@ TEST(Oneshot2d, FewestHandsOfFreeBlocksIsOne) {
   EXPECT_EQ(plain.hands_minimal, -1);
   EXPECT_GE(plain.hands, 1);
 }
-
 
 TEST(Oneshot2d, StraightChannelOpenAtBothEndsIsAConjunction) {
   // A block between two fixed rails can leave to the left or to the right: separate(block,

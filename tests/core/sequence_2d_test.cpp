@@ -170,7 +170,7 @@ TEST(Sequence2d, BlockOnTableLeavesInOneStep) {
   ASSERT_EQ(r.plan.steps[0].moves.size(), 1u);
   EXPECT_EQ(r.plan.steps[0].moves[0].part, 1);
   EXPECT_GE(r.plan.steps[0].moves[0].translation[1], 0.0);  // never into the table
-  EXPECT_EQ(r.stats.cells, 1);                                // the initial D-node is unbounded
+  EXPECT_EQ(r.stats.cells, 1);                              // the initial D-node is unbounded
 }
 
 TEST(Sequence2d, BlockInClosedFrameIsStuck) {
