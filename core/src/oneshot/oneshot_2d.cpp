@@ -48,35 +48,6 @@ bool relative_ok(const PairSpace2& pr, const QPoint2& w) {
   return is_zero(w) || direction_in(pr.separating, w);
 }
 
-// max over the obstacle's vertices of w.v: beyond it along w the pair is apart.
-Q extent_along(const PairSpace2& pr, const QPoint2& w) {
-  bool first = true;
-  Q best = 0;
-  for (const ObstaclePiece2& piece : pr.obstacle) {
-    for (const QPoint2& v : piece.vertices) {
-      Q s = dotp(w, v);
-      if (first || s > best) best = s;
-      first = false;
-    }
-  }
-  return best;
-}
-
-// The smallest power of two T >= 1 with T |w|^2 > extent for every moving pair: after moving
-// by T times the velocities, every pair with distinct velocities is apart.
-double apart_scale(const Scene2& sc, const std::vector<QPoint2>& vel) {
-  Q need = 1;
-  for (const PairSpace2& pr : sc.pairs) {
-    const QPoint2 w = sub(vel[pr.i], vel[pr.j]);
-    if (is_zero(w)) continue;
-    Q t = extent_along(pr, w) / dotp(w, w);
-    if (t >= need) need = t;
-  }
-  double scale = 1.0;
-  while (Q(scale) <= need) scale *= 2.0;
-  return scale;
-}
-
 std::vector<double> to_doubles(const QPoint2& p) { return {to_double(p.x), to_double(p.y)}; }
 
 // Exact validity of one-shot velocities (doubles): fixed parts rest, every pair's relative
@@ -120,7 +91,7 @@ std::optional<std::vector<QPoint2>> double_velocities(const Scene2& sc,
 
 // The result fields common to single and oneshot, from valid double velocities.
 void fill_motion(const Scene2& sc, const std::vector<QPoint2>& vel, QueryResult& res) {
-  const double scale = apart_scale(sc, vel);
+  const double scale = apart_scale_2d(sc, std::vector<QPoint2>(sc.k, QPoint2{Q(0), Q(0)}), vel);
   res.velocities.clear();
   PlanStep step;
   std::vector<QPoint2> distinct;
@@ -136,22 +107,7 @@ void fill_motion(const Scene2& sc, const std::vector<QPoint2>& vel, QueryResult&
   }
   res.hands = static_cast<int>(distinct.size());
   res.plan.steps = {step};
-  // Groups: parts with equal velocities stay together; the resting parts first.
-  res.groups.clear();
-  std::vector<char> done(sc.k, 0);
-  for (int i = 0; i < sc.k; ++i) {
-    if (done[i]) continue;
-    std::vector<int> g;
-    for (int j = i; j < sc.k; ++j) {
-      if (!done[j] && same(vel[i], vel[j])) {
-        g.push_back(j);
-        done[j] = 1;
-      }
-    }
-    res.groups.push_back(std::move(g));
-  }
-  std::stable_partition(res.groups.begin(), res.groups.end(),
-                        [&](const std::vector<int>& g) { return is_zero(vel[g[0]]); });
+  res.groups = groups_by_velocity(vel);
 }
 
 bool out_of_time(const QueryOptions& o, Clock::time_point t0) {
@@ -422,19 +378,15 @@ std::vector<Region> open_arc_regions(const QPoint2& g0, const QPoint2& g1) {
   return {open_small(g0, m), Region{{m}, {}, {perp(m)}}, open_small(m, g1)};
 }
 
-std::vector<Cone> cones_of(const PairSpace2& pr) {
+// The conjunction of a pair whose separate(i,j) is convex (or empty).
+Cone conjunction_of(const PairSpace2& pr) {
   // Every direction blocked: the relative velocity must be zero, as two equalities (the rank
   // step of the unboundedness test decides them without an LP, unlike the three inequalities
   // of the pair space's cone {0}).
-  if (pr.separating.empty()) return {Cone{{}, {{Q(1), Q(0)}, {Q(0), Q(1)}}}};
+  if (pr.separating.empty()) return Cone{{}, {{Q(1), Q(0)}, {Q(0), Q(1)}}};
   // Any other convex separate(i,j) (one arc of at most pi, or one direction) comes with its
   // cone from the pair space.
-  if (pr.convex) return {Cone{pr.cone_normals, {}}};
-  std::vector<Cone> out;
-  for (const DirectionArc& a : pr.separating) {
-    for (Cone& c : alternatives(a)) out.push_back(std::move(c));
-  }
-  return out;
+  return Cone{pr.cone_normals, {}};
 }
 
 // Rows n.(v_i - v_j) (sense t, right-hand side b) appended to a list.
@@ -614,7 +566,7 @@ OneshotRun run_oneshot(const Scene2& sc, const QueryOptions& opt, Clock::time_po
     const PairSpace2& pr = sc.pairs[p];
     if (full_pair(pr)) continue;
     if (pr.convex || pr.separating.empty()) {
-      add_cone_rows(base, pr.i, pr.j, cones_of(pr)[0]);
+      add_cone_rows(base, pr.i, pr.j, conjunction_of(pr));
     } else if (const auto line = line_of(pr)) {
       add_cone_rows(base, pr.i, pr.j, *line);  // two opposite directions: a line, convex
     } else {
@@ -920,6 +872,44 @@ QueryResult oneshot_2d(const Assembly& assembly, const Scene2& sc, const QueryOp
 }
 
 // ---- Scene ------------------------------------------------------------------------------
+
+double apart_scale_2d(const Scene2& sc, const std::vector<QPoint2>& start,
+                      const std::vector<QPoint2>& vel) {
+  Q need = 1;
+  for (const PairSpace2& pr : sc.pairs) {
+    const QPoint2 w = sub(vel[pr.i], vel[pr.j]);
+    if (is_zero(w) || pr.obstacle.empty()) continue;
+    Q extent = dotp(w, pr.obstacle.front().vertices.front());
+    for (const ObstaclePiece2& piece : pr.obstacle) {
+      for (const QPoint2& v : piece.vertices) extent = std::max(extent, Q(dotp(w, v)));
+    }
+    const Q t = (extent - dotp(w, sub(start[pr.i], start[pr.j]))) / dotp(w, w);
+    if (t >= need) need = t;
+  }
+  double scale = 1.0;
+  while (Q(scale) <= need) scale *= 2.0;
+  return scale;
+}
+
+std::vector<std::vector<int>> groups_by_velocity(const std::vector<QPoint2>& vel) {
+  const int k = static_cast<int>(vel.size());
+  std::vector<std::vector<int>> groups;
+  std::vector<char> done(k, 0);
+  for (int i = 0; i < k; ++i) {
+    if (done[i]) continue;
+    std::vector<int> g;
+    for (int j = i; j < k; ++j) {
+      if (!done[j] && same(vel[i], vel[j])) {
+        g.push_back(j);
+        done[j] = 1;
+      }
+    }
+    groups.push_back(std::move(g));
+  }
+  std::stable_partition(groups.begin(), groups.end(),
+                        [&](const std::vector<int>& g) { return is_zero(vel[g[0]]); });
+  return groups;
+}
 
 ExactCellRow pair_row_2d(int i, int j, const QPoint2& n, const Q& b, RowType t) {
   ExactCellRow r;

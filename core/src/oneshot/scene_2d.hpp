@@ -27,6 +27,15 @@ struct Scene2 {
 // (2.2.2, 3.2).
 ExactCellRow pair_row_2d(int i, int j, const QPoint2& n, const Q& b, RowType t);
 
+// The smallest power of two T >= 1 such that, from the placement `start` (per part), moving
+// every part on by T times its velocity puts every pair with distinct velocities beyond its
+// obstacle along their relative velocity (so moving on never brings them back).
+double apart_scale_2d(const Scene2& scene, const std::vector<QPoint2>& start,
+                      const std::vector<QPoint2>& velocities);
+
+// Parts with equal velocities (exact), in part order; the resting group first.
+std::vector<std::vector<int>> groups_by_velocity(const std::vector<QPoint2>& velocities);
+
 // Pieces and pair spaces of a normalized 2D assembly. The file's fixed parts and
 // options.extra_fixed are held still; when none is, the first part is (only relative motion
 // matters). Throws BadInputError naming every overlapping pair with its depth.

@@ -113,53 +113,20 @@ QueryResult sequence_2d(const Assembly& assembly, const Scene2& sc, const QueryO
   for (int c = 0; c < n; ++c) {
     if (!is_double(u[c])) throw InternalError("sequence: the direction is not a double vector");
   }
-  Q need = 1;
-  for (const PairSpace2& pr : sc.pairs) {
-    const QPoint2 ui = part_point(u, pr.i), uj = part_point(u, pr.j);
-    const QPoint2 w{ui.x - uj.x, ui.y - uj.y};
-    if (sgn(w.x) == 0 && sgn(w.y) == 0) continue;
-    const QPoint2 xi = part_point(last, pr.i), xj = part_point(last, pr.j);
-    const Q wx = w.x * (xi.x - xj.x) + w.y * (xi.y - xj.y);
-    Q extent;
-    bool first = true;
-    for (const ObstaclePiece2& piece : pr.obstacle) {
-      for (const QPoint2& v : piece.vertices) {
-        const Q d = w.x * v.x + w.y * v.y;
-        if (first || d > extent) extent = d;
-        first = false;
-      }
-    }
-    if (first) continue;
-    const Q t = (extent - wx) / (w.x * w.x + w.y * w.y);
-    if (t >= need) need = t;
+  std::vector<QPoint2> start(sc.k), vel(sc.k);
+  for (int p = 0; p < sc.k; ++p) {
+    start[p] = part_point(last, p);
+    vel[p] = part_point(u, p);
   }
-  double scale = 1.0;
-  while (Q(scale) <= need) scale *= 2.0;
+  const double scale = apart_scale_2d(sc, start, vel);
   PlanStep out;
   for (int p = 0; p < sc.k; ++p) {
-    const QPoint2 up = part_point(u, p);
-    if (sgn(up.x) == 0 && sgn(up.y) == 0) continue;
-    out.moves.push_back({p, {to_double(up.x) * scale, to_double(up.y) * scale}});
+    if (sgn(vel[p].x) == 0 && sgn(vel[p].y) == 0) continue;
+    out.moves.push_back({p, {to_double(vel[p].x) * scale, to_double(vel[p].y) * scale}});
   }
   res.plan.steps.push_back(std::move(out));
   // Groups: parts with equal components of u leave together; the resting parts first.
-  std::vector<char> done(sc.k, 0);
-  for (int pass = 0; pass < 2; ++pass) {
-    for (int p = 0; p < sc.k; ++p) {
-      const QPoint2 up = part_point(u, p);
-      const bool rests = sgn(up.x) == 0 && sgn(up.y) == 0;
-      if (done[p] || rests != (pass == 0)) continue;
-      std::vector<int> g;
-      for (int q = p; q < sc.k; ++q) {
-        const QPoint2 uq = part_point(u, q);
-        if (!done[q] && uq.x == up.x && uq.y == up.y) {
-          g.push_back(q);
-          done[q] = 1;
-        }
-      }
-      res.groups.push_back(std::move(g));
-    }
-  }
+  res.groups = groups_by_velocity(vel);
   res.verdict = Verdict::kSeparable;
   res.stats.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
   return res;
