@@ -10,19 +10,12 @@
 #include <optional>
 #include <random>
 
+#include "query_test_assemblies.hpp"
 #include "tsep/error.hpp"
 #include "tsep/query.hpp"
 
 namespace tsep {
 namespace {
-
-Part box(const std::string& name, double x0, double y0, double x1, double y1, bool fixed = false) {
-  Part p;
-  p.name = name;
-  p.fixed = fixed;
-  p.regions.push_back(Polygon2{{{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}}, {}});
-  return p;
-}
 
 // A fixed frame: the square [0,10]^2 with the hole [1,9]x[1,9], open at the top when `open`;
 // built from touching boxes so that the test's own box check applies to it.
@@ -38,12 +31,8 @@ Part frame(bool open) {
   return p;
 }
 
-Assembly make(std::vector<Part> parts) {
-  Assembly a;
-  a.dimension = 2;
-  a.parts = std::move(parts);
-  return a;
-}
+using test::box;
+using test::make;
 
 QueryResult run(const Assembly& a, Query q) {
   QueryOptions o;

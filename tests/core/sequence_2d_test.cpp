@@ -6,26 +6,15 @@
 
 #include <array>
 
+#include "query_test_assemblies.hpp"
 #include "tsep/error.hpp"
 #include "tsep/query.hpp"
 
 namespace tsep {
 namespace {
 
-Part box(const std::string& name, double x0, double y0, double x1, double y1, bool fixed = false) {
-  Part p;
-  p.name = name;
-  p.fixed = fixed;
-  p.regions.push_back(Polygon2{{{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}}, {}});
-  return p;
-}
-
-Assembly make(std::vector<Part> parts) {
-  Assembly a;
-  a.dimension = 2;
-  a.parts = std::move(parts);
-  return a;
-}
+using test::box;
+using test::make;
 
 QueryResult run(const Assembly& a, Query q, long max_cells = 0) {
   QueryOptions o;
