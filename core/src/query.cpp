@@ -19,25 +19,31 @@ QueryResult check_assembly(const Assembly& input, const QueryOptions& options) {
     throw std::invalid_argument("target part out of range");
   }
   QueryResult r;
-  if (a.parts.size() < 2 && (options.query == Query::kSingle || options.query == Query::kOneshot ||
-                             options.query == Query::kSequence)) {
+  if (a.parts.size() < 2 && options.query != Query::kOverlap) {
     // Nothing to separate: one part (or none) is trivially apart from the rest.
     r.query = options.query;
     r.verdict = Verdict::kSeparable;
     for (int i = 0; i < static_cast<int>(a.parts.size()); ++i) r.groups.push_back({i});
-    if (options.query != Query::kSequence) {
+    if (options.query == Query::kSingle || options.query == Query::kOneshot) {
       r.velocities.assign(a.parts.size(), std::vector<double>(2, 0.0));
       r.hands = 0;
+    }
+    if (options.query == Query::kDisassemble) {
+      DisassemblyNode leaf;
+      for (int i = 0; i < static_cast<int>(a.parts.size()); ++i) leaf.parts.push_back(i);
+      leaf.verdict = Verdict::kSeparable;
+      leaf.groups = r.groups;
+      r.disassembly = std::move(leaf);
     }
     r.verified = true;
     return r;
   }
   // The placement is validated first, so that a bad file is reported as such whatever is asked.
   detail::Scene2 scene = detail::build_scene_2d(a, options);
-  if (options.query != Query::kSingle && options.query != Query::kOneshot &&
-      options.query != Query::kSequence) {
+  if (options.query == Query::kOverlap) {
     throw UnsupportedError(std::string("query '") + to_string(options.query) +
-                           "' is not available yet (available: single, oneshot, sequence)");
+                           "' is not available yet (available: single, oneshot, sequence, "
+                           "disassemble, expand)");
   }
   if (options.query != Query::kSingle && options.target >= 0) {
     throw UnsupportedError(std::string("a target part is not available yet with the ") +
@@ -50,6 +56,9 @@ QueryResult check_assembly(const Assembly& input, const QueryOptions& options) {
     case Query::kOneshot:
       r = detail::oneshot_2d(a, scene, options);
       break;
+    case Query::kDisassemble:
+      r = detail::disassemble_2d(a, scene, options);
+      break;
     default:
       r = detail::sequence_2d(a, scene, options);
       break;
@@ -58,7 +67,7 @@ QueryResult check_assembly(const Assembly& input, const QueryOptions& options) {
   if (options.min_hands && options.query == Query::kSingle && r.verdict == Verdict::kSeparable) {
     r.hands_minimal = 1;
   }
-  if (r.verdict == Verdict::kSeparable) {
+  if (!r.plan.steps.empty()) {
     const std::string problem = detail::verify_plan_2d(scene, r);
     if (!problem.empty()) {
       throw InternalError("the plan failed its independent verification: " + problem);

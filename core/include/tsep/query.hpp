@@ -1,6 +1,7 @@
 // Queries on assemblies and their results (CONTRACT.md sections 3 and 4).
 #pragma once
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -51,6 +52,24 @@ struct QueryOptions {
   bool reduction = true;         // oneshot: base-cell reduction of the disjunctions (2.2.4)
   bool branch_and_bound = true;  // oneshot: false = test every cell of the disjunctive normal
                                  // form (the naive approach, for benchmarks only)
+  // Called about every 0.2 s by long searches with the statistics so far (seconds set);
+  // returning false cancels the query (verdict undecided, reason "cancelled").
+  std::function<bool(const QueryStats&)> progress;
+};
+
+// One node of a complete disassembly (query disassemble): a group of parts, the sequence
+// query's answer for it alone, from the placement its parent's plan left it in, and the groups
+// it falls into, each disassembled in turn (children, in the order of `groups`). A single part
+// is a separable leaf without a plan; a stuck group a not_separable leaf (no plan). Parts are
+// indices into Assembly::parts; plans act on this node's parts only (the other groups are
+// apart: moved on along their parent's last step first).
+struct DisassemblyNode {
+  std::vector<int> parts;
+  Verdict verdict = Verdict::kUndecided;
+  std::string reason;  // "" or time_limit / cell_limit / cancelled
+  std::vector<std::vector<int>> groups;
+  Plan plan;
+  std::vector<DisassemblyNode> children;
 };
 
 struct QueryResult {
@@ -64,6 +83,11 @@ struct QueryResult {
   int hands_minimal = -1;  // min_hands: 1 hands is the proven minimum, 0 a limit stopped the proof
   bool verified = false;
   QueryStats stats;
+  // disassemble: the tree (its root is the whole assembly; groups and plan above are the
+  // root's). verdict: separable when every leaf is a single part, not_separable when some
+  // group is stuck (a proof: a subassembly interlocked on its own stays so among more parts),
+  // else undecided. stats: the sums over the tree.
+  std::optional<DisassemblyNode> disassembly;
 };
 
 const char* to_string(Query q);

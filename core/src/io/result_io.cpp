@@ -51,6 +51,39 @@ const std::string& part_name(const Assembly& assembly, int index) {
   return assembly.parts[index].name;
 }
 
+ojson plan_json(const Assembly& assembly, const Plan& plan) {
+  ojson steps = ojson::array();
+  for (const PlanStep& step : plan.steps) {
+    ojson moves = ojson::array();
+    for (const Move& m : step.moves) {
+      ojson move;
+      move["part"] = part_name(assembly, m.part);
+      move["translation"] = m.translation;
+      moves.push_back(std::move(move));
+    }
+    ojson s;
+    s["moves"] = std::move(moves);
+    steps.push_back(std::move(s));
+  }
+  ojson j;
+  j["steps"] = std::move(steps);
+  return j;
+}
+
+// {"parts", "verdict", "plan", "children"} (CONTRACT.md section 4); plan null without one.
+ojson disassembly_json(const Assembly& assembly, const DisassemblyNode& n) {
+  ojson j;
+  ojson parts = ojson::array();
+  for (int p : n.parts) parts.push_back(part_name(assembly, p));
+  j["parts"] = std::move(parts);
+  j["verdict"] = to_string(n.verdict);
+  j["plan"] = n.plan.steps.empty() ? ojson(nullptr) : plan_json(assembly, n.plan);
+  ojson children = ojson::array();
+  for (const DisassemblyNode& c : n.children) children.push_back(disassembly_json(assembly, c));
+  j["children"] = std::move(children);
+  return j;
+}
+
 }  // namespace
 
 std::string result_json(const Assembly& assembly, const QueryResult& result) {
@@ -77,22 +110,7 @@ std::string result_json(const Assembly& assembly, const QueryResult& result) {
   if (result.plan.steps.empty() && result.verdict != Verdict::kSeparable) {
     j["plan"] = nullptr;
   } else {
-    ojson steps = ojson::array();
-    for (const PlanStep& step : result.plan.steps) {
-      ojson moves = ojson::array();
-      for (const Move& m : step.moves) {
-        ojson move;
-        move["part"] = part_name(assembly, m.part);
-        move["translation"] = m.translation;
-        moves.push_back(std::move(move));
-      }
-      ojson s;
-      s["moves"] = std::move(moves);
-      steps.push_back(std::move(s));
-    }
-    ojson plan;
-    plan["steps"] = std::move(steps);
-    j["plan"] = std::move(plan);
+    j["plan"] = plan_json(assembly, result.plan);
   }
   if (result.velocities.empty()) {
     j["velocities"] = nullptr;
@@ -109,7 +127,8 @@ std::string result_json(const Assembly& assembly, const QueryResult& result) {
   j["hands"] = result.hands < 0 ? ojson(nullptr) : ojson(result.hands);
   // --min-hands: whether `hands` is the proven minimum (false: a limit stopped the proof).
   j["hands_minimal"] = result.hands_minimal < 0 ? ojson(nullptr) : ojson(result.hands_minimal == 1);
-  j["disassembly"] = nullptr;
+  j["disassembly"] =
+      result.disassembly ? disassembly_json(assembly, *result.disassembly) : ojson(nullptr);
   j["overlap"] = nullptr;
   j["verified"] = result.verified;
   ojson stats;

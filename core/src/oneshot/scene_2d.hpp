@@ -49,7 +49,13 @@ QueryResult oneshot_2d(const Assembly& assembly, const Scene2& scene, const Quer
 // Separability by any sequence of translations (Chapter 3, sequence/sequence_2d.cpp): the
 // D-graph search over the pairs' floorgraphs; the plan goes through the door cells and out along
 // the last cell's unbounded direction.
+// options.query kExpand: the whole reachable component first, the cells tested after.
 QueryResult sequence_2d(const Assembly& assembly, const Scene2& scene, const QueryOptions& options);
+
+// Complete disassembly (sequence/disassemble_2d.cpp): sequence_2d, then recursively on every
+// group from the placement the plan left it in; every plan of the tree verified exactly.
+QueryResult disassemble_2d(const Assembly& assembly, const Scene2& scene,
+                           const QueryOptions& options);
 
 // Independent exact check of a plan (plan/verify_2d.cpp): along every step, the relative
 // motion of every pair avoids the interior of its obstacle (with the tolerance), and after the

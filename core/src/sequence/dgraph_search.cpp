@@ -56,6 +56,7 @@ class Search {
       }
     }
     dimension_ = n;
+    expand_ = o.query == Query::kExpand;
   }
 
   DgraphResult run() {
@@ -68,7 +69,7 @@ class Search {
     nodes_.push_back({s0, -1});
     index_.emplace(s0, 0);
     ++res_.stats.cells;
-    if (unbounded(0)) {
+    if (!expand_ && unbounded(0)) {
       if (finish(0)) return res_;
       unfinished_ = true;
     }
@@ -96,7 +97,7 @@ class Search {
           nodes_.push_back({t, s});
           index_.emplace(std::move(t), id);
           ++res_.stats.cells;
-          if (unbounded(id)) {
+          if (!expand_ && unbounded(id)) {
             if (finish(id)) return res_;
             unfinished_ = true;  // no plan in doubles through it: look for another one
           }
@@ -105,6 +106,16 @@ class Search {
       }
       // The new successors go to the front, in the order found (depth first, Table 3.1).
       list.insert(list.begin(), fresh.begin(), fresh.end());
+    }
+    if (expand_) {
+      // The whole reachable component is known: it is unbounded iff one of its cells is.
+      for (int id = 0; id < static_cast<int>(nodes_.size()); ++id) {
+        if (over_limit()) return limit();
+        if (unbounded(id)) {
+          if (finish(id)) return res_;
+          unfinished_ = true;
+        }
+      }
     }
     if (unfinished_) {
       throw InternalError("sequence: no plan with waypoints representable in doubles was found");
@@ -175,18 +186,27 @@ class Search {
     return true;
   }
 
-  bool over_limit() const {
-    if (opt_.time_limit > 0.0 &&
-        std::chrono::duration<double>(Clock::now() - t0_).count() > opt_.time_limit) {
-      return true;
+  // Limits and the progress callback (about every 0.2 s; false from it cancels the search).
+  bool over_limit() {
+    if (cancelled_) return true;
+    const double t = std::chrono::duration<double>(Clock::now() - t0_).count();
+    if (opt_.progress && t >= next_report_) {
+      next_report_ = t + 0.2;
+      res_.stats.seconds = t;
+      if (!opt_.progress(res_.stats)) {
+        cancelled_ = true;
+        return true;
+      }
     }
+    if (opt_.time_limit > 0.0 && t > opt_.time_limit) return true;
     return opt_.max_cells > 0 && res_.stats.cells >= opt_.max_cells;
   }
 
   DgraphResult limit() {
     res_.status = DgraphResult::Status::kLimit;
-    res_.reason =
-        opt_.max_cells > 0 && res_.stats.cells >= opt_.max_cells ? "cell_limit" : "time_limit";
+    res_.reason = cancelled_                                                 ? "cancelled"
+                  : opt_.max_cells > 0 && res_.stats.cells >= opt_.max_cells ? "cell_limit"
+                                                                             : "time_limit";
     return res_;
   }
 
@@ -321,6 +341,9 @@ class Search {
   std::unordered_map<Tuple, int, TupleHash> index_;
   DgraphResult res_;
   bool unfinished_ = false;  // an unbounded D-node was found but no plan in doubles through it
+  bool expand_ = false;      // Query::kExpand: the whole component first, cell tests after
+  bool cancelled_ = false;
+  double next_report_ = 0.2;
 };
 
 }  // namespace

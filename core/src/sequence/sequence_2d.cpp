@@ -44,7 +44,7 @@ bool is_double(const Q& q) { return to_rational(to_double(q)) == q; }
 QueryResult sequence_2d(const Assembly& assembly, const Scene2& sc, const QueryOptions& opt) {
   const auto t0 = Clock::now();
   QueryResult res;
-  res.query = Query::kSequence;
+  res.query = opt.query == Query::kExpand ? Query::kExpand : Query::kSequence;
   DgraphProblem problem;
   problem.parts = sc.k;
   problem.dim = 2;
