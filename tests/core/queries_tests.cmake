@@ -1,3 +1,5 @@
 # Tests of the queries.
 target_sources(tsep_core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/oneshot_2d_test.cpp)
 target_sources(tsep_core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/sequence_2d_test.cpp)
+target_sources(tsep_core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/difference_constraints_test.cpp)
+target_sources(tsep_core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/dnode_reduction_test.cpp)

@@ -39,7 +39,16 @@ struct QueryStats {
   // separated pairs) and how many of them are left after the base-cell reduction (2.2.4).
   long disjunctions = 0;
   long disjunctions_left = 0;
+  // sequence: floorgraph entries kept by the D-node reduction, summed over the D-nodes created
+  // (divided by cells: the mean size of a reduced D-node; pairs * cells without reduction), and
+  // the guard tests decided by LPs (the rest were table look-ups).
+  long dnode_entries = 0;
+  long guard_tests = 0;
 };
+
+// D-node reduction of the sequence search (3.4.4): none (the basic algorithm of Table 3.1) or
+// triple-based guards with dynamic verification (Table 3.3, 3.4.4.1).
+enum class DnodeReduction { kNone, kTriples };
 
 struct QueryOptions {
   Query query = Query::kDisassemble;
@@ -50,6 +59,7 @@ struct QueryOptions {
   int target = -1;               // --target: only this part must come free
   bool min_hands = false;        // oneshot: fewest distinct non-zero velocities
   bool reduction = true;         // oneshot: base-cell reduction of the disjunctions (2.2.4)
+  DnodeReduction dnode_reduction = DnodeReduction::kTriples;  // sequence, disassemble, expand
   bool branch_and_bound = true;  // oneshot: false = test every cell of the disjunctive normal
                                  // form (the naive approach, for benchmarks only)
   // Called about every 0.2 s by long searches with the statistics so far (seconds set);

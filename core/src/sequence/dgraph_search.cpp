@@ -44,6 +44,18 @@ LpSense sense_of(RowType t) {
   return t == RowType::kEqual ? LpSense::kEqual : LpSense::kGreaterEqual;
 }
 
+// The exact verdict behind a float solve: feasible (a rational witness), infeasible (an exact
+// Farkas certificate), else the exact simplex decides.
+bool decide_feasible(LinearProgram& lp, long& lp_solves) {
+  ++lp_solves;
+  std::optional<QVector> witness;
+  const LpStatus st = lp.confirm_feasible(lp.solve(), witness);
+  if (st == LpStatus::kOptimal) return true;
+  if (st == LpStatus::kInfeasible && lp.exact_farkas()) return false;
+  ++lp_solves;
+  return lp.solve_exact() == LpStatus::kOptimal;
+}
+
 class Search {
  public:
   Search(const DgraphProblem& p, const QueryOptions& o, Clock::time_point t0)
@@ -57,18 +69,26 @@ class Search {
     }
     dimension_ = n;
     expand_ = o.query == Query::kExpand;
+    pair_of_.assign(static_cast<std::size_t>(p.parts) * p.parts, -1);
+    for (std::size_t q = 0; q < p.pairs.size(); ++q) {
+      const EmbeddedFloorgraph& g = p.pairs[q];
+      pair_of_[g.i * p.parts + g.j] = pair_of_[g.j * p.parts + g.i] = static_cast<int>(q);
+    }
+    // Triple guards need every pair of a triple to have a floorgraph.
+    reduce_ = o.dnode_reduction == DnodeReduction::kTriples && p.reducible && p.parts >= 3 &&
+              p.pairs.size() == static_cast<std::size_t>(p.parts) * (p.parts - 1) / 2;
   }
 
   DgraphResult run() {
-    Tuple s0;
+    Node n0;
     for (const EmbeddedFloorgraph& g : p_.pairs) {
       if (g.initial < 0)
         throw InternalError("D-graph: a pair has no cell for the initial placement");
-      s0.push_back(g.initial);
+      n0.tuple.push_back(g.initial);
     }
-    nodes_.push_back({s0, -1});
-    index_.emplace(s0, 0);
-    ++res_.stats.cells;
+    n0.guard.assign(n0.tuple.size(), -1);
+    if (reduce_) reduce_pass(n0);
+    add_node(std::move(n0));
     if (!expand_ && unbounded(0)) {
       if (finish(0)) return res_;
       unfinished_ = true;
@@ -78,30 +98,17 @@ class Search {
       if (over_limit()) return limit();
       const int s = list.front();
       list.pop_front();
-      const Tuple tuple = nodes_[s].tuple;  // copied: nodes_ grows below
-      LinearProgram lp = cell_lp(tuple);
+      const Node node = nodes_[s];  // copied: nodes_ grows below
+      LinearProgram lp = cell_lp(node.tuple);
       std::vector<int> fresh;
       for (std::size_t q = 0; q < p_.pairs.size(); ++q) {
+        if (node.tuple[q] < 0) continue;  // eliminated: no constraint to cross
         const EmbeddedFloorgraph& g = p_.pairs[q];
-        for (int next : g.neighbors[tuple[q]]) {
-          Tuple t = tuple;
-          t[q] = next;
-          if (index_.count(t)) {
-            ++res_.stats.visited;
-            continue;
-          }
+        for (int next : g.neighbors[node.tuple[q]]) {
           if (over_limit()) return limit();
-          ++res_.stats.door_tests;
-          if (!door_open(lp, g.cells[next])) continue;
-          const int id = static_cast<int>(nodes_.size());
-          nodes_.push_back({t, s});
-          index_.emplace(std::move(t), id);
-          ++res_.stats.cells;
-          if (!expand_ && unbounded(id)) {
-            if (finish(id)) return res_;
-            unfinished_ = true;  // no plan in doubles through it: look for another one
-          }
-          fresh.push_back(id);
+          bool done = false;
+          if (!successor(s, node, static_cast<int>(q), next, lp, fresh, done)) return limit();
+          if (done) return res_;
         }
       }
       // The new successors go to the front, in the order found (depth first, Table 3.1).
@@ -125,14 +132,242 @@ class Search {
   }
 
  private:
+  // A (reduced) D-node: one floorgraph cell per pair, or -1 where the pair's constraints were
+  // eliminated safely (3.4.1); guard[q] is then the third part whose handcuffs (the pairs of q's
+  // parts with it, both present) keep q's parts apart (3.4.4.1), -1 for present entries.
   struct Node {
     Tuple tuple;
-    int pred;
+    std::vector<int> guard;
+    int pred = -1;
   };
+
+  int pair_of(int a, int b) const { return pair_of_[a * p_.parts + b]; }
+
+  int add_node(Node n) {
+    const int id = static_cast<int>(nodes_.size());
+    res_.reduction.entries_total += static_cast<long>(n.tuple.size());
+    for (int v : n.tuple) res_.reduction.entries_present += v >= 0 ? 1 : 0;
+    res_.stats.dnode_entries = res_.reduction.entries_present;
+    index_.emplace(n.tuple, id);
+    nodes_.push_back(std::move(n));
+    edges_.emplace_back();
+    ++res_.stats.cells;
+    return id;
+  }
+
+  // The successor of D-node s (copied into `node`) across floorgraph edge tuple[q] -> next
+  // (Table 3.3): switch, verify the eliminated entries whose handcuffs changed (another guard, or
+  // the entry comes back with every cell of its floorgraph that meets the door, each a door
+  // test), reduce again, and add what is new. `lp` holds s's cell. false: a limit was hit;
+  // done: an unbounded D-node with its plan ended the search.
+  bool successor(int s, const Node& node, int q, int next, LinearProgram& lp,
+                 std::vector<int>& fresh, bool& done) {
+    Node cand = node;
+    cand.tuple[q] = next;
+    cand.pred = s;
+    if (!reduce_) {
+      if (const auto it = index_.find(cand.tuple); it != index_.end()) {
+        ++res_.stats.visited;
+        edges_[s].push_back(it->second);
+        return true;
+      }
+      ++res_.stats.door_tests;
+      if (!door_open(lp, p_.pairs[q].cells[next])) return true;
+      return create(std::move(cand), fresh, done);
+    }
+    // Eliminated entries guarded by a handcuff that was switched: still guarded?
+    std::vector<int> back;
+    const EmbeddedFloorgraph& sw = p_.pairs[q];
+    for (std::size_t e = 0; e < cand.tuple.size(); ++e) {
+      if (cand.tuple[e] >= 0) continue;
+      const EmbeddedFloorgraph& pe = p_.pairs[e];
+      const int g = cand.guard[e];
+      const bool affected = (g == sw.i && (pe.i == sw.j || pe.j == sw.j)) ||
+                            (g == sw.j && (pe.i == sw.i || pe.j == sw.i));
+      if (!affected) continue;
+      if (guarded(static_cast<int>(e), g, cand)) continue;
+      const int other = find_guard(static_cast<int>(e), cand);
+      if (other >= 0) {
+        cand.guard[e] = other;
+      } else {
+        back.push_back(static_cast<int>(e));
+      }
+    }
+    if (back.empty()) {
+      reduce_pass(cand);
+      if (const auto it = index_.find(cand.tuple); it != index_.end()) {
+        ++res_.stats.visited;
+        edges_[s].push_back(it->second);
+        return true;
+      }
+      ++res_.stats.door_tests;
+      if (!door_open(lp, sw.cells[next])) return true;
+      return create(std::move(cand), fresh, done);
+    }
+    // Entries that come back: every combination of their cells that meets the door, so that the
+    // D-nodes created cover the door region (completeness).
+    res_.reduction.readded += static_cast<long>(back.size());
+    const int mark = lp.checkpoint();
+    for (const ExactCellRow& r : sw.cells[next]) lp.add_row_q(r.entries, sense_of(r.type), r.b);
+    ++res_.stats.door_tests;
+    bool ok = true;
+    if (decide_feasible(lp, res_.stats.lp_solves)) {
+      for (int e : back) cand.guard[e] = -1;
+      ok = readd(s, cand, back, 0, lp, fresh, done);
+    }
+    lp.rollback(mark);
+    return ok;
+  }
+
+  bool readd(int s, Node& cand, const std::vector<int>& back, std::size_t at, LinearProgram& lp,
+             std::vector<int>& fresh, bool& done) {
+    if (at == back.size()) {
+      Node c = cand;
+      reduce_pass(c);
+      if (const auto it = index_.find(c.tuple); it != index_.end()) {
+        ++res_.stats.visited;
+        edges_[s].push_back(it->second);
+        return true;
+      }
+      return create(std::move(c), fresh, done);
+    }
+    const int e = back[at];
+    const EmbeddedFloorgraph& g = p_.pairs[e];
+    for (int cell = 0; cell < static_cast<int>(g.cells.size()); ++cell) {
+      if (done) return true;
+      if (over_limit()) return false;
+      const int mark = lp.checkpoint();
+      for (const ExactCellRow& r : g.cells[cell]) lp.add_row_q(r.entries, sense_of(r.type), r.b);
+      ++res_.stats.door_tests;
+      bool ok = true;
+      if (decide_feasible(lp, res_.stats.lp_solves)) {
+        cand.tuple[e] = cell;
+        ok = readd(s, cand, back, at + 1, lp, fresh, done);
+        cand.tuple[e] = -1;
+      }
+      lp.rollback(mark);
+      if (!ok) return false;
+    }
+    return true;
+  }
+
+  // A new D-node (its door is open): tested for unboundedness at once unless expanding.
+  bool create(Node n, std::vector<int>& fresh, bool& done) {
+    const int pred = n.pred;
+    const int id = add_node(std::move(n));
+    edges_[pred].push_back(id);
+    if (!expand_ && unbounded(id)) {
+      if (finish(id)) {
+        done = true;
+        return true;
+      }
+      unfinished_ = true;  // no plan in doubles through it: look for another one
+    }
+    fresh.push_back(id);
+    return true;
+  }
+
+  // Eliminates present entries that no eliminated entry needs as a handcuff, in pair order,
+  // each when some guard's handcuffs keep its parts apart (3.4.4.1).
+  void reduce_pass(Node& n) {
+    std::vector<int> cuffs(n.tuple.size(), 0);
+    auto cuff = [&](int e, int g, int delta) {
+      const EmbeddedFloorgraph& pe = p_.pairs[e];
+      cuffs[pair_of(pe.i, g)] += delta;
+      cuffs[pair_of(pe.j, g)] += delta;
+    };
+    for (std::size_t e = 0; e < n.tuple.size(); ++e) {
+      if (n.tuple[e] < 0) cuff(static_cast<int>(e), n.guard[e], 1);
+    }
+    for (std::size_t e = 0; e < n.tuple.size(); ++e) {
+      if (n.tuple[e] < 0 || cuffs[e] > 0) continue;
+      const int saved = n.tuple[e];
+      n.tuple[e] = -1;  // its own entry is no handcuff of itself
+      const int g = find_guard(static_cast<int>(e), n);
+      if (g < 0) {
+        n.tuple[e] = saved;
+        continue;
+      }
+      n.guard[e] = g;
+      cuff(static_cast<int>(e), g, 1);
+    }
+  }
+
+  // A guard for pair e among the parts whose handcuffs are present in n; -1 when none.
+  int find_guard(int e, const Node& n) {
+    const EmbeddedFloorgraph& pe = p_.pairs[e];
+    for (int g = 0; g < p_.parts; ++g) {
+      if (g == pe.i || g == pe.j) continue;
+      if (guarded(e, g, n)) return g;
+    }
+    return -1;
+  }
+
+  // Whether the handcuffs of guard g in n (the cells of pairs (i, g) and (j, g), both present)
+  // keep e's parts i and j apart: no placement in both cells puts i and j in a forbidden
+  // relative position. Symbolic cache over (e, g, cells) (3.4.4.1).
+  bool guarded(int e, int g, const Node& n) {
+    const EmbeddedFloorgraph& pe = p_.pairs[e];
+    const int a = pair_of(pe.i, g), b = pair_of(pe.j, g);
+    const int ca = n.tuple[a], cb = n.tuple[b];
+    if (ca < 0 || cb < 0) return false;
+    ++res_.reduction.triple_lookups;
+    const Tuple key{e, g, ca, cb};
+    if (const auto it = triples_.find(key); it != triples_.end()) return it->second;
+    ++res_.reduction.triple_tests;
+    ++res_.stats.guard_tests;
+    const bool safe = apart(pe, g, p_.pairs[a].cells[ca], p_.pairs[b].cells[cb]);
+    triples_.emplace(key, safe);
+    return safe;
+  }
+
+  // No x in cells A and B (rows over the parts i, j, g of pair pe and guard g) has x_i - x_j in
+  // the interior of a piece K of CO(i, j). Per piece, the homogenised system over (x, s, t)
+  //   A x - b s >= 0, B x - b s >= 0, K x - b s - t >= 0, s >= 0, t >= 1, x_g = 0
+  // is feasible iff x/s is such a point (s = 0 is impossible: K is bounded, so no direction
+  // gains on all its rows); each verdict exact.
+  bool apart(const EmbeddedFloorgraph& pe, int g, const std::vector<ExactCellRow>& ca,
+             const std::vector<ExactCellRow>& cb) {
+    if (pe.obstacle.empty()) return true;
+    const int d = p_.dim;
+    auto local = [&](int index) {
+      const int part = index / d, c = index % d;
+      if (part == pe.i) return c;
+      if (part == pe.j) return d + c;
+      if (part == g) return 2 * d + c;
+      throw InternalError("D-node reduction: a handcuff row involves a fourth part");
+    };
+    const int s = 3 * d, t = 3 * d + 1;
+    LinearProgram lp(3 * d + 2);
+    auto add = [&](const ExactCellRow& r, bool strict) {
+      std::vector<std::pair<int, Q>> entries;
+      for (const auto& [index, v] : r.entries) entries.emplace_back(local(index), v);
+      if (sgn(r.b) != 0) entries.emplace_back(s, -r.b);
+      if (strict) entries.emplace_back(t, Q(-1));
+      lp.add_row_q(entries, sense_of(r.type), Q(0));
+    };
+    for (const ExactCellRow& r : ca) add(r, false);
+    for (const ExactCellRow& r : cb) add(r, false);
+    for (int c = 0; c < d; ++c) {
+      const std::vector<std::pair<int, Q>> at_zero{{2 * d + c, Q(1)}};
+      lp.add_row_q(at_zero, LpSense::kEqual, Q(0));
+    }
+    lp.add_row_q(std::vector<std::pair<int, Q>>{{s, Q(1)}}, LpSense::kGreaterEqual, Q(0));
+    lp.add_row_q(std::vector<std::pair<int, Q>>{{t, Q(1)}}, LpSense::kGreaterEqual, Q(1));
+    for (const std::vector<ExactCellRow>& piece : pe.obstacle) {
+      const int mark = lp.checkpoint();
+      for (const ExactCellRow& r : piece) add(r, true);
+      const bool meets = decide_feasible(lp, res_.stats.lp_solves);
+      lp.rollback(mark);
+      if (meets) return false;
+    }
+    return true;
+  }
 
   std::vector<ExactCellRow> rows_of(const Tuple& t) const {
     std::vector<ExactCellRow> rows = fixed_rows_;
     for (std::size_t q = 0; q < t.size(); ++q) {
+      if (t[q] < 0) continue;
       const auto& cell = p_.pairs[q].cells[t[q]];
       rows.insert(rows.end(), cell.begin(), cell.end());
     }
@@ -149,19 +384,7 @@ class Search {
   bool door_open(LinearProgram& lp, const std::vector<ExactCellRow>& cell) {
     const int mark = lp.checkpoint();
     for (const ExactCellRow& r : cell) lp.add_row_q(r.entries, sense_of(r.type), r.b);
-    ++res_.stats.lp_solves;
-    std::optional<QVector> witness;
-    LpStatus st = lp.confirm_feasible(lp.solve(), witness);
-    bool open;
-    if (st == LpStatus::kOptimal) {
-      open = true;
-    } else if (st == LpStatus::kInfeasible && lp.exact_farkas()) {
-      open = false;
-    } else {
-      // Neither certificate: the exact simplex decides.
-      ++res_.stats.lp_solves;
-      open = lp.solve_exact() == LpStatus::kOptimal;
-    }
+    const bool open = decide_feasible(lp, res_.stats.lp_solves);
     lp.rollback(mark);
     return open;
   }
@@ -304,20 +527,14 @@ class Search {
         if (over_limit()) return false;
         const int u = queue.front();
         queue.pop_front();
-        const Tuple tuple = nodes_[u].tuple;
-        for (std::size_t q = 0; q < p_.pairs.size() && from[id] == -2; ++q) {
-          for (int next : p_.pairs[q].neighbors[tuple[q]]) {
-            Tuple t = tuple;
-            t[q] = next;
-            const auto it = index_.find(t);
-            if (it == index_.end() || from[it->second] != -2) continue;
-            auto d = door_point(tuple, t, at[u]);
-            if (!d) continue;
-            from[it->second] = u;
-            at[it->second] = std::move(*d);
-            queue.push_back(it->second);
-            if (it->second == id) break;
-          }
+        for (int v : edges_[u]) {
+          if (from[v] != -2) continue;
+          auto d = door_point(nodes_[u].tuple, nodes_[v].tuple, at[u]);
+          if (!d) continue;
+          from[v] = u;
+          at[v] = std::move(*d);
+          queue.push_back(v);
+          if (v == id) break;
         }
       }
       if (from[id] == -2) return false;
@@ -339,6 +556,10 @@ class Search {
   std::vector<ExactCellRow> fixed_rows_;
   std::vector<Node> nodes_;
   std::unordered_map<Tuple, int, TupleHash> index_;
+  std::vector<std::vector<int>> edges_;  // D-graph edges found (doors tested or visited hits)
+  std::vector<int> pair_of_;             // parts (a, b) -> pair index
+  bool reduce_ = false;
+  std::unordered_map<Tuple, bool, TupleHash> triples_;  // (e, guard, cells) -> guarded
   DgraphResult res_;
   bool unfinished_ = false;  // an unbounded D-node was found but no plan in doubles through it
   bool expand_ = false;      // Query::kExpand: the whole component first, cell tests after

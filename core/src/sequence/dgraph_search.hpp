@@ -20,6 +20,11 @@ struct EmbeddedFloorgraph {
   std::vector<std::vector<ExactCellRow>> cells;  // rows of each cell
   std::vector<std::vector<int>> neighbors;       // cells that intersect (floorgraph edges)
   int initial = -1;                              // a cell containing the initial placement
+  // The pair's configuration obstacle CO(i, j) as convex pieces over the composite coordinates:
+  // each piece is {x : every row holds}, closed and bounded; only its interior (every row
+  // strict) is forbidden. The free set is the complement of the union of the interiors, which
+  // the cells cover. Used by the D-node reduction to prove that the pair cannot collide.
+  std::vector<std::vector<ExactCellRow>> obstacle;
 };
 
 struct DgraphProblem {
@@ -31,6 +36,18 @@ struct DgraphProblem {
   // geometry's own test), used when a door point must be moved off its door cell onto a grid
   // of doubles; empty: such moves are not tried.
   std::function<bool(const QVector&, const QVector&)> segment_free;
+  // Whether `obstacle` describes exactly what the cells avoid (false with a contact tolerance:
+  // the cells are then dilated); the D-node reduction needs it.
+  bool reducible = true;
+};
+
+// What the D-node reduction (3.4.4.1) did, for benchmarks and tests.
+struct ReductionStats {
+  long triple_lookups = 0;   // guard tests asked (each a table look-up)
+  long triple_tests = 0;     // of those, decided by LPs (new entries of the table)
+  long readded = 0;          // eliminated entries that had to come back after a switch
+  long entries_present = 0;  // summed over the D-nodes created: entries kept
+  long entries_total = 0;    // summed over the D-nodes created: all entries (pairs)
 };
 
 struct DgraphResult {
@@ -43,6 +60,7 @@ struct DgraphResult {
   std::vector<QVector> waypoints;
   QVector direction;
   QueryStats stats;  // cells (T), door_tests (D), visited (V), unboundedness_tests, lp_solves
+  ReductionStats reduction;
 };
 
 // Depth-first D-graph search (Table 3.1): from the D-node of the initial placement, every

@@ -140,6 +140,8 @@ class Disassembler {
     a.visited += b.visited;
     a.unboundedness_tests += b.unboundedness_tests;
     a.lp_solves += b.lp_solves;
+    a.dnode_entries += b.dnode_entries;
+    a.guard_tests += b.guard_tests;
     return a;
   }
 

@@ -29,6 +29,15 @@ EmbeddedFloorgraph embed_floorgraph(const PairSpace2& pr, const Floorgraph2& fg)
     e.cells.push_back(std::move(rows));
   }
   e.neighbors = fg.neighbors;
+  // Piece {x : a_k . x <= c_k}: rows -a_k . x >= -c_k (unrelaxed: the tolerance-0 obstacle).
+  for (const ObstaclePiece2& piece : pr.obstacle) {
+    std::vector<ExactCellRow> rows;
+    for (std::size_t k = 0; k < piece.normals.size(); ++k) {
+      const QPoint2 n{-piece.normals[k].x, -piece.normals[k].y};
+      rows.push_back(pair_row_2d(pr.i, pr.j, n, -piece.offsets[k], RowType::kGreaterEqual));
+    }
+    e.obstacle.push_back(std::move(rows));
+  }
   const std::vector<int> at_origin = cells_containing(fg, QPoint2{Q(0), Q(0)});
   if (at_origin.empty()) {
     throw InternalError("floorgraph: the initial placement of a valid pair lies in no cell");
@@ -71,6 +80,8 @@ QueryResult sequence_2d(const Assembly& assembly, const Scene2& sc, const QueryO
     }
     problem.pairs.push_back(embed_floorgraph(pr, fg));
   }
+  // The dilated cells avoid the eroded obstacle, which the pieces do not describe.
+  problem.reducible = sgn(tol) == 0;
   problem.segment_free = [&sc](const QVector& from, const QVector& to) {
     for (const PairSpace2& pr : sc.pairs) {
       const QPoint2 a{from[2 * pr.i] - from[2 * pr.j], from[2 * pr.i + 1] - from[2 * pr.j + 1]};

@@ -1,0 +1,188 @@
+// D-node reduction (3.4.4.1) and the queries built on the sequence search (disassemble,
+// expand): the reduced search gives the basic search's verdicts with fewer or equal D-node
+// entries, eliminates exactly the pairs a guard keeps apart, and every plan passes the
+// independent verification (check_assembly throws otherwise).
+#include <gtest/gtest.h>
+
+#include <set>
+
+#include "query_test_assemblies.hpp"
+#include "tsep/query.hpp"
+
+namespace tsep {
+namespace {
+
+using test::box;
+using test::make;
+
+QueryResult run(const Assembly& a, Query q, DnodeReduction red, double time_limit = 0.0) {
+  QueryOptions o;
+  o.query = q;
+  o.dnode_reduction = red;
+  o.time_limit = time_limit;
+  return check_assembly(a, o);
+}
+
+// k boxes [3i+1, 3i+3] x [1, 3] in k slots of a fixed container, each slot exactly a box wide;
+// the slots open into a chamber of height `chamber` above them (0: no chamber, each box in its
+// own closed pocket), closed at the top, or open when `open`.
+Assembly slots(int k, double chamber, bool open) {
+  const double w = 3.0 * k + 1.0;
+  Polygon2 hole;
+  const double top = 3.0 + chamber;
+  std::vector<Vec2> ring;
+  ring.push_back({1, 1});
+  for (int i = 0; i < k; ++i) {
+    const double x0 = 3.0 * i + 1.0, x1 = x0 + 2.0;
+    if (i > 0) ring.push_back({x0, 3}), ring.push_back({x0, 1});
+    ring.push_back({x1, 1});
+    if (i + 1 < k) ring.push_back({x1, 3});
+  }
+  Part frame;
+  frame.name = "frame";
+  frame.fixed = true;
+  if (chamber == 0.0) {
+    // Separate closed pockets: one hole per box.
+    Polygon2 p{{{0, 0}, {w, 0}, {w, 4}, {0, 4}}, {}};
+    for (int i = 0; i < k; ++i) {
+      const double x0 = 3.0 * i + 1.0;
+      p.holes.push_back({{x0, 1}, {x0, 3}, {x0 + 2, 3}, {x0 + 2, 1}});
+    }
+    frame.regions.push_back(p);
+  } else if (!open) {
+    ring.push_back({w - 1, top});
+    ring.push_back({1, top});
+    std::vector<Vec2> cw(ring.rbegin(), ring.rend());
+    frame.regions.push_back(Polygon2{{{0, 0}, {w, 0}, {w, top + 1}, {0, top + 1}}, {cw}});
+  } else {
+    std::vector<Vec2> outer{{0, 0}, {w, 0}, {w, top}, {w - 1, top}};
+    for (auto it = ring.rbegin(); it != ring.rend(); ++it) outer.push_back(*it);
+    outer.push_back({1, top});
+    outer.push_back({0, top});
+    frame.regions.push_back(Polygon2{outer, {}});
+  }
+  std::vector<Part> parts{frame};
+  for (int i = 0; i < k; ++i) {
+    parts.push_back(box("b" + std::to_string(i), 3.0 * i + 1.0, 1, 3.0 * i + 3.0, 3));
+  }
+  return make(parts);
+}
+
+TEST(DnodeReduction, ClosedPocketsNeedOnlyTheContainerPairs) {
+  // Four boxes, each locked in its own pocket: the container guards every pair of boxes, so the
+  // reduced D-node keeps the 4 container pairs of the 10.
+  const Assembly a = slots(4, 0.0, false);
+  const QueryResult basic = run(a, Query::kSequence, DnodeReduction::kNone);
+  const QueryResult reduced = run(a, Query::kSequence, DnodeReduction::kTriples);
+  EXPECT_EQ(basic.verdict, Verdict::kNotSeparable);
+  EXPECT_EQ(reduced.verdict, Verdict::kNotSeparable);
+  EXPECT_EQ(basic.stats.dnode_entries, 10 * basic.stats.cells);
+  ASSERT_EQ(reduced.stats.cells, 1);
+  EXPECT_EQ(reduced.stats.dnode_entries, 4);
+  EXPECT_GT(reduced.stats.guard_tests, 0);
+}
+
+TEST(DnodeReduction, SameVerdictsAsTheBasicSearch) {
+  for (int k : {2, 3}) {
+    for (const bool open : {false, true}) {
+      if (k == 3 && !open) continue;  // 3 closed: ~15 s, for bench/sequence
+      SCOPED_TRACE(testing::Message() << "k " << k << (open ? " open" : " closed"));
+      const Assembly a = slots(k, 2.0, open);
+      for (const Query q : {Query::kSequence, Query::kExpand}) {
+        const QueryResult basic = run(a, q, DnodeReduction::kNone);
+        const QueryResult reduced = run(a, q, DnodeReduction::kTriples);
+        ASSERT_NE(basic.verdict, Verdict::kUndecided);
+        EXPECT_EQ(basic.verdict, open ? Verdict::kSeparable : Verdict::kNotSeparable);
+        EXPECT_EQ(reduced.verdict, basic.verdict);
+        EXPECT_LE(reduced.stats.dnode_entries, basic.stats.dnode_entries);
+        if (reduced.verdict == Verdict::kSeparable) EXPECT_TRUE(reduced.verified);
+      }
+    }
+  }
+}
+
+TEST(DnodeReduction, ExpandCoversAtLeastWhatSequenceSaw) {
+  const Assembly a = slots(2, 2.0, false);
+  const QueryResult seq = run(a, Query::kSequence, DnodeReduction::kTriples);
+  const QueryResult all = run(a, Query::kExpand, DnodeReduction::kTriples);
+  EXPECT_EQ(all.query, Query::kExpand);
+  EXPECT_EQ(seq.verdict, Verdict::kNotSeparable);
+  EXPECT_EQ(all.verdict, Verdict::kNotSeparable);
+  EXPECT_EQ(all.stats.cells, seq.stats.cells);  // not separable: both see the whole component
+  EXPECT_EQ(all.stats.unboundedness_tests, all.stats.cells);
+}
+
+// Every node's parts are its children's parts together; leaves are single parts or stuck.
+void check_tree(const DisassemblyNode& n, std::set<int>& leaves) {
+  if (n.children.empty()) {
+    if (n.verdict == Verdict::kSeparable) {
+      ASSERT_EQ(n.parts.size(), 1u);
+    }
+    for (int p : n.parts) EXPECT_TRUE(leaves.insert(p).second);
+    return;
+  }
+  EXPECT_EQ(n.verdict, Verdict::kSeparable);
+  EXPECT_FALSE(n.plan.steps.empty());
+  ASSERT_EQ(n.children.size(), n.groups.size());
+  std::set<int> below;
+  for (std::size_t c = 0; c < n.children.size(); ++c) {
+    EXPECT_EQ(n.children[c].parts, n.groups[c]);
+    for (int p : n.children[c].parts) EXPECT_TRUE(below.insert(p).second);
+    check_tree(n.children[c], leaves);
+  }
+  EXPECT_EQ(below, std::set<int>(n.parts.begin(), n.parts.end()));
+}
+
+TEST(Disassemble, OpenSlotsComeApartIntoSingleParts) {
+  const Assembly a = slots(3, 2.0, true);
+  QueryOptions o;
+  o.query = Query::kDisassemble;
+  const QueryResult r = check_assembly(a, o);
+  EXPECT_EQ(r.verdict, Verdict::kSeparable);
+  ASSERT_TRUE(r.disassembly.has_value());
+  std::set<int> leaves;
+  check_tree(*r.disassembly, leaves);
+  EXPECT_EQ(leaves.size(), 4u);
+}
+
+TEST(Disassemble, AStuckGroupMakesItNotSeparable) {
+  // A box locked in a closed pocket of a block that itself lies free on a table: the block and
+  // its prisoner leave the table together, then stay stuck.
+  Part block;
+  block.name = "block";
+  block.regions.push_back(
+      Polygon2{{{0, 1}, {4, 1}, {4, 5}, {0, 5}}, {{{1, 2}, {1, 4}, {3, 4}, {3, 2}}}});
+  const Assembly a = make({box("table", -5, 0, 10, 1, true), block, box("prisoner", 1, 2, 3, 4)});
+  QueryOptions o;
+  o.query = Query::kDisassemble;
+  const QueryResult r = check_assembly(a, o);
+  EXPECT_EQ(r.verdict, Verdict::kNotSeparable);
+  ASSERT_TRUE(r.disassembly.has_value());
+  const DisassemblyNode& root = *r.disassembly;
+  EXPECT_EQ(root.verdict, Verdict::kSeparable);
+  ASSERT_EQ(root.children.size(), 2u);
+  std::set<int> leaves;
+  check_tree(root, leaves);
+  EXPECT_EQ(leaves.size(), 3u);
+  bool stuck = false;
+  for (const DisassemblyNode& c : root.children) {
+    if (c.parts == std::vector<int>{1, 2}) stuck = c.verdict == Verdict::kNotSeparable;
+  }
+  EXPECT_TRUE(stuck);
+}
+
+TEST(Sequence, ProgressCallbackCancels) {
+  const Assembly a = slots(4, 2.0, false);
+  QueryOptions o;
+  o.query = Query::kExpand;
+  o.dnode_reduction = DnodeReduction::kNone;
+  int calls = 0;
+  o.progress = [&calls](const QueryStats&) { return ++calls < 2; };
+  const QueryResult r = check_assembly(a, o);
+  EXPECT_EQ(r.verdict, Verdict::kUndecided);
+  EXPECT_EQ(r.reason, "cancelled");
+  EXPECT_EQ(calls, 2);
+}
+
+}  // namespace
+}  // namespace tsep
