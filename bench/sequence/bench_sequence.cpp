@@ -4,7 +4,9 @@
 // out, one per file and variant, and a text table on stderr.
 //
 // Usage: tsep_bench_sequence [--time-limit S] [--query sequence|expand] [--only basic|improved]
-//                            [--out FILE] FILE...
+//                            [--simplex] [--out FILE] FILE...
+// --simplex: door and cell tests always by the simplex (no difference-constraint engine), to
+// compare on axis-parallel examples.
 #include <chrono>
 #include <cstdio>
 #include <cstring>
@@ -32,6 +34,7 @@ int main(int argc, char** argv) {
   double time_limit = 60.0;
   std::string out_path, only;
   tsep::Query query = tsep::Query::kSequence;
+  bool simplex = false;  // --simplex: no difference-constraint engine (5.3)
   std::vector<std::string> files;
   for (int a = 1; a < argc; ++a) {
     const std::string arg = argv[a];
@@ -39,6 +42,8 @@ int main(int argc, char** argv) {
       time_limit = std::stod(argv[++a]);
     } else if (arg == "--out" && a + 1 < argc) {
       out_path = argv[++a];
+    } else if (arg == "--simplex") {
+      simplex = true;
     } else if (arg == "--only" && a + 1 < argc) {
       only = argv[++a];
     } else if (arg == "--query" && a + 1 < argc) {
@@ -48,7 +53,7 @@ int main(int argc, char** argv) {
       files.push_back(arg);
     } else {
       std::cerr << "usage: tsep_bench_sequence [--time-limit S] [--query sequence|expand] "
-                   "[--only basic|improved] [--out FILE] FILE...\n";
+                   "[--only basic|improved] [--simplex] [--out FILE] FILE...\n";
       return 64;
     }
   }
@@ -70,6 +75,7 @@ int main(int argc, char** argv) {
       tsep::QueryOptions opt;
       opt.query = query;
       opt.time_limit = time_limit;
+      opt.difference_constraints = !simplex;
       opt.dnode_reduction = improved ? tsep::DnodeReduction::kTriples : tsep::DnodeReduction::kNone;
       const auto t0 = std::chrono::steady_clock::now();
       tsep::QueryResult r;
@@ -89,9 +95,10 @@ int main(int argc, char** argv) {
                    r.stats.door_tests, r.stats.visited, seconds, entries);
       out << "{\"example\": \"" << base_name(path) << "\", \"parts\": " << assembly.parts.size()
           << ", \"query\": \"" << tsep::to_string(query) << "\", \"variant\": \"" << variant
-          << "\", \"verdict\": \"" << tsep::to_string(r.verdict)
-          << "\", \"steps\": " << r.plan.steps.size() << ", \"T\": " << r.stats.cells
-          << ", \"D\": " << r.stats.door_tests << ", \"V\": " << r.stats.visited
+          << "\", \"engine\": \"" << (simplex ? "simplex" : "auto") << "\", \"verdict\": \""
+          << tsep::to_string(r.verdict) << "\", \"steps\": " << r.plan.steps.size()
+          << ", \"T\": " << r.stats.cells << ", \"D\": " << r.stats.door_tests
+          << ", \"V\": " << r.stats.visited
           << ", \"unboundedness_tests\": " << r.stats.unboundedness_tests
           << ", \"lp_solves\": " << r.stats.lp_solves << ", \"mean_entries\": " << entries
           << ", \"guard_tests\": " << r.stats.guard_tests << ", \"seconds\": " << seconds << "}\n";

@@ -47,8 +47,9 @@ struct QueryStats {
 };
 
 // D-node reduction of the sequence search (3.4.4): none (the basic algorithm of Table 3.1) or
-// triple-based guards with dynamic verification (Table 3.3, 3.4.4.1).
-enum class DnodeReduction { kNone, kTriples };
+// triple-based guards with dynamic verification (Table 3.3, 3.4.4.1); auto: triples unless the
+// difference-constraint engine applies (measured in docs/bench-sequence.md).
+enum class DnodeReduction { kAuto, kNone, kTriples };
 
 struct QueryOptions {
   Query query = Query::kDisassemble;
@@ -59,7 +60,10 @@ struct QueryOptions {
   int target = -1;               // --target: only this part must come free
   bool min_hands = false;        // oneshot: fewest distinct non-zero velocities
   bool reduction = true;         // oneshot: base-cell reduction of the disjunctions (2.2.4)
-  DnodeReduction dnode_reduction = DnodeReduction::kTriples;  // sequence, disassemble, expand
+  DnodeReduction dnode_reduction = DnodeReduction::kAuto;  // sequence, disassemble, expand
+  // sequence: door and cell tests by graph algorithms when every row is a difference row
+  // (axis-parallel parts, 5.3); false: always the simplex (for comparison).
+  bool difference_constraints = true;
   bool branch_and_bound = true;  // oneshot: false = test every cell of the disjunctive normal
                                  // form (the naive approach, for benchmarks only)
   // Called about every 0.2 s by long searches with the statistics so far (seconds set);

@@ -9,6 +9,7 @@
 #include <unordered_map>
 
 #include "lp/linear_program.hpp"
+#include "sequence/difference_constraints.hpp"
 #include "tsep/error.hpp"
 #include "unbounded/double_direction.hpp"
 
@@ -56,6 +57,43 @@ bool decide_feasible(LinearProgram& lp, long& lp_solves) {
   return lp.solve_exact() == LpStatus::kOptimal;
 }
 
+// The rows of a D-node with door cells added and removed on top (checkpoint / rollback): the
+// LP facade, or for difference rows (axis-parallel parts, 5.3) the graph engine, whose verdicts
+// are exact by themselves (a witness, or a negative cycle).
+class DoorSystem {
+ public:
+  DoorSystem(int n, int dim, bool difference) {
+    if (difference) {
+      ds_.emplace(n, dim);
+    } else {
+      lp_.emplace(n);
+    }
+  }
+  void add(const std::vector<ExactCellRow>& rows) {
+    if (ds_) {
+      if (!ds_->add_rows(rows)) throw InternalError("D-graph: a row is not a difference row");
+      return;
+    }
+    for (const ExactCellRow& r : rows) lp_->add_row_q(r.entries, sense_of(r.type), r.b);
+  }
+  int checkpoint() { return ds_ ? ds_->checkpoint() : lp_->checkpoint(); }
+  void rollback(int mark) {
+    if (ds_) {
+      ds_->rollback(mark);
+    } else {
+      lp_->rollback(mark);
+    }
+  }
+  bool feasible(long& lp_solves) {
+    if (ds_) return ds_->feasible();
+    return decide_feasible(*lp_, lp_solves);
+  }
+
+ private:
+  std::optional<LinearProgram> lp_;
+  std::optional<DifferenceSystem> ds_;
+};
+
 class Search {
  public:
   Search(const DgraphProblem& p, const QueryOptions& o, Clock::time_point t0)
@@ -75,7 +113,17 @@ class Search {
       pair_of_[g.i * p.parts + g.j] = pair_of_[g.j * p.parts + g.i] = static_cast<int>(q);
     }
     // Triple guards need every pair of a triple to have a floorgraph.
-    reduce_ = o.dnode_reduction == DnodeReduction::kTriples && p.reducible && p.parts >= 3 &&
+    difference_ = o.difference_constraints && as_difference_rows(fixed_rows_, p.dim).has_value();
+    for (const EmbeddedFloorgraph& g : p.pairs) {
+      for (const auto& cell : g.cells) {
+        difference_ = difference_ && as_difference_rows(cell, p.dim).has_value();
+      }
+    }
+    // kAuto: triples, except on difference rows, where door tests are so cheap that the
+    // reduction's upkeep (and the entries it re-adds) costs more than it saves (bench/sequence).
+    const bool triples = o.dnode_reduction == DnodeReduction::kTriples ||
+                         (o.dnode_reduction == DnodeReduction::kAuto && !difference_);
+    reduce_ = triples && p.reducible && p.parts >= 3 &&
               p.pairs.size() == static_cast<std::size_t>(p.parts) * (p.parts - 1) / 2;
   }
 
@@ -99,7 +147,7 @@ class Search {
       const int s = list.front();
       list.pop_front();
       const Node node = nodes_[s];  // copied: nodes_ grows below
-      LinearProgram lp = cell_lp(node.tuple);
+      DoorSystem lp = door_system(node.tuple);
       std::vector<int> fresh;
       for (std::size_t q = 0; q < p_.pairs.size(); ++q) {
         if (node.tuple[q] < 0) continue;  // eliminated: no constraint to cross
@@ -160,8 +208,8 @@ class Search {
   // the entry comes back with every cell of its floorgraph that meets the door, each a door
   // test), reduce again, and add what is new. `lp` holds s's cell. false: a limit was hit;
   // done: an unbounded D-node with its plan ended the search.
-  bool successor(int s, const Node& node, int q, int next, LinearProgram& lp,
-                 std::vector<int>& fresh, bool& done) {
+  bool successor(int s, const Node& node, int q, int next, DoorSystem& lp, std::vector<int>& fresh,
+                 bool& done) {
     Node cand = node;
     cand.tuple[q] = next;
     cand.pred = s;
@@ -208,10 +256,10 @@ class Search {
     // D-nodes created cover the door region (completeness).
     res_.reduction.readded += static_cast<long>(back.size());
     const int mark = lp.checkpoint();
-    for (const ExactCellRow& r : sw.cells[next]) lp.add_row_q(r.entries, sense_of(r.type), r.b);
+    lp.add(sw.cells[next]);
     ++res_.stats.door_tests;
     bool ok = true;
-    if (decide_feasible(lp, res_.stats.lp_solves)) {
+    if (lp.feasible(res_.stats.lp_solves)) {
       for (int e : back) cand.guard[e] = -1;
       ok = readd(s, cand, back, 0, lp, fresh, done);
     }
@@ -219,7 +267,7 @@ class Search {
     return ok;
   }
 
-  bool readd(int s, Node& cand, const std::vector<int>& back, std::size_t at, LinearProgram& lp,
+  bool readd(int s, Node& cand, const std::vector<int>& back, std::size_t at, DoorSystem& lp,
              std::vector<int>& fresh, bool& done) {
     if (at == back.size()) {
       Node c = cand;
@@ -237,10 +285,10 @@ class Search {
       if (done) return true;
       if (over_limit()) return false;
       const int mark = lp.checkpoint();
-      for (const ExactCellRow& r : g.cells[cell]) lp.add_row_q(r.entries, sense_of(r.type), r.b);
+      lp.add(g.cells[cell]);
       ++res_.stats.door_tests;
       bool ok = true;
-      if (decide_feasible(lp, res_.stats.lp_solves)) {
+      if (lp.feasible(res_.stats.lp_solves)) {
         cand.tuple[e] = cell;
         ok = readd(s, cand, back, at + 1, lp, fresh, done);
         cand.tuple[e] = -1;
@@ -380,11 +428,17 @@ class Search {
     return lp;
   }
 
+  DoorSystem door_system(const Tuple& t) const {
+    DoorSystem d(dimension_, p_.dim, difference_);
+    d.add(rows_of(t));
+    return d;
+  }
+
   // Feasibility of the current D-node's rows plus the cell's rows, exact either way.
-  bool door_open(LinearProgram& lp, const std::vector<ExactCellRow>& cell) {
+  bool door_open(DoorSystem& lp, const std::vector<ExactCellRow>& cell) {
     const int mark = lp.checkpoint();
-    for (const ExactCellRow& r : cell) lp.add_row_q(r.entries, sense_of(r.type), r.b);
-    const bool open = decide_feasible(lp, res_.stats.lp_solves);
+    lp.add(cell);
+    const bool open = lp.feasible(res_.stats.lp_solves);
     lp.rollback(mark);
     return open;
   }
@@ -394,6 +448,16 @@ class Search {
     cell.dimension = dimension_;
     cell.rows = rows_of(nodes_[id].tuple);
     ++res_.stats.unboundedness_tests;
+    if (difference_) {
+      auto d = test_unboundedness_difference(cell, p_.dim);
+      if (!d) throw InternalError("D-graph: a row is not a difference row");
+      if (d->verdict == CellVerdict::kEmpty) {
+        throw InternalError("D-graph: a D-node reached through an open door is empty");
+      }
+      if (d->verdict != CellVerdict::kUnbounded) return false;
+      res_.direction = d->direction;  // entries in {-1, 0, 1}: doubles
+      return true;
+    }
     UnboundedResult u = test_unboundedness_exact(cell, {});
     res_.stats.lp_solves += u.stats.lp_solves;
     if (u.verdict == CellVerdict::kEmpty) {
@@ -559,6 +623,7 @@ class Search {
   std::vector<std::vector<int>> edges_;  // D-graph edges found (doors tested or visited hits)
   std::vector<int> pair_of_;             // parts (a, b) -> pair index
   bool reduce_ = false;
+  bool difference_ = false;  // every row a difference row: the graph engine (5.3)
   std::unordered_map<Tuple, bool, TupleHash> triples_;  // (e, guard, cells) -> guarded
   DgraphResult res_;
   bool unfinished_ = false;  // an unbounded D-node was found but no plan in doubles through it
