@@ -1,8 +1,13 @@
 #include "cmd_check.hpp"
 
+#include <signal.h>
+#include <unistd.h>
+
+#include <algorithm>
 #include <array>
 #include <charconv>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <string>
 #include <system_error>
@@ -117,8 +122,117 @@ std::string not_separable_sentence(const std::string& query, const CheckCommandO
 std::string reason_sentence(const std::string& reason) {
   if (reason == "time_limit") return "the time limit (--time-limit) was reached";
   if (reason == "cell_limit") return "the cell budget (--max-cells) was used up";
-  if (reason == "cancelled") return "the run was cancelled";
+  if (reason == "cancelled") return "the run was cancelled (Ctrl-C)";
   return reason;
+}
+
+std::string result_reason(const tsep_result* result) {
+  return fetch_text([&](size_t* length, char* buffer, size_t capacity) {
+    return tsep_result_reason(length, buffer, capacity, result);
+  });
+}
+
+std::string names_text(const std::vector<int32_t>& parts, const std::vector<std::string>& names) {
+  std::string s = "{";
+  for (size_t k = 0; k < parts.size(); ++k) {
+    if (k > 0) s += ", ";
+    s += names.at(static_cast<size_t>(parts[k]));
+  }
+  return s + "}";
+}
+
+std::string stats_line(const tsep_result* result) {
+  tsep_result_stats stats{};
+  stats.struct_size = sizeof stats;
+  check(tsep_result_get_stats(&stats, result));
+  return "stats: cells " + std::to_string(stats.cells) + ", door tests " +
+         std::to_string(stats.door_tests) + ", visited " + std::to_string(stats.visited) +
+         ", unboundedness tests " + std::to_string(stats.unboundedness_tests) + ", lp solves " +
+         std::to_string(stats.lp_solves) + ", time " + ms(stats.seconds) + "\n";
+}
+
+// One node of the disassembly tree and, indented below it, its plan and its children (preorder).
+void node_report(const tsep_result* result, int32_t node, const std::vector<std::string>& names,
+                 int depth, std::string& out, std::vector<std::string>& stuck) {
+  tsep_node_info info{};
+  info.struct_size = sizeof info;
+  check(tsep_result_node_info(&info, result, node));
+  const auto parts = fetch_values<int32_t>([&](int32_t* count, int32_t* p, int32_t cap) {
+    return tsep_result_node_parts(count, p, cap, result, node);
+  });
+  const std::string indent(static_cast<size_t>(2 * depth + 2), ' ');
+  out += indent + names_text(parts, names) + ": ";
+  if (info.verdict == TSEP_VERDICT_SEPARABLE && info.part_count == 1) {
+    out += "single part\n";
+    return;
+  }
+  if (info.verdict == TSEP_VERDICT_NOT_SEPARABLE) {
+    out += "not separable (stuck)\n";
+    stuck.push_back(names_text(parts, names));
+    return;
+  }
+  if (info.verdict == TSEP_VERDICT_UNDECIDED) {
+    const std::string reason = fetch_text([&](size_t* length, char* buffer, size_t capacity) {
+      return tsep_result_node_reason(length, buffer, capacity, result, node);
+    });
+    out += "undecided: " + reason_sentence(reason) + "\n";
+    return;
+  }
+  out += "separable into ";
+  for (int32_t g = 0; g < info.group_count; ++g) {
+    const auto group = fetch_values<int32_t>([&](int32_t* count, int32_t* p, int32_t cap) {
+      return tsep_result_node_group(count, p, cap, result, node, g);
+    });
+    out += (g > 0 ? ", " : "") + names_text(group, names);
+  }
+  out += "\n";
+  int32_t dimension = 0;
+  check(tsep_result_dimension(&dimension, result));
+  if (info.step_count == 0) out += indent + "  (apart already: no motion needed)\n";
+  for (int32_t s = 0; s < info.step_count; ++s) {
+    int32_t moves = 0;
+    check(tsep_result_node_step_move_count(&moves, result, node, s));
+    out += indent + "  step " + std::to_string(s + 1) + ":";
+    for (int32_t m = 0; m < moves; ++m) {
+      int32_t part = -1;
+      std::vector<double> translation(static_cast<size_t>(dimension));
+      check(tsep_result_node_step_move(&part, translation.data(), dimension, result, node, s, m));
+      out += (m > 0 ? ", " : " ") + names.at(static_cast<size_t>(part)) + " by " +
+             vector_text(translation);
+    }
+    out += "\n";
+  }
+  for (int32_t c = 0; c < info.child_count; ++c) {
+    int32_t child = -1;
+    check(tsep_result_node_child(&child, result, node, c));
+    node_report(result, child, names, depth + 1, out, stuck);
+  }
+}
+
+// The report of --query disassemble: the tree, the statistics, and the verdict as the last line.
+std::string disassembly_report(const tsep_result* result, const std::vector<std::string>& names) {
+  int32_t verdict = 0;
+  check(tsep_result_verdict(&verdict, result));
+  int32_t nodes = 0;
+  check(tsep_result_node_count(&nodes, result));
+  std::string out = "disassembly (each group of parts, its plan, then the groups it falls into):\n";
+  std::vector<std::string> stuck;
+  if (nodes > 0) node_report(result, 0, names, 0, out, stuck);
+  int32_t verified = 0;
+  check(tsep_result_verified(&verified, result));
+  if (verified) out += "plans verified exactly\n";
+  out += stats_line(result);
+  if (verdict == TSEP_VERDICT_SEPARABLE) {
+    out += "separable: the assembly comes apart into single parts (query disassemble)\n";
+  } else if (verdict == TSEP_VERDICT_NOT_SEPARABLE) {
+    std::string which;
+    for (size_t k = 0; k < stuck.size(); ++k) which += (k > 0 ? ", " : "") + stuck[k];
+    out += "not separable: the assembly cannot be taken apart into single parts; stuck: " + which +
+           " (query disassemble)\n";
+  } else {
+    out += "undecided: " + reason_sentence(result_reason(result)) + " (query disassemble)\n";
+  }
+  return out;
 }
 
 std::string human_report(const tsep_result* result, const std::vector<std::string>& names,
@@ -131,10 +245,7 @@ std::string human_report(const tsep_result* result, const std::vector<std::strin
   } else if (verdict == TSEP_VERDICT_NOT_SEPARABLE) {
     out += "not separable: " + not_separable_sentence(query, options) + " (query " + query + ")\n";
   } else {
-    const std::string reason = fetch_text([&](size_t* length, char* buffer, size_t capacity) {
-      return tsep_result_reason(length, buffer, capacity, result);
-    });
-    out += "undecided: " + reason_sentence(reason) + " (query " + query + ")\n";
+    out += "undecided: " + reason_sentence(result_reason(result)) + " (query " + query + ")\n";
   }
 
   int32_t dimension = 0;
@@ -193,16 +304,79 @@ std::string human_report(const tsep_result* result, const std::vector<std::strin
   tsep_result_stats stats{};
   stats.struct_size = sizeof stats;
   check(tsep_result_get_stats(&stats, result));
-  out += "stats: cells " + std::to_string(stats.cells) + ", door tests " +
-         std::to_string(stats.door_tests) + ", visited " + std::to_string(stats.visited) +
-         ", unboundedness tests " + std::to_string(stats.unboundedness_tests) + ", lp solves " +
-         std::to_string(stats.lp_solves) + ", time " + ms(stats.seconds) + "\n";
+  if (query == "expand") {
+    out += "expanded the whole reachable component: cells " + std::to_string(stats.cells) +
+           ", door tests " + std::to_string(stats.door_tests) + "\n";
+  }
+  out += stats_line(result);
   if (query == "oneshot") {
     out += "separated pairs (disjunctions): " + std::to_string(stats.disjunctions) +
            ", left after the base-cell reduction: " + std::to_string(stats.disjunctions_left) +
            "\n";
   }
   return out;
+}
+
+// Set by the SIGINT handler, read by the progress callback, which then cancels the search.
+volatile std::sig_atomic_t g_interrupted = 0;
+
+extern "C" void on_interrupt(int /*signal*/) { g_interrupted = 1; }
+
+// While a search runs: Ctrl-C cancels it through the progress callback (the answer is then
+// undecided, reason "cancelled", and still reported). The handler is SA_RESETHAND, so a second
+// Ctrl-C, while a long step runs between two callbacks, ends the process as usual.
+class InterruptScope {
+ public:
+  InterruptScope() {
+    g_interrupted = 0;
+    struct sigaction action {};
+    action.sa_handler = on_interrupt;
+    sigemptyset(&action.sa_mask);
+    action.sa_flags = SA_RESETHAND;
+    installed_ = sigaction(SIGINT, &action, &previous_) == 0;
+  }
+  ~InterruptScope() {
+    if (installed_) sigaction(SIGINT, &previous_, nullptr);
+  }
+  InterruptScope(const InterruptScope&) = delete;
+  InterruptScope& operator=(const InterruptScope&) = delete;
+
+ private:
+  struct sigaction previous_ {};
+  bool installed_ = false;
+};
+
+// The progress line on stderr (only when it is a terminal): one line, overwritten in place and
+// cleared at the end, so that neither the report nor the JSON on stdout is touched.
+struct ProgressLine {
+  bool show = false;
+  size_t width = 0;  // of the longest line written, for clearing
+
+  void clear() {
+    if (width == 0) return;
+    std::fprintf(stderr, "\r%*s\r", static_cast<int>(width), "");
+    std::fflush(stderr);
+    width = 0;
+  }
+};
+
+// tsep_progress_callback: never throws (it runs inside the library's search).
+int32_t on_progress(const tsep_progress* progress, void* user_data) {
+  auto* line = static_cast<ProgressLine*>(user_data);
+  if (line->show) {
+    char text[128];
+    const int n = std::snprintf(text, sizeof text, "  cells %lld, door tests %lld, %.1f s",
+                                static_cast<long long>(progress->cells),
+                                static_cast<long long>(progress->door_tests), progress->seconds);
+    if (n > 0) {
+      const auto len = static_cast<size_t>(n);
+      // Padded to the longest line so far: no rest of an earlier, longer line stays visible.
+      std::fprintf(stderr, "\r%s%*s", text, static_cast<int>(std::max(len, line->width) - len), "");
+      std::fflush(stderr);
+      line->width = std::max(line->width, len);
+    }
+  }
+  return g_interrupted ? 1 : 0;
 }
 
 // Writes the whole document or reports why not; a half-written plan is removed so that no
@@ -232,9 +406,11 @@ CLI::App* setup_check(CLI::App& app, CheckCommandOptions& options) {
   std::vector<std::string> names;
   for (const auto& entry : kQueries) names.emplace_back(entry.first);
   cmd->add_option("--query", options.query,
-                  "single: one subset along one direction; oneshot: every part its own velocity; "
-                  "sequence: any sequence of translations; disassemble, expand, overlap: later "
-                  "versions")
+                  "disassemble (default): sequence, then again on every group, down to single "
+                  "parts or stuck groups; single: one subset along one direction; oneshot: every "
+                  "part its own velocity; sequence: any sequence of translations until two groups "
+                  "are apart; expand: the whole reachable component, then the cell tests; "
+                  "overlap: a later version")
       ->check(CLI::IsMember(names))
       ->type_name("QUERY")
       ->capture_default_str();
@@ -316,8 +492,25 @@ int run_check(const CheckCommandOptions& options) {
     query.fixed_parts = fixed.data();
     query.fixed_count = static_cast<int32_t>(fixed.size());
 
+    // Only the searches (sequence, disassemble, expand) call the progress callback, so only
+    // they take over Ctrl-C; single and oneshot end on it as any program does.
+    const bool searches = query.query == TSEP_QUERY_SEQUENCE ||
+                          query.query == TSEP_QUERY_DISASSEMBLE || query.query == TSEP_QUERY_EXPAND;
+    ProgressLine progress;
+    progress.show = isatty(STDERR_FILENO) == 1;
+    if (searches) {
+      query.progress = on_progress;
+      query.progress_user_data = &progress;
+    }
     tsep_result* raw_result = nullptr;
-    const int32_t status = tsep_assembly_check(&raw_result, assembly.get(), &query);
+    int32_t status = TSEP_OK;
+    if (searches) {
+      const InterruptScope interrupts;
+      status = tsep_assembly_check(&raw_result, assembly.get(), &query);
+    } else {
+      status = tsep_assembly_check(&raw_result, assembly.get(), &query);
+    }
+    progress.clear();
     ResultPtr result(raw_result);
     if (status == TSEP_ERROR_BAD_INPUT) {
       // Geometry and placement are checked here, not while loading: name the file as the
@@ -332,9 +525,11 @@ int run_check(const CheckCommandOptions& options) {
                                    return tsep_result_json(length, buffer, capacity, result.get());
                                  }) +
                                  "\n";
-    const std::string out = options.json ? document
-                                         : human_report(result.get(), part_names(assembly.get()),
-                                                        options.query, options);
+    const std::string out =
+        options.json ? document
+        : options.query == "disassemble"
+            ? disassembly_report(result.get(), part_names(assembly.get()))
+            : human_report(result.get(), part_names(assembly.get()), options.query, options);
     // The files first: when one fails, stdout is still empty, as after any other error.
     if (!options.plan_out.empty() && !write_file(options.plan_out, document)) return kNoInput;
     if (!options.svg.empty()) {

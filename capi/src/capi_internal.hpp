@@ -41,6 +41,14 @@ struct tsep_assembly {
 };
 
 struct tsep_result {
+  // One node of the disassembly tree in preorder (tsep_result_node_*): the node lives in
+  // result.disassembly, which never moves once the handle is built.
+  struct Node {
+    const tsep::DisassemblyNode* node = nullptr;
+    int32_t parent = -1;
+    std::vector<int32_t> children;  // node indices
+  };
+
   tsep::QueryResult result;
   // What the getters need of the assembly, copied so that the result outlives it.
   int32_t dimension = 2;
@@ -49,6 +57,8 @@ struct tsep_result {
   std::string json;
   // The assembly as checked, for drawings (tsep_result_svg).
   tsep::Assembly assembly;
+  // The disassembly tree in preorder; empty without one.
+  std::vector<Node> nodes;
 };
 
 namespace tsep::capi {

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstring>
+#include <exception>
 #include <memory>
 #include <string>
 #include <vector>
@@ -88,6 +89,75 @@ int32_t size32(size_t n, const char* function) {
   return static_cast<int32_t>(n);
 }
 
+// The tree of a disassemble result in preorder: a node, then its children's subtrees in order.
+void flatten(const tsep::DisassemblyNode& n, int32_t parent, std::vector<tsep_result::Node>& out) {
+  const auto index = static_cast<int32_t>(out.size());
+  out.push_back({&n, parent, {}});
+  for (const tsep::DisassemblyNode& c : n.children) {
+    const auto child = static_cast<int32_t>(out.size());
+    out[static_cast<size_t>(index)].children.push_back(child);
+    flatten(c, index, out);
+  }
+}
+
+const tsep_result::Node& node_at(const tsep_result* r, int32_t node, const char* function) {
+  require(node >= 0 && static_cast<size_t>(node) < r->nodes.size(), function,
+          "node is outside [0, node count)");
+  return r->nodes[static_cast<size_t>(node)];
+}
+
+const tsep::PlanStep& node_step_at(const tsep_result* r, int32_t node, int32_t step,
+                                   const char* function) {
+  const auto& steps = node_at(r, node, function).node->plan.steps;
+  require(step >= 0 && static_cast<size_t>(step) < steps.size(), function,
+          "step is outside [0, step count of the node)");
+  return steps[static_cast<size_t>(step)];
+}
+
+// Move `move` of a step (tsep_result_step_move and tsep_result_node_step_move): nothing is
+// written on failure, the part index included.
+int32_t read_move(int32_t* part, double* translation, int32_t capacity, const tsep::PlanStep& step,
+                  int32_t move, const char* function) {
+  const auto& moves = step.moves;
+  require(move >= 0 && static_cast<size_t>(move) < moves.size(), function,
+          "move is outside [0, move count of the step)");
+  const tsep::Move& m = moves[static_cast<size_t>(move)];
+  if (translation != nullptr) {
+    require(capacity >= 0, function, "capacity is negative");
+    int32_t n = 0;
+    const int32_t status =
+        tsep::capi::copy_values(&n, translation, capacity, m.translation, function);
+    if (status != TSEP_OK) return status;
+  }
+  *part = m.part;
+  return TSEP_OK;
+}
+
+// The C callback behind QueryOptions::progress. A C++ exception from the client's callback is
+// kept here (never thrown through the core's search) and rethrown once the query has returned,
+// where the guard turns it into a status.
+struct ProgressBridge {
+  tsep_progress_callback callback = nullptr;
+  void* user_data = nullptr;
+  std::exception_ptr error;
+
+  bool operator()(const tsep::QueryStats& s) {
+    if (error) return false;
+    tsep_progress p{};
+    p.struct_size = sizeof p;
+    p.cells = s.cells;
+    p.door_tests = s.door_tests;
+    p.visited = s.visited;
+    p.seconds = s.seconds;
+    try {
+      return callback(&p, user_data) == 0;
+    } catch (...) {
+      error = std::current_exception();
+      return false;
+    }
+  }
+};
+
 }  // namespace
 
 extern "C" {
@@ -112,6 +182,8 @@ int32_t tsep_query_options_init(tsep_query_options* options, size_t struct_size)
     defaults.fixed_parts = nullptr;
     defaults.fixed_count = 0;
     defaults.reduction = 1;
+    defaults.progress = nullptr;
+    defaults.progress_user_data = nullptr;
     std::memcpy(options, &defaults, std::min(struct_size, sizeof(tsep_query_options)));
     return TSEP_OK;
   });
@@ -139,14 +211,43 @@ int32_t tsep_assembly_check(tsep_result** out, const tsep_assembly* assembly,
     // struct ends before the fields added later).
     tsep_query_options_init(&given, sizeof given);
     if (options != nullptr) {
+      const tsep_query_options defaults = given;
       std::memcpy(&given, options, std::min(options->struct_size, sizeof given));
       given.struct_size = sizeof given;
+      // A struct that ends inside a later field: that field keeps its default (a partly copied
+      // pointer would be garbage).
+      const size_t size = options->struct_size;
+      if (size < TSEP_FIELD_END(tsep_query_options, reduction))
+        given.reduction = defaults.reduction;
+      if (size < TSEP_FIELD_END(tsep_query_options, progress)) given.progress = nullptr;
+      if (size < TSEP_FIELD_END(tsep_query_options, progress_user_data)) {
+        given.progress_user_data = nullptr;
+      }
     }
-    const tsep::QueryOptions q = query_options(given, part_count, kFn);
+    tsep::QueryOptions q = query_options(given, part_count, kFn);
+    // Shared with the std::function (which copies its target): the exception is read back below.
+    auto bridge = std::make_shared<ProgressBridge>();
+    if (given.progress != nullptr) {
+      bridge->callback = given.progress;
+      bridge->user_data = given.progress_user_data;
+      q.progress = [bridge](const tsep::QueryStats& s) { return (*bridge)(s); };
+    }
     auto handle = std::make_unique<tsep_result>();
     // check_assembly normalizes (a copy of) the assembly itself and throws BadInputError for
     // invalid geometry or placement, UnsupportedError for what this version lacks.
     handle->result = tsep::check_assembly(a, q);
+    if (bridge->error) {
+      try {
+        std::rethrow_exception(bridge->error);
+      } catch (const std::exception& e) {
+        return fail(TSEP_ERROR_INTERNAL,
+                    std::string(kFn) + ": the progress callback threw an exception: " + e.what());
+      } catch (...) {
+        return fail(TSEP_ERROR_INTERNAL,
+                    std::string(kFn) + ": the progress callback threw an exception");
+      }
+    }
+    if (handle->result.disassembly) flatten(*handle->result.disassembly, -1, handle->nodes);
     handle->dimension = a.dimension;
     handle->part_count = part_count;
     handle->json = tsep::result_json(a, handle->result);
@@ -286,19 +387,115 @@ int32_t tsep_result_step_move(int32_t* part, double* translation, int32_t capaci
     constexpr const char* kFn = "tsep_result_step_move";
     require(part != nullptr, kFn, "part is NULL");
     require(result != nullptr, kFn, "result is NULL");
-    const auto& moves = step_at(result, step, kFn).moves;
-    require(move >= 0 && static_cast<size_t>(move) < moves.size(), kFn,
-            "move is outside [0, move count of the step)");
-    const tsep::Move& m = moves[static_cast<size_t>(move)];
-    if (translation != nullptr) {
-      require(capacity >= 0, kFn, "capacity is negative");
-      // Nothing is written on failure, the part index included.
-      int32_t n = 0;
-      const int32_t status = tsep::capi::copy_values(&n, translation, capacity, m.translation, kFn);
-      if (status != TSEP_OK) return status;
-    }
-    *part = m.part;
+    return read_move(part, translation, capacity, step_at(result, step, kFn), move, kFn);
+  });
+}
+
+int32_t tsep_result_node_count(int32_t* out, const tsep_result* result) {
+  return guard([&] {
+    constexpr const char* kFn = "tsep_result_node_count";
+    require(out != nullptr, kFn, "out is NULL");
+    require(result != nullptr, kFn, "result is NULL");
+    *out = size32(result->nodes.size(), kFn);
     return TSEP_OK;
+  });
+}
+
+int32_t tsep_result_node_info(tsep_node_info* out, const tsep_result* result, int32_t node) {
+  return guard([&] {
+    constexpr const char* kFn = "tsep_result_node_info";
+    require(out != nullptr, kFn, "out is NULL");
+    require(result != nullptr, kFn, "result is NULL");
+    const size_t size = out->struct_size;
+    if (size < TSEP_FIELD_END(tsep_node_info, parent)) {
+      return fail(TSEP_ERROR_STRUCT_SIZE, "tsep_result_node_info: out->struct_size is " +
+                                              std::to_string(size) +
+                                              "; set it to sizeof(tsep_node_info)");
+    }
+    const tsep_result::Node& e = node_at(result, node, kFn);
+    const tsep::DisassemblyNode& n = *e.node;
+    // Only the fields inside the caller's struct are written (see tsep_result_get_stats).
+    out->parent = e.parent;
+    if (size >= TSEP_FIELD_END(tsep_node_info, verdict)) out->verdict = verdict_code(n.verdict);
+    if (size >= TSEP_FIELD_END(tsep_node_info, part_count))
+      out->part_count = size32(n.parts.size(), kFn);
+    if (size >= TSEP_FIELD_END(tsep_node_info, group_count))
+      out->group_count = size32(n.groups.size(), kFn);
+    if (size >= TSEP_FIELD_END(tsep_node_info, child_count))
+      out->child_count = size32(e.children.size(), kFn);
+    if (size >= TSEP_FIELD_END(tsep_node_info, step_count))
+      out->step_count = size32(n.plan.steps.size(), kFn);
+    return TSEP_OK;
+  });
+}
+
+int32_t tsep_result_node_child(int32_t* out, const tsep_result* result, int32_t node, int32_t c) {
+  return guard([&] {
+    constexpr const char* kFn = "tsep_result_node_child";
+    require(out != nullptr, kFn, "out is NULL");
+    require(result != nullptr, kFn, "result is NULL");
+    const auto& children = node_at(result, node, kFn).children;
+    require(c >= 0 && static_cast<size_t>(c) < children.size(), kFn,
+            "c is outside [0, child count of the node)");
+    *out = children[static_cast<size_t>(c)];
+    return TSEP_OK;
+  });
+}
+
+int32_t tsep_result_node_parts(int32_t* count, int32_t* parts, int32_t capacity,
+                               const tsep_result* result, int32_t node) {
+  return guard([&] {
+    constexpr const char* kFn = "tsep_result_node_parts";
+    require(count != nullptr, kFn, "count is NULL");
+    require(result != nullptr, kFn, "result is NULL");
+    return tsep::capi::copy_values(count, parts, capacity, node_at(result, node, kFn).node->parts,
+                                   kFn);
+  });
+}
+
+int32_t tsep_result_node_group(int32_t* count, int32_t* parts, int32_t capacity,
+                               const tsep_result* result, int32_t node, int32_t g) {
+  return guard([&] {
+    constexpr const char* kFn = "tsep_result_node_group";
+    require(count != nullptr, kFn, "count is NULL");
+    require(result != nullptr, kFn, "result is NULL");
+    const auto& groups = node_at(result, node, kFn).node->groups;
+    require(g >= 0 && static_cast<size_t>(g) < groups.size(), kFn,
+            "g is outside [0, group count of the node)");
+    return tsep::capi::copy_values(count, parts, capacity, groups[static_cast<size_t>(g)], kFn);
+  });
+}
+
+int32_t tsep_result_node_reason(size_t* length, char* buffer, size_t capacity,
+                                const tsep_result* result, int32_t node) {
+  return guard([&] {
+    constexpr const char* kFn = "tsep_result_node_reason";
+    require(length != nullptr, kFn, "length is NULL");
+    require(result != nullptr, kFn, "result is NULL");
+    return tsep::capi::copy_text(length, buffer, capacity, node_at(result, node, kFn).node->reason,
+                                 kFn);
+  });
+}
+
+int32_t tsep_result_node_step_move_count(int32_t* out, const tsep_result* result, int32_t node,
+                                         int32_t step) {
+  return guard([&] {
+    constexpr const char* kFn = "tsep_result_node_step_move_count";
+    require(out != nullptr, kFn, "out is NULL");
+    require(result != nullptr, kFn, "result is NULL");
+    *out = size32(node_step_at(result, node, step, kFn).moves.size(), kFn);
+    return TSEP_OK;
+  });
+}
+
+int32_t tsep_result_node_step_move(int32_t* part, double* translation, int32_t capacity,
+                                   const tsep_result* result, int32_t node, int32_t step,
+                                   int32_t move) {
+  return guard([&] {
+    constexpr const char* kFn = "tsep_result_node_step_move";
+    require(part != nullptr, kFn, "part is NULL");
+    require(result != nullptr, kFn, "result is NULL");
+    return read_move(part, translation, capacity, node_step_at(result, node, step, kFn), move, kFn);
   });
 }
 

@@ -1,13 +1,16 @@
 // Tests of the C ABI (tsep.h) through the shared library only: what a C client sees.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <cstring>
 #include <functional>
 #include <limits>
 #include <memory>
 #include <set>
+#include <stdexcept>
 #include <string>
 #include <thread>
 #include <vector>
@@ -1137,6 +1140,8 @@ TEST(AssemblyArguments, QueryOptionsInitSetsSizeAndDefaults) {
   EXPECT_EQ(options.fixed_parts, nullptr);
   EXPECT_EQ(options.fixed_count, 0);
   EXPECT_EQ(options.reduction, 1);
+  EXPECT_EQ(options.progress, nullptr);
+  EXPECT_EQ(options.progress_user_data, nullptr);
 
   // An older client's struct that ends after struct_size: nothing past it is written.
   struct {
@@ -1424,24 +1429,26 @@ TEST(AssemblyQuery, OverlapIsBadInputNamingBothParts) {
   EXPECT_NE(with_assembly, nullptr);
 }
 
-TEST(AssemblyQuery, LaterQueriesAreUnsupported) {
+TEST(AssemblyQuery, OverlapQueryIsUnsupportedYet) {
+  // Since 0.2 only overlap is refused; disassemble and expand run (AssemblyDisassemble.*,
+  // AssemblyExpand.*).
   ContextPtr context = make_context();
   AssemblyPtr a = block_on_table(context.get());
-  for (int32_t q : {TSEP_QUERY_DISASSEMBLE, TSEP_QUERY_EXPAND, TSEP_QUERY_OVERLAP}) {
-    SCOPED_TRACE(q);
-    tsep_query_options o = query_options(q);
-    tsep_result* r = reinterpret_cast<tsep_result*>(context.get());
-    EXPECT_EQ(tsep_assembly_check(&r, a.get(), &o), TSEP_ERROR_UNSUPPORTED);
-    EXPECT_EQ(r, nullptr);
-    // The message tells what is available instead.
-    const std::string m = tsep_last_error_message();
-    EXPECT_NE(m.find("single"), std::string::npos) << m;
-    EXPECT_NE(m.find("oneshot"), std::string::npos) << m;
+  tsep_query_options o = query_options(TSEP_QUERY_OVERLAP);
+  tsep_result* r = reinterpret_cast<tsep_result*>(context.get());
+  EXPECT_EQ(tsep_assembly_check(&r, a.get(), &o), TSEP_ERROR_UNSUPPORTED);
+  EXPECT_EQ(r, nullptr);
+  // The message tells what is available instead.
+  const std::string m = tsep_last_error_message();
+  for (const char* q : {"single", "oneshot", "sequence", "disassemble", "expand"}) {
+    EXPECT_NE(m.find(q), std::string::npos) << q << " in " << m;
   }
-  // NULL options are the defaults, whose query (disassemble) is not available yet either.
-  tsep_result* r = nullptr;
-  EXPECT_EQ(tsep_assembly_check(&r, a.get(), nullptr), TSEP_ERROR_UNSUPPORTED);
-  EXPECT_NE(std::string(tsep_last_error_message()).find("disassemble"), std::string::npos);
+  // NULL options are the defaults, whose query (disassemble) is available now.
+  ASSERT_EQ(tsep_assembly_check(&r, a.get(), nullptr), TSEP_OK) << tsep_last_error_message();
+  QueryResultPtr by_default(r);
+  EXPECT_EQ(int_of(tsep_result_query, r), TSEP_QUERY_DISASSEMBLE);
+  EXPECT_EQ(int_of(tsep_result_verdict, r), TSEP_VERDICT_SEPARABLE);
+  EXPECT_EQ(int_of(tsep_result_node_count, r), 3);  // the root and two single parts
 }
 
 TEST(AssemblyQuery, ThreeDimensionalBoxesAreUnsupportedYet) {
@@ -1615,6 +1622,517 @@ TEST(AssemblyQuery, CellLimitGivesUndecided) {
   EXPECT_EQ(int_of(tsep_result_hands, r.get()), -1);
   o.max_cells = 0;
   expect_one_step_plan(run_query(a.get(), o).get(), 3);
+}
+
+// ---- Disassembly trees, expand, progress (added in 0.2) -------------------------------------
+
+AssemblyPtr load_example(tsep_context* context, const char* name) {
+  const std::string path = std::string(TSEP_EXAMPLES_DIR) + "/2d/" + name + ".json";
+  tsep_assembly* raw = nullptr;
+  EXPECT_EQ(tsep_assembly_load_file(&raw, context, path.c_str()), TSEP_OK)
+      << tsep_last_error_message();
+  return AssemblyPtr(raw);
+}
+
+tsep_node_info node_info_of(const tsep_result* r, int32_t node) {
+  tsep_node_info info;
+  std::memset(&info, 0xab, sizeof info);
+  info.struct_size = sizeof info;
+  EXPECT_EQ(tsep_result_node_info(&info, r, node), TSEP_OK) << tsep_last_error_message();
+  return info;
+}
+
+std::vector<int32_t> node_parts_of(const tsep_result* r, int32_t node) {
+  int32_t n = -1;
+  EXPECT_EQ(tsep_result_node_parts(&n, nullptr, 0, r, node), TSEP_OK);
+  std::vector<int32_t> parts(static_cast<size_t>(n));
+  EXPECT_EQ(tsep_result_node_parts(&n, parts.data(), n, r, node), TSEP_OK);
+  return parts;
+}
+
+std::vector<int32_t> node_group_of(const tsep_result* r, int32_t node, int32_t g) {
+  int32_t n = -1;
+  EXPECT_EQ(tsep_result_node_group(&n, nullptr, 0, r, node, g), TSEP_OK);
+  std::vector<int32_t> parts(static_cast<size_t>(n));
+  EXPECT_EQ(tsep_result_node_group(&n, parts.data(), n, r, node, g), TSEP_OK);
+  return parts;
+}
+
+std::string node_reason_of(const tsep_result* r, int32_t node) {
+  return text_of(
+      [&](size_t* l, char* b, size_t c) { return tsep_result_node_reason(l, b, c, r, node); });
+}
+
+struct MoveRead {
+  int32_t part;
+  double t[2];
+  bool operator==(const MoveRead& o) const {
+    return part == o.part && t[0] == o.t[0] && t[1] == o.t[1];
+  }
+};
+
+// The plan of a node (node >= 0) or of the result itself (node -1), step by step.
+std::vector<std::vector<MoveRead>> plan_of(const tsep_result* r, int32_t node) {
+  const int32_t steps =
+      node < 0 ? int_of(tsep_result_step_count, r) : node_info_of(r, node).step_count;
+  std::vector<std::vector<MoveRead>> plan;
+  for (int32_t s = 0; s < steps; ++s) {
+    int32_t moves = -1;
+    EXPECT_EQ(node < 0 ? tsep_result_step_move_count(&moves, r, s)
+                       : tsep_result_node_step_move_count(&moves, r, node, s),
+              TSEP_OK);
+    std::vector<MoveRead> step;
+    for (int32_t m = 0; m < moves; ++m) {
+      MoveRead mv{-1, {0, 0}};
+      EXPECT_EQ(node < 0 ? tsep_result_step_move(&mv.part, mv.t, 2, r, s, m)
+                         : tsep_result_node_step_move(&mv.part, mv.t, 2, r, node, s, m),
+                TSEP_OK)
+          << tsep_last_error_message();
+      step.push_back(mv);
+    }
+    plan.push_back(step);
+  }
+  return plan;
+}
+
+std::vector<int32_t> sorted(std::vector<int32_t> v) {
+  std::sort(v.begin(), v.end());
+  return v;
+}
+
+// What a caller can check alone of a disassembly tree, node by node: preorder numbering, every
+// node's parts split exactly into its groups, the children's parts are the groups in order,
+// plans move only the node's parts, leaves are single parts or stuck/undecided groups without a
+// plan. Returns the indices of the nodes that are not single-part leaves and have no children.
+std::vector<int32_t> expect_tree(const tsep_result* r, int32_t part_count) {
+  const int32_t n = int_of(tsep_result_node_count, r);
+  EXPECT_GE(n, 1);
+  if (n < 1) return {};
+  std::vector<tsep_node_info> info;
+  std::vector<std::vector<int32_t>> children(static_cast<size_t>(n));
+  for (int32_t i = 0; i < n; ++i) {
+    info.push_back(node_info_of(r, i));
+    for (int32_t c = 0; c < info.back().child_count; ++c) {
+      int32_t child = -1;
+      EXPECT_EQ(tsep_result_node_child(&child, r, i, c), TSEP_OK);
+      children[static_cast<size_t>(i)].push_back(child);
+    }
+  }
+  // Subtree sizes, children after their parent: one pass backwards.
+  std::vector<int32_t> size(static_cast<size_t>(n), 1);
+  for (int32_t i = n - 1; i >= 0; --i) {
+    for (int32_t c : children[static_cast<size_t>(i)]) {
+      if (c > i && c < n) size[static_cast<size_t>(i)] += size[static_cast<size_t>(c)];
+    }
+  }
+  EXPECT_EQ(size[0], n) << "every node is in the root's subtree";
+  EXPECT_EQ(info[0].parent, -1);
+  std::vector<int32_t> all(static_cast<size_t>(part_count));
+  for (int32_t p = 0; p < part_count; ++p) all[static_cast<size_t>(p)] = p;
+  EXPECT_EQ(sorted(node_parts_of(r, 0)), all);
+  std::vector<int32_t> open_leaves;
+  for (int32_t i = 0; i < n; ++i) {
+    SCOPED_TRACE("node " + std::to_string(i));
+    const tsep_node_info& e = info[static_cast<size_t>(i)];
+    const std::vector<int32_t> parts = node_parts_of(r, i);
+    EXPECT_EQ(e.part_count, static_cast<int32_t>(parts.size()));
+    // Preorder: the first child follows its parent, each next child its predecessor's subtree.
+    const auto& kids = children[static_cast<size_t>(i)];
+    for (size_t c = 0; c < kids.size(); ++c) {
+      const int32_t want = c == 0 ? i + 1 : kids[c - 1] + size[static_cast<size_t>(kids[c - 1])];
+      EXPECT_EQ(kids[c], want);
+      if (kids[c] > 0 && kids[c] < n) {
+        EXPECT_EQ(info[static_cast<size_t>(kids[c])].parent, i);
+      }
+    }
+    if (i > 0) {
+      EXPECT_LT(e.parent, i);
+    }
+    if (e.verdict == TSEP_VERDICT_SEPARABLE) {
+      EXPECT_EQ(node_reason_of(r, i), "");
+      EXPECT_GE(e.group_count, 1);
+      std::vector<int32_t> flat;
+      for (int32_t g = 0; g < e.group_count; ++g) {
+        const std::vector<int32_t> group = node_group_of(r, i, g);
+        EXPECT_FALSE(group.empty());
+        flat.insert(flat.end(), group.begin(), group.end());
+        if (e.child_count > 0) {
+          EXPECT_EQ(node_parts_of(r, kids.at(static_cast<size_t>(g))), group) << "group " << g;
+        }
+      }
+      EXPECT_EQ(sorted(flat), sorted(parts)) << "the groups partition the node's parts";
+      if (e.part_count == 1) {
+        EXPECT_EQ(e.child_count, 0);
+        EXPECT_EQ(e.step_count, 0);
+        EXPECT_EQ(e.group_count, 1);
+      } else {
+        EXPECT_GE(e.group_count, 2);
+        EXPECT_EQ(e.child_count, e.group_count);
+      }
+    } else {
+      EXPECT_EQ(e.child_count, 0);
+      EXPECT_EQ(e.step_count, 0);
+      EXPECT_EQ(e.group_count, 0);
+      EXPECT_GE(e.part_count, 2) << "a single part is always separable";
+      EXPECT_EQ(node_reason_of(r, i) == "", e.verdict == TSEP_VERDICT_NOT_SEPARABLE);
+      open_leaves.push_back(i);
+    }
+    for (const auto& step : plan_of(r, i)) {
+      EXPECT_FALSE(step.empty());
+      std::set<int32_t> seen;
+      for (const MoveRead& m : step) {
+        EXPECT_TRUE(std::find(parts.begin(), parts.end(), m.part) != parts.end())
+            << "part " << m.part << " moves but is not in the node";
+        EXPECT_TRUE(seen.insert(m.part).second) << "part " << m.part << " moves twice";
+        EXPECT_TRUE(m.t[0] != 0.0 || m.t[1] != 0.0);
+      }
+    }
+  }
+  // The root's groups and plan are the result's.
+  const int32_t groups = int_of(tsep_result_group_count, r);
+  EXPECT_EQ(groups, info[0].group_count);
+  for (int32_t g = 0; g < std::min(groups, info[0].group_count); ++g) {
+    EXPECT_EQ(group_of(r, g), node_group_of(r, 0, g));
+  }
+  EXPECT_EQ(plan_of(r, -1), plan_of(r, 0));
+  return open_leaves;
+}
+
+TEST(AssemblyDisassemble, ThreePartTreeNodeByNode) {
+  // open_frame_stack: the U-shaped fixed frame holds low and high stacked; only "up" is free.
+  ContextPtr context = make_context();
+  AssemblyPtr a = load_example(context.get(), "open_frame_stack");
+  QueryResultPtr r = run_query(a.get(), TSEP_QUERY_DISASSEMBLE);
+  EXPECT_EQ(int_of(tsep_result_query, r.get()), TSEP_QUERY_DISASSEMBLE);
+  EXPECT_EQ(int_of(tsep_result_verdict, r.get()), TSEP_VERDICT_SEPARABLE);
+  EXPECT_EQ(int_of(tsep_result_verified, r.get()), 1);
+  EXPECT_TRUE(expect_tree(r.get(), 3).empty()) << "every leaf is a single part";
+  // Three single parts from two splits: root, the group of two, and three leaves.
+  ASSERT_EQ(int_of(tsep_result_node_count, r.get()), 5);
+  int32_t leaves = 0;
+  for (int32_t i = 0; i < 5; ++i) {
+    const tsep_node_info e = node_info_of(r.get(), i);
+    if (e.child_count == 0) {
+      ++leaves;
+      EXPECT_EQ(e.part_count, 1);
+      continue;
+    }
+    // Every group of two or more parts is in contact: its plan has steps. Inside the frame the
+    // walls let the blocks leave only straight up (the root's plan); the fixed frame never moves.
+    EXPECT_GE(e.step_count, 1);
+    for (const auto& step : plan_of(r.get(), i)) {
+      for (const MoveRead& m : step) {
+        EXPECT_NE(m.part, 0) << "the fixed frame moves";
+        if (i == 0) {
+          EXPECT_EQ(m.t[0], 0.0);
+          EXPECT_GT(m.t[1], 0.0);
+        }
+      }
+    }
+  }
+  EXPECT_EQ(leaves, 3);
+  const std::string json = result_json_of(r.get());
+  EXPECT_NE(json.find("\"query\":\"disassemble\""), std::string::npos) << json;
+  EXPECT_NE(json.find("\"disassembly\":{\"parts\":[\"frame\",\"low\",\"high\"]"), std::string::npos)
+      << json;
+  // Other queries have no tree.
+  QueryResultPtr seq = run_query(a.get(), TSEP_QUERY_SEQUENCE);
+  EXPECT_EQ(int_of(tsep_result_node_count, seq.get()), 0);
+}
+
+// A fixed table; on it a ring (a square with a square hole) with a bolt lying in the hole, and a
+// free block beside them. Ring and bolt can leave the table together, but never each other.
+AssemblyPtr ring_bolt_and_block(tsep_context* context) {
+  AssemblyPtr a = make_assembly(context, 2);
+  EXPECT_EQ(add_rectangle(a.get(), "table", 1, 0, 0, 20, 1), TSEP_OK);
+  const int32_t sizes[2] = {4, 4};
+  const double ring[16] = {2, 1, 8, 1, 8, 7, 2, 7, 3, 2, 7, 2, 7, 6, 3, 6};
+  EXPECT_EQ(tsep_assembly_add_polygon_part(a.get(), "ring", 0, 2, sizes, ring), TSEP_OK)
+      << tsep_last_error_message();
+  EXPECT_EQ(add_rectangle(a.get(), "bolt", 0, 4, 2, 6, 4), TSEP_OK);  // on the hole's floor
+  EXPECT_EQ(add_rectangle(a.get(), "block", 0, 12, 1, 14, 3), TSEP_OK);
+  return a;
+}
+
+TEST(AssemblyDisassemble, StuckSubgroupMakesItNotSeparable) {
+  ContextPtr context = make_context();
+  AssemblyPtr a = ring_bolt_and_block(context.get());
+  // The root does come apart: the sequence query says separable.
+  QueryResultPtr seq = run_query(a.get(), TSEP_QUERY_SEQUENCE);
+  EXPECT_EQ(int_of(tsep_result_verdict, seq.get()), TSEP_VERDICT_SEPARABLE);
+
+  QueryResultPtr r = run_query(a.get(), TSEP_QUERY_DISASSEMBLE);
+  EXPECT_EQ(int_of(tsep_result_verdict, r.get()), TSEP_VERDICT_NOT_SEPARABLE);
+  EXPECT_EQ(
+      text_of([&](size_t* l, char* b, size_t c) { return tsep_result_reason(l, b, c, r.get()); }),
+      "");
+  const tsep_node_info root = node_info_of(r.get(), 0);
+  EXPECT_EQ(root.verdict, TSEP_VERDICT_SEPARABLE);
+  EXPECT_GE(root.child_count, 2);
+  EXPECT_EQ(int_of(tsep_result_verified, r.get()), 1);  // the root's plan, checked
+  const std::vector<int32_t> stuck = expect_tree(r.get(), 4);
+  ASSERT_EQ(stuck.size(), 1u);
+  const tsep_node_info e = node_info_of(r.get(), stuck[0]);
+  EXPECT_EQ(e.verdict, TSEP_VERDICT_NOT_SEPARABLE);
+  EXPECT_EQ(sorted(node_parts_of(r.get(), stuck[0])), (std::vector<int32_t>{1, 2}));  // ring, bolt
+  EXPECT_EQ(node_reason_of(r.get(), stuck[0]), "");
+  // table and block end as single parts.
+  std::set<int32_t> singles;
+  for (int32_t i = 0; i < int_of(tsep_result_node_count, r.get()); ++i) {
+    const tsep_node_info n = node_info_of(r.get(), i);
+    if (n.child_count == 0 && n.part_count == 1) singles.insert(node_parts_of(r.get(), i)[0]);
+  }
+  EXPECT_EQ(singles, (std::set<int32_t>{0, 3}));
+}
+
+TEST(AssemblyExpand, SameVerdictAsSequenceOverTheWholeComponent) {
+  ContextPtr context = make_context();
+  for (const char* name : {"l_channel", "open_frame_stack", "l_pocket_closed", "block_in_frame"}) {
+    SCOPED_TRACE(name);
+    AssemblyPtr a = load_example(context.get(), name);
+    QueryResultPtr seq = run_query(a.get(), TSEP_QUERY_SEQUENCE);
+    QueryResultPtr ex = run_query(a.get(), TSEP_QUERY_EXPAND);
+    EXPECT_EQ(int_of(tsep_result_query, ex.get()), TSEP_QUERY_EXPAND);
+    const int32_t verdict = int_of(tsep_result_verdict, seq.get());
+    EXPECT_NE(verdict, TSEP_VERDICT_UNDECIDED);
+    EXPECT_EQ(int_of(tsep_result_verdict, ex.get()), verdict);
+    EXPECT_EQ(int_of(tsep_result_node_count, ex.get()), 0);
+    tsep_result_stats s{};
+    s.struct_size = sizeof s;
+    tsep_result_stats e{};
+    e.struct_size = sizeof e;
+    ASSERT_EQ(tsep_result_get_stats(&s, seq.get()), TSEP_OK);
+    ASSERT_EQ(tsep_result_get_stats(&e, ex.get()), TSEP_OK);
+    EXPECT_GE(e.cells, s.cells) << "expand visits the whole component";
+    if (verdict == TSEP_VERDICT_SEPARABLE) {
+      EXPECT_EQ(int_of(tsep_result_verified, ex.get()), 1);
+      EXPECT_GE(int_of(tsep_result_step_count, ex.get()), 1);
+      EXPECT_GE(int_of(tsep_result_group_count, ex.get()), 2);
+    } else {
+      EXPECT_EQ(int_of(tsep_result_step_count, ex.get()), 0);
+    }
+    const std::string json = result_json_of(ex.get());
+    EXPECT_NE(json.find("\"query\":\"expand\""), std::string::npos) << json;
+  }
+  // l_channel: the sequence search stops at the first unbounded D-node; expand goes on.
+  AssemblyPtr a = load_example(context.get(), "l_channel");
+  tsep_result_stats s{};
+  s.struct_size = sizeof s;
+  tsep_result_stats e{};
+  e.struct_size = sizeof e;
+  ASSERT_EQ(tsep_result_get_stats(&s, run_query(a.get(), TSEP_QUERY_SEQUENCE).get()), TSEP_OK);
+  ASSERT_EQ(tsep_result_get_stats(&e, run_query(a.get(), TSEP_QUERY_EXPAND).get()), TSEP_OK);
+  EXPECT_GT(e.cells, s.cells);
+}
+
+// Records every call; cancels (returns non-zero) at call number cancel_at (0: never), or throws.
+struct ProgressLog {
+  int cancel_at = 0;
+  bool throw_instead = false;
+  std::vector<tsep_progress> calls;
+};
+
+int32_t log_progress(const tsep_progress* progress, void* user_data) {
+  auto* log = static_cast<ProgressLog*>(user_data);
+  log->calls.push_back(*progress);
+  if (log->cancel_at > 0 && static_cast<int>(log->calls.size()) >= log->cancel_at) {
+    if (log->throw_instead) throw std::runtime_error("boom from the callback");
+    return 1;
+  }
+  return 0;
+}
+
+// boxes_in_slots_4_closed: a sequence search of many seconds (thousands of D-nodes).
+const char* const kLongSearch = "boxes_in_slots_4_closed";
+
+void expect_calls_in_order(const ProgressLog& log) {
+  for (size_t k = 0; k < log.calls.size(); ++k) {
+    const tsep_progress& p = log.calls[k];
+    EXPECT_EQ(p.struct_size, sizeof(tsep_progress));
+    EXPECT_GE(p.cells, 0);
+    EXPECT_GE(p.door_tests, 0);
+    EXPECT_GE(p.visited, 0);
+    EXPECT_GT(p.seconds, 0.0);
+    if (k > 0) {
+      EXPECT_GE(p.cells, log.calls[k - 1].cells);
+      EXPECT_GT(p.seconds, log.calls[k - 1].seconds);
+    }
+  }
+}
+
+TEST(AssemblyProgress, CallbackThatCancelsGivesUndecidedCancelled) {
+  ContextPtr context = make_context();
+  AssemblyPtr a = load_example(context.get(), kLongSearch);
+  for (int32_t q : {TSEP_QUERY_SEQUENCE, TSEP_QUERY_DISASSEMBLE, TSEP_QUERY_EXPAND}) {
+    SCOPED_TRACE(q);
+    ProgressLog log;
+    log.cancel_at = 2;
+    tsep_query_options o = query_options(q);
+    o.progress = log_progress;
+    o.progress_user_data = &log;
+    QueryResultPtr r = run_query(a.get(), o);
+    ASSERT_NE(r, nullptr);
+    EXPECT_EQ(log.calls.size(), 2u) << "no call after the one that cancelled";
+    expect_calls_in_order(log);
+    EXPECT_GT(log.calls.back().cells, 0);
+    EXPECT_EQ(int_of(tsep_result_verdict, r.get()), TSEP_VERDICT_UNDECIDED);
+    EXPECT_EQ(
+        text_of([&](size_t* l, char* b, size_t c) { return tsep_result_reason(l, b, c, r.get()); }),
+        "cancelled");
+    EXPECT_EQ(int_of(tsep_result_step_count, r.get()), 0);
+    EXPECT_EQ(int_of(tsep_result_verified, r.get()), 0);
+    if (q == TSEP_QUERY_DISASSEMBLE) {
+      // The root's own search was cancelled: a tree of one undecided node.
+      ASSERT_EQ(int_of(tsep_result_node_count, r.get()), 1);
+      EXPECT_EQ(node_info_of(r.get(), 0).verdict, TSEP_VERDICT_UNDECIDED);
+      EXPECT_EQ(node_reason_of(r.get(), 0), "cancelled");
+    }
+    const std::string json = result_json_of(r.get());
+    EXPECT_NE(json.find("\"reason\":\"cancelled\""), std::string::npos) << json;
+  }
+}
+
+TEST(AssemblyProgress, CallbackThatGoesOnIsCalledUntilTheLimit) {
+  ContextPtr context = make_context();
+  AssemblyPtr a = load_example(context.get(), kLongSearch);
+  ProgressLog log;
+  tsep_query_options o = query_options(TSEP_QUERY_SEQUENCE);
+  o.time_limit = 0.7;
+  o.progress = log_progress;
+  o.progress_user_data = &log;
+  QueryResultPtr r = run_query(a.get(), o);
+  EXPECT_GE(log.calls.size(), 1u);  // about every 0.2 s: three on an idle machine
+  expect_calls_in_order(log);
+  EXPECT_EQ(int_of(tsep_result_verdict, r.get()), TSEP_VERDICT_UNDECIDED);
+  EXPECT_EQ(
+      text_of([&](size_t* l, char* b, size_t c) { return tsep_result_reason(l, b, c, r.get()); }),
+      "time_limit");
+  tsep_result_stats s{};
+  s.struct_size = sizeof s;
+  ASSERT_EQ(tsep_result_get_stats(&s, r.get()), TSEP_OK);
+  EXPECT_GE(s.cells, log.calls.back().cells);
+}
+
+TEST(AssemblyProgress, ThrowingCallbackIsAnErrorNotACrash) {
+  ContextPtr context = make_context();
+  AssemblyPtr a = load_example(context.get(), kLongSearch);
+  ProgressLog log;
+  log.cancel_at = 1;
+  log.throw_instead = true;
+  tsep_query_options o = query_options(TSEP_QUERY_SEQUENCE);
+  o.progress = log_progress;
+  o.progress_user_data = &log;
+  tsep_result* r = reinterpret_cast<tsep_result*>(context.get());
+  EXPECT_EQ(tsep_assembly_check(&r, a.get(), &o), TSEP_ERROR_INTERNAL);
+  EXPECT_EQ(r, nullptr);
+  EXPECT_EQ(log.calls.size(), 1u);
+  const std::string m = tsep_last_error_message();
+  EXPECT_NE(m.find("progress callback"), std::string::npos) << m;
+  EXPECT_NE(m.find("boom from the callback"), std::string::npos) << m;
+}
+
+TEST(AssemblyProgress, OlderStructsNeverReadTheCallback) {
+  ContextPtr context = make_context();
+  AssemblyPtr a = load_example(context.get(), kLongSearch);
+  ProgressLog log;
+  log.cancel_at = 1;
+  // A 0.2 client's struct ends after reduction; one that ends inside the pointer is no better.
+  for (size_t size : {offsetof(tsep_query_options, reduction) + sizeof(int32_t),
+                      offsetof(tsep_query_options, progress) + 1}) {
+    SCOPED_TRACE(size);
+    tsep_query_options o = query_options(TSEP_QUERY_SEQUENCE);
+    o.time_limit = 0.5;
+    o.progress = log_progress;
+    o.progress_user_data = &log;
+    o.struct_size = size;
+    QueryResultPtr r = run_query(a.get(), o);
+    EXPECT_EQ(
+        text_of([&](size_t* l, char* b, size_t c) { return tsep_result_reason(l, b, c, r.get()); }),
+        "time_limit");
+  }
+  EXPECT_TRUE(log.calls.empty());
+}
+
+TEST(AssemblyArguments, NodeAccessorsCheckTheirArguments) {
+  ContextPtr context = make_context();
+  AssemblyPtr a = block_on_table(context.get());
+  QueryResultPtr r = run_query(a.get(), TSEP_QUERY_DISASSEMBLE);
+  ASSERT_EQ(int_of(tsep_result_node_count, r.get()), 3);
+  int32_t i32 = -7;
+  size_t len = 0;
+  char buf[8];
+  int32_t ibuf[2];
+  double dbuf[2];
+  tsep_node_info info{};
+  info.struct_size = sizeof info;
+
+  EXPECT_INVALID(tsep_result_node_count(nullptr, r.get()));
+  EXPECT_INVALID(tsep_result_node_count(&i32, nullptr));
+  EXPECT_INVALID(tsep_result_node_info(nullptr, r.get(), 0));
+  EXPECT_INVALID(tsep_result_node_info(&info, nullptr, 0));
+  EXPECT_INVALID(tsep_result_node_info(&info, r.get(), -1));
+  EXPECT_INVALID(tsep_result_node_info(&info, r.get(), 3));
+  EXPECT_INVALID(tsep_result_node_child(nullptr, r.get(), 0, 0));
+  EXPECT_INVALID(tsep_result_node_child(&i32, nullptr, 0, 0));
+  EXPECT_INVALID(tsep_result_node_child(&i32, r.get(), 3, 0));
+  EXPECT_INVALID(tsep_result_node_child(&i32, r.get(), 0, 2));
+  EXPECT_INVALID(tsep_result_node_child(&i32, r.get(), 1, 0));  // a leaf
+  // (count-then-fill stores the count before it checks the capacity: a separate variable.)
+  int32_t count = -1;
+  EXPECT_INVALID(tsep_result_node_parts(nullptr, ibuf, 2, r.get(), 0));
+  EXPECT_INVALID(tsep_result_node_parts(&count, ibuf, 2, nullptr, 0));
+  EXPECT_INVALID(tsep_result_node_parts(&count, ibuf, 2, r.get(), 3));
+  EXPECT_INVALID(tsep_result_node_parts(&count, ibuf, -1, r.get(), 0));
+  EXPECT_INVALID(tsep_result_node_group(nullptr, ibuf, 2, r.get(), 0, 0));
+  EXPECT_INVALID(tsep_result_node_group(&count, ibuf, 2, nullptr, 0, 0));
+  EXPECT_INVALID(tsep_result_node_group(&count, ibuf, 2, r.get(), -1, 0));
+  EXPECT_INVALID(tsep_result_node_group(&count, ibuf, 2, r.get(), 0, 2));
+  EXPECT_INVALID(tsep_result_node_reason(nullptr, buf, sizeof buf, r.get(), 0));
+  EXPECT_INVALID(tsep_result_node_reason(&len, buf, sizeof buf, nullptr, 0));
+  EXPECT_INVALID(tsep_result_node_reason(&len, buf, sizeof buf, r.get(), 3));
+  EXPECT_INVALID(tsep_result_node_step_move_count(nullptr, r.get(), 0, 0));
+  EXPECT_INVALID(tsep_result_node_step_move_count(&i32, nullptr, 0, 0));
+  EXPECT_INVALID(tsep_result_node_step_move_count(&i32, r.get(), 3, 0));
+  EXPECT_INVALID(tsep_result_node_step_move_count(&i32, r.get(), 1, 0));  // a leaf: no steps
+  EXPECT_INVALID(tsep_result_node_step_move(nullptr, dbuf, 2, r.get(), 0, 0, 0));
+  EXPECT_INVALID(tsep_result_node_step_move(&i32, dbuf, 2, nullptr, 0, 0, 0));
+  EXPECT_INVALID(tsep_result_node_step_move(&i32, dbuf, 2, r.get(), 3, 0, 0));
+  EXPECT_INVALID(tsep_result_node_step_move(&i32, dbuf, 2, r.get(), 0, 1, 0));
+  EXPECT_INVALID(tsep_result_node_step_move(&i32, dbuf, 2, r.get(), 0, 0, 1));
+  EXPECT_INVALID(tsep_result_node_step_move(&i32, dbuf, -1, r.get(), 0, 0, 0));
+  EXPECT_EQ(i32, -7) << "nothing written by a failing call";
+
+  // Count-then-fill: too small a buffer writes nothing.
+  int32_t n = -1;
+  int32_t one[1] = {77};
+  EXPECT_EQ(tsep_result_node_parts(&n, one, 1, r.get(), 0), TSEP_ERROR_BUFFER_TOO_SMALL);
+  EXPECT_EQ(n, 2);
+  EXPECT_EQ(one[0], 77);
+  double t1[1] = {42.0};
+  EXPECT_EQ(tsep_result_node_step_move(&i32, t1, 1, r.get(), 0, 0, 0), TSEP_ERROR_BUFFER_TOO_SMALL);
+  EXPECT_EQ(i32, -7);
+  EXPECT_EQ(t1[0], 42.0);
+  ASSERT_EQ(tsep_result_node_step_move(&i32, nullptr, 0, r.get(), 0, 0, 0), TSEP_OK);
+  EXPECT_EQ(i32, 1);  // the block; the table is fixed
+
+  // struct_size: too small is an error; an older, shorter struct gets only its own fields.
+  info.struct_size = 0;
+  EXPECT_EQ(tsep_result_node_info(&info, r.get(), 0), TSEP_ERROR_STRUCT_SIZE);
+  std::memset(&info, 0xab, sizeof info);
+  info.struct_size = offsetof(tsep_node_info, verdict) + sizeof info.verdict;
+  ASSERT_EQ(tsep_result_node_info(&info, r.get(), 2), TSEP_OK);
+  EXPECT_EQ(info.parent, 0);
+  EXPECT_EQ(info.verdict, TSEP_VERDICT_SEPARABLE);
+  tsep_node_info untouched;
+  std::memset(&untouched, 0xab, sizeof untouched);
+  EXPECT_EQ(info.part_count, untouched.part_count);
+  EXPECT_EQ(info.step_count, untouched.step_count);
+
+  // A result without a tree: no nodes, and node 0 does not exist.
+  QueryResultPtr single = run_query(a.get(), TSEP_QUERY_SINGLE);
+  EXPECT_EQ(int_of(tsep_result_node_count, single.get()), 0);
+  info.struct_size = sizeof info;
+  EXPECT_INVALID(tsep_result_node_info(&info, single.get(), 0));
 }
 
 }  // namespace

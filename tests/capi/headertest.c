@@ -5,6 +5,52 @@
 #include <stdio.h>
 #include <string.h>
 
+/* A progress callback in C: counts its calls, never cancels (the search here is too short to be
+ * reported at all, so the count is not checked). */
+static int32_t count_progress(const tsep_progress* progress, void* user_data) {
+  int* calls = (int*)user_data;
+  if (progress->struct_size < sizeof(tsep_progress)) return 1;
+  ++*calls;
+  return 0;
+}
+
+/* The disassembly tree of table and block: the root and two single-part leaves, in preorder. */
+static int check_disassembly(const tsep_assembly* assembly) {
+  tsep_result* result = NULL;
+  tsep_query_options options;
+  tsep_node_info info;
+  int32_t nodes = 0;
+  int32_t child = -1;
+  int32_t parts[2] = {-1, -1};
+  int32_t count = 0;
+  int32_t verdict = -1;
+  int calls = 0;
+  int failed = 0;
+
+  if (tsep_query_options_init(&options, sizeof options) != TSEP_OK) return 1;
+  options.progress = count_progress;
+  options.progress_user_data = &calls;
+  /* The default query is disassemble. */
+  info.struct_size = sizeof info;
+  if (tsep_assembly_check(&result, assembly, &options) != TSEP_OK ||
+      tsep_result_verdict(&verdict, result) != TSEP_OK ||
+      tsep_result_node_count(&nodes, result) != TSEP_OK ||
+      tsep_result_node_info(&info, result, 0) != TSEP_OK ||
+      tsep_result_node_child(&child, result, 0, 1) != TSEP_OK ||
+      tsep_result_node_parts(&count, parts, 2, result, child) != TSEP_OK) {
+    fprintf(stderr, "disassembly call failed: %s\n", tsep_last_error_message());
+    failed = 1;
+  } else if (verdict != TSEP_VERDICT_SEPARABLE || nodes != 3 || info.parent != -1 ||
+             info.verdict != TSEP_VERDICT_SEPARABLE || info.part_count != 2 ||
+             info.child_count != 2 || info.step_count < 1 || child != 2 || count != 1) {
+    fprintf(stderr, "wrong tree: verdict %d, %d nodes, root with %d children\n", (int)verdict,
+            (int)nodes, (int)info.child_count);
+    failed = 1;
+  }
+  tsep_result_destroy(result);
+  return failed;
+}
+
 /* A block resting on a fixed table lifts off: one move, of part 1, by a non-zero vector that does
  * not go into the table. */
 static int check_block_on_table(tsep_context* context) {
@@ -50,7 +96,7 @@ static int check_block_on_table(tsep_context* context) {
       failed = 1;
     }
   }
-  options.query = TSEP_QUERY_EXPAND;
+  options.query = TSEP_QUERY_OVERLAP; /* the one query not available yet */
   tsep_result_destroy(result);
   result = NULL;
   if (assembly != NULL &&
@@ -58,6 +104,8 @@ static int check_block_on_table(tsep_context* context) {
     failed = 1;
   }
   tsep_result_destroy(result);
+  result = NULL;
+  if (assembly != NULL && check_disassembly(assembly) != 0) failed = 1;
   tsep_assembly_destroy(assembly);
   return failed;
 }

@@ -118,6 +118,27 @@ foreach(entry IN LISTS _assemblies)
     list(APPEND _golden_check_files "${_golden_check}/${name}.${query}.json")
   endforeach()
 endforeach()
+# disassemble (the default query; exit 0: into single parts, 1: some group is stuck) and expand
+# (the whole reachable component; the verdict of sequence) on examples that finish in test time;
+# the driver checks every node's plan of a disassembly on its own (cli_test.py).
+set(_disassemble
+  block_on_table:0 block_in_frame:1 open_frame_stack:0 two_wedges:0 two_hands:0 l_channel:0
+  l_pocket_closed:1 fig2_2_three_hands:0 fig2_6a:0 fig2_6b:0 fig2_6c:0 trapped_key:1
+  fig6_1_four_hands:0 fig6_4b:1 lock_bolt_removable:1)
+set(_expand
+  block_on_table:0 block_in_frame:1 open_frame_stack:0 two_wedges:0 l_channel:0
+  l_pocket_closed:1 fig2_6b:0 fig6_4b:0 lock_bolt_removable:0)
+foreach(query IN ITEMS disassemble expand)
+  foreach(entry IN LISTS _${query})
+    string(REPLACE ":" ";" entry "${entry}")
+    list(GET entry 0 name)
+    list(GET entry 1 code)
+    add_test(NAME cli.check.golden.${name}.${query}
+      COMMAND ${_driver} check_golden ${_tsep} "${_2d}/${name}.json"
+              "${_golden_check}/${name}.${query}.json" ${code} ${query} "${_result_schema}")
+    list(APPEND _golden_check_files "${_golden_check}/${name}.${query}.json")
+  endforeach()
+endforeach()
 add_test(NAME cli.check.schema.golden
   COMMAND ${_driver} result_schema "${_result_schema}" ${_golden_check_files})
 
@@ -166,6 +187,36 @@ add_test(NAME cli.check.human.undecided
           "undecided: the cell budget (--max-cells) was used up (query oneshot)"
           "${_2d}/two_wedges.json" --query oneshot --tolerance 0.01 --max-cells 1)
 
+add_test(NAME cli.check.human.disassemble
+  COMMAND ${_driver} check_human ${_tsep} 0
+          "  {frame, low, high}: separable into {frame}, {low, high}|    step 1: low by (0, 16), high by (0, 16)|    {frame}: single part|      {low}: single part|plans verified exactly|separable: the assembly comes apart into single parts (query disassemble)"
+          "${_2d}/open_frame_stack.json")
+add_test(NAME cli.check.human.disassemble_stuck
+  COMMAND ${_driver} check_human ${_tsep} 1
+          "    {container, grey}: not separable (stuck)|    {black}: single part|not separable: the assembly cannot be taken apart into single parts; stuck: {container, grey} (query disassemble)"
+          "${_2d}/fig6_4b.json" --query disassemble)
+add_test(NAME cli.check.human.expand
+  COMMAND ${_driver} check_human ${_tsep} 0
+          "separable (query expand)|expanded the whole reachable component: cells 6, door tests 5|plan verified exactly"
+          "${_2d}/l_channel.json" --query expand)
+add_test(NAME cli.check.human.disassemble_undecided
+  COMMAND ${_driver} check_human ${_tsep} 2
+          "undecided: the cell budget (--max-cells) was used up (query disassemble)"
+          "${_2d}/boxes_in_slots_4_closed.json" --max-cells 20)
+
+# Progress on stderr when it is a terminal, and Ctrl-C: boxes_in_slots_4_closed searches for
+# many seconds (thousands of D-nodes).
+set(_long "${_2d}/boxes_in_slots_4_closed.json")
+add_test(NAME cli.check.progress_on_terminal
+  COMMAND ${_driver} progress_pty ${_tsep} "${_long}" --query sequence --time-limit 0.7)
+foreach(query IN ITEMS sequence disassemble expand)
+  add_test(NAME cli.check.interrupt.${query}
+    COMMAND ${_driver} interrupt ${_tsep} 2 cancelled "${_long}" --query ${query} --json)
+endforeach()
+add_test(NAME cli.check.interrupt.human
+  COMMAND ${_driver} interrupt ${_tsep} 2
+          "undecided: the run was cancelled (Ctrl-C) (query disassemble)" "${_long}")
+
 # Bad input: exit 65, nothing on stdout, one error line naming the file, part and problem.
 set(_bad_assemblies
   "assembly_malformed:malformed JSON" "assembly_no_geometry:part \"ghost\": no geometry"
@@ -196,14 +247,15 @@ add_test(NAME cli.check.plan_out_unwritable
   COMMAND ${_driver} error ${_tsep} 66 "--plan-out" check "${_table}" --query single --json
           --plan-out "${_data}/no_such_dir/plan.json")
 
-# Usage errors and what this version cannot answer yet: exit 64, one line on stderr.
+# Without --query: disassemble (CONTRACT.md section 3); expand runs too.
 add_test(NAME cli.check.usage.default_query
-  COMMAND ${_driver} error ${_tsep} 64 "'disassemble' is not available yet" check "${_table}")
-foreach(query IN ITEMS expand overlap)
-  add_test(NAME cli.check.usage.query_${query}
-    COMMAND ${_driver} error ${_tsep} 64 "'${query}' is not available yet" check "${_table}"
-            --query ${query} --json)
-endforeach()
+  COMMAND ${_driver} check_run ${_tsep} 0 separable "${_table}")
+add_test(NAME cli.check.usage.query_expand
+  COMMAND ${_driver} check_run ${_tsep} 0 separable "${_table}" --query expand)
+# Usage errors and what this version cannot answer yet: exit 64, one line on stderr.
+add_test(NAME cli.check.usage.query_overlap
+  COMMAND ${_driver} error ${_tsep} 64 "'overlap' is not available yet" check "${_table}"
+          --query overlap --json)
 add_test(NAME cli.check.usage.three_d
   COMMAND ${_driver} error ${_tsep} 64 "3D" check "${_data}/assembly_3d.json" --query single)
 add_test(NAME cli.check.usage.unknown_query

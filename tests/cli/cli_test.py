@@ -29,6 +29,17 @@
       LINES (separated by "|") is a line of stdout.
   cli_test.py result_schema SCHEMA FILE...
       as schema, for tsep-result documents.
+  cli_test.py progress_pty TSEP ASSEMBLY ARGS...
+      `tsep check ASSEMBLY ARGS... --json` with stderr on a terminal (a pseudo-terminal): the
+      progress line "\r  cells N, door tests D, T s" appears on stderr and is cleared at the end,
+      stdout holds only the JSON document.
+  cli_test.py interrupt TSEP EXIT WANT ASSEMBLY ARGS...
+      `tsep check ASSEMBLY ARGS...`, SIGINT (Ctrl-C) after 1 s: it exits soon with EXIT, and
+      WANT is the reason of the JSON document (with --json) or a line of the report.
+
+For --query disassemble every node's plan is checked on its own: the node's parts alone, each
+first translated by the moves of its ancestors' plans (the placement they left it in), with the
+independent plan checker; the node's children must be its groups.
 """
 
 import copy
@@ -249,7 +260,12 @@ def check_plan(assembly_path, doc, extra_fixed=()):
     """What a user can check alone of a single/oneshot answer, in exact fractions: every moving
     part translates by the same positive multiple of its velocity (one straight simultaneous
     motion), parts that rest have velocity zero, fixed parts never move, the groups partition
-    the parts, and hands counts the distinct non-zero velocities."""
+    the parts, and hands counts the distinct non-zero velocities. Sequence and expand plans:
+    check_sequence_plan; disassemble: check_disassembly (every node's plan, exactly)."""
+    if doc["query"] == "disassemble":
+        check_disassembly(assembly_path, doc, extra_fixed)
+        return
+    expect(doc["disassembly"] is None, "a disassembly tree from another query")
     names, fixed = read_assembly(assembly_path)
     expect(doc["parts"] == names, f"parts {doc['parts']} differ from the file's {names}")
     held = {n for n, f in zip(names, fixed) if f} | set(extra_fixed)
@@ -265,7 +281,7 @@ def check_plan(assembly_path, doc, extra_fixed=()):
     expect(doc["verified"] is True, "a separable plan that is not verified")
     expect(doc["reason"] is None, "a reason for a decided verdict")
     steps = doc["plan"]["steps"]
-    if doc["query"] == "sequence":
+    if doc["query"] in ("sequence", "expand"):
         check_sequence_plan(names, held, doc)
         return
     expect(len(steps) == 1, f"{len(steps)} steps, single and oneshot plans have one")
@@ -329,6 +345,124 @@ def check_sequence_plan(names, held, doc):
         expect(len({last.get(n, zero) for n in g}) == 1, f"group {g} does not leave together")
 
 
+def exact_sum(x, t, where):
+    """x + t in doubles, which must be the exact sum (the sub-assembly of a disassembly node is
+    written with translated coordinates, and the plan checker reads them as doubles)."""
+    got = float(x) + float(t)
+    expect(Fraction(got) == Fraction(float(x)) + Fraction(float(t)),
+           f"{where}: {x!r} + {t!r} is not exact in doubles; the node cannot be checked")
+    return got
+
+
+def translated_part(part, t):
+    """A 2D part of a tsep-assembly document translated by t = (tx, ty), exactly."""
+    part = copy.deepcopy(part)
+    where = f"part {part['name']!r}"
+
+    def ring(r):
+        return [[exact_sum(p[0], t[0], where), exact_sum(p[1], t[1], where)] for p in r]
+
+    def region(poly):
+        out = {"outer": ring(poly["outer"])}
+        if "holes" in poly:
+            out["holes"] = [ring(h) for h in poly["holes"]]
+        return out
+
+    if "boxes" in part:
+        part["boxes"] = [[exact_sum(b[0], t[0], where), exact_sum(b[1], t[1], where),
+                          exact_sum(b[2], t[0], where), exact_sum(b[3], t[1], where)]
+                         for b in part["boxes"]]
+    if "polygon" in part:
+        part["polygon"] = region(part["polygon"])
+    if "polygons" in part:
+        part["polygons"] = [region(p) for p in part["polygons"]]
+    return part
+
+
+def check_disassembly(assembly_path, doc, extra_fixed=()):
+    """A disassemble answer: the tree of CONTRACT.md section 4, node by node. Every node's parts
+    are split exactly into its children's; a single part is a separable leaf without a plan; a
+    stuck or undecided group a leaf without a plan; a separable group of two or more parts has
+    at least two children and a plan that passes check_sequence_plan and the independent exact
+    checker on the node's parts alone, each translated first by the moves of its ancestors'
+    plans. The verdict follows from the leaves; the top-level groups and plan are the root's."""
+    with open(assembly_path, encoding="utf-8") as f:
+        assembly = json.load(f)
+    names, fixed = read_assembly(assembly_path)
+    expect(doc["parts"] == names, f"parts {doc['parts']} differ from the file's {names}")
+    expect(doc["velocities"] is None and doc["hands"] is None,
+           "velocities or hands in a disassemble answer")
+    root = doc["disassembly"]
+    expect(isinstance(root, dict), "no disassembly tree")
+    expect(root["parts"] == names, f"the root's parts {root['parts']} are not all parts")
+    user_fixed = {n for n, f in zip(names, fixed) if f} | set(extra_fixed)
+    by_name = {p["name"]: p for p in assembly["parts"]}
+    zero = (Fraction(0), Fraction(0))
+    leaves = []  # (verdict, parts)
+
+    def visit(node, pos, path):
+        parts, verdict, plan, children = (node["parts"], node["verdict"], node["plan"],
+                                          node["children"])
+        expect(parts and len(set(parts)) == len(parts), f"{path}: bad parts {parts}")
+        if verdict != "separable" or len(parts) == 1:
+            expect(plan is None and children == [],
+                   f"{path}: a leaf ({verdict}, {len(parts)} parts) with a plan or children")
+            expect(verdict == "separable" or len(parts) >= 2, f"{path}: a single part is stuck")
+            leaves.append((verdict, parts))
+            return
+        expect(len(children) >= 2, f"{path}: a separable group with {len(children)} children")
+        groups = [c["parts"] for c in children]
+        flat = [n for g in groups for n in g]
+        expect(sorted(flat) == sorted(parts), f"{path}: children {groups} do not partition {parts}")
+        expect(plan is not None and plan["steps"], f"{path}: a separable group without a plan")
+        held = user_fixed & set(parts) or {parts[0]}
+        sub_doc = {"schema": "tsep-result", "query": "sequence", "dimension": 2, "parts": parts,
+                   "verdict": "separable", "reason": None, "groups": groups, "plan": plan,
+                   "velocities": None, "hands": None}
+        try:
+            check_sequence_plan(parts, held, sub_doc)
+        except Failure as e:
+            raise Failure(f"{path}: {e}")
+        # The node's parts alone, where the ancestors' plans left them.
+        sub_assembly = {"format": "tsep-assembly", "version": 1, "dimension": 2,
+                        "tolerance": assembly.get("tolerance", 0.0),
+                        "parts": [translated_part(by_name[n], [float(c) for c in pos[n]])
+                                  for n in parts]}
+        problem = plan_check_2d.check_plan(sub_assembly, sub_doc,
+                                           extra_fixed=[n for n in extra_fixed if n in parts])
+        expect(problem is None, f"{path} {parts}: the independent plan check fails: {problem}")
+        end = dict(pos)
+        for step in plan["steps"]:
+            for m in step["moves"]:
+                t = [Fraction(x) for x in m["translation"]]
+                end[m["part"]] = (end[m["part"]][0] + t[0], end[m["part"]][1] + t[1])
+        for n in parts:
+            # Positions are kept as the plans' double sums; they must stay doubles.
+            expect(all(Fraction(float(c)) == c for c in end[n]),
+                   f"{path}: the placement of {n!r} is not a pair of doubles")
+        for k, child in enumerate(children):
+            visit(child, end, f"{path}.{k}")
+
+    visit(root, {n: zero for n in names}, "root")
+    if any(v == "not_separable" for v, _ in leaves):
+        want = "not_separable"
+    elif all(v == "separable" for v, _ in leaves):
+        want = "separable"
+    else:
+        want = "undecided"
+    expect(doc["verdict"] == want, f"verdict {doc['verdict']!r}, the leaves say {want!r}")
+    expect((doc["reason"] is None) == (want != "undecided"),
+           "reason must be set exactly when undecided")
+    if root["verdict"] == "separable":
+        expect(doc["groups"] == [c["parts"] for c in root["children"]],
+               "the top-level groups are not the root's children")
+        expect(doc["plan"] == root["plan"], "the top-level plan is not the root's")
+        expect(doc["verified"] is True, "the root's plan is not verified")
+    else:
+        expect(doc["plan"] is None and doc["groups"] == [] and doc["verified"] is False,
+               "a plan or groups though the root does not come apart")
+
+
 def one_document(out, err, rc, exit_code):
     expect(rc == int(exit_code), f"exit code {rc}, expected {exit_code}; stderr: {err}")
     expect(err == "", f"stderr is not empty: {err!r}")
@@ -362,8 +496,9 @@ def cmd_check_golden(tsep, assembly, golden, exit_code, query, schema_path):
     expect(doc["query"] == query, f"query {doc['query']!r}")
     expect(VERDICT_EXIT[doc["verdict"]] == rc, "exit code and verdict disagree")
     check_plan(assembly, doc)
-    if doc["verdict"] == "separable":
-        # The collision check of an independent program (exact fractions, its own convex pieces).
+    if doc["verdict"] == "separable" and query != "disassemble":
+        # The collision check of an independent program (exact fractions, its own convex pieces;
+        # for disassemble, check_plan ran it on every node).
         with open(assembly, encoding="utf-8") as f:
             problem = plan_check_2d.check_plan(json.load(f), doc)
         expect(problem is None, f"the independent plan check fails: {problem}")
@@ -378,6 +513,9 @@ def cmd_check_run(tsep, exit_code, verdict, *args):
     rc, out, err = run([tsep, "check", *args, "--json"])
     doc = one_document(out, err, rc, exit_code)
     expect(doc["verdict"] == verdict, f"verdict {doc['verdict']!r}, expected {verdict!r}")
+    query = option_values(list(args), "--query")
+    want_query = query[0] if query else "disassemble"  # CONTRACT.md section 3: the default
+    expect(doc["query"] == want_query, f"query {doc['query']!r}, expected {want_query!r}")
     check_plan(args[0], doc, option_values(list(args), "--fixed"))
     target = option_values(list(args), "--target")
     if target and verdict == "separable":
@@ -395,6 +533,72 @@ def cmd_check_human(tsep, exit_code, lines, *args):
     for want in lines.split("|"):
         expect(want in got, f"line {want!r} missing from:\n{out}")
     expect(not out.lstrip().startswith("{"), "the report is JSON")
+
+
+def cmd_progress_pty(tsep, assembly, *args):
+    import pty
+    import select
+    master, slave = pty.openpty()
+    try:
+        proc = subprocess.Popen([tsep, "check", assembly, *args, "--json"],
+                                stdout=subprocess.PIPE, stderr=slave)
+        os.close(slave)
+        slave = None
+        err = b""
+        while True:
+            ready, _, _ = select.select([master], [], [], 60)
+            expect(ready, "no output on the terminal for 60 s")
+            try:
+                chunk = os.read(master, 4096)
+            except OSError:  # EIO: the child closed its end
+                break
+            if not chunk:
+                break
+            err += chunk
+        out = proc.stdout.read().decode("utf-8")
+        rc = proc.wait(timeout=60)
+    finally:
+        if slave is not None:
+            os.close(slave)
+        os.close(master)
+    text = err.decode("utf-8", errors="replace")
+    expect(re.search(r"\r  cells \d+, door tests \d+, \d+\.\d s", text),
+           f"no progress line on the terminal: {text!r}")
+    # Cleared at the end: the last thing written is a carriage return after blanks.
+    expect(re.search(r"\r +\r$", text), f"the progress line is not cleared: {text!r}")
+    expect(out.endswith("\n") and out.count("\n") == 1, f"stdout is not one document: {out!r}")
+    doc = json.loads(out)
+    expect(VERDICT_EXIT[doc["verdict"]] == rc, f"exit code {rc}, verdict {doc['verdict']}")
+
+
+def cmd_interrupt(tsep, exit_code, want, assembly, *args):
+    import signal
+    import time
+    proc = subprocess.Popen([tsep, "check", assembly, *args], stdout=subprocess.PIPE,
+                            stderr=subprocess.PIPE)
+    try:
+        time.sleep(1.0)
+        expect(proc.poll() is None, "the search ended before Ctrl-C; take a longer one")
+        proc.send_signal(signal.SIGINT)
+        start = time.monotonic()
+        out, err = proc.communicate(timeout=30)
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+            proc.wait()
+    waited = time.monotonic() - start
+    out, err = out.decode("utf-8"), err.decode("utf-8", errors="replace")
+    expect(proc.returncode == int(exit_code),
+           f"exit code {proc.returncode}, expected {exit_code}; stderr: {err!r}")
+    expect(err == "", f"stderr is not empty: {err!r}")
+    expect(waited < 10, f"it took {waited:.1f} s to stop after Ctrl-C")
+    if "--json" in args:
+        doc = json.loads(out)
+        expect(doc["verdict"] == "undecided" and doc["reason"] == want,
+               f"verdict {doc['verdict']!r}, reason {doc['reason']!r}")
+        check_plan(assembly, doc)
+    else:
+        expect(want in out.splitlines(), f"line {want!r} missing from:\n{out}")
 
 
 def cmd_result_schema(schema_path, *files):
@@ -440,7 +644,8 @@ def main(argv):
     commands = {"golden": cmd_golden, "error": cmd_error, "human": cmd_human,
                 "version": cmd_version, "full_stdout": cmd_full_stdout, "schema": cmd_schema,
                 "check_golden": cmd_check_golden, "check_run": cmd_check_run,
-                "check_human": cmd_check_human, "result_schema": cmd_result_schema}
+                "check_human": cmd_check_human, "result_schema": cmd_result_schema,
+                "progress_pty": cmd_progress_pty, "interrupt": cmd_interrupt}
     if len(argv) < 2 or argv[1] not in commands:
         print(__doc__, file=sys.stderr)
         return 2

@@ -208,13 +208,34 @@ TSEP_API int32_t tsep_assembly_find_part(int32_t* out, const tsep_assembly* asse
 #define TSEP_QUERY_SINGLE 0      /* one subset moves along one direction (Chapter 2) */
 #define TSEP_QUERY_ONESHOT 1     /* every part its own constant velocity, m-handed (Chapter 2) */
 #define TSEP_QUERY_SEQUENCE 2    /* translations in sequence until two groups are apart (Ch. 3) */
-#define TSEP_QUERY_DISASSEMBLE 3 /* sequence, recursively on every group */
-#define TSEP_QUERY_EXPAND 4      /* the whole reachable component, verdict from the counts */
-#define TSEP_QUERY_OVERLAP 5     /* sequence allowing bounded overlap, minimised (3.5.2) */
+#define TSEP_QUERY_DISASSEMBLE 3 /* sequence, recursively on every group (from 0.2) */
+#define TSEP_QUERY_EXPAND 4      /* the whole reachable component, then cell tests (from 0.2) */
+#define TSEP_QUERY_OVERLAP 5     /* sequence allowing bounded overlap (3.5.2): not available yet */
 
 #define TSEP_VERDICT_SEPARABLE 0
 #define TSEP_VERDICT_NOT_SEPARABLE 1
 #define TSEP_VERDICT_UNDECIDED 2 /* a limit was hit; tsep_result_reason says which */
+
+/* The statistics of a running query so far (added in 0.2), passed to a tsep_progress_callback.
+ * Borrowed for the call. struct_size is the library's sizeof(tsep_progress): fields are only
+ * appended, so a client may read every field its own header declares. */
+typedef struct tsep_progress {
+  size_t struct_size; /* the library's sizeof(tsep_progress) */
+  int64_t cells;      /* D-nodes so far (T; disassemble: summed over the groups so far) */
+  int64_t door_tests; /* D */
+  int64_t visited;    /* V */
+  double seconds;     /* since the query started */
+} tsep_progress;
+
+/* Progress callback (added in 0.2): called about every 0.2 s while the search of sequence,
+ * disassemble or expand runs, on the thread that called tsep_assembly_check (not at all by
+ * single and oneshot, nor by a search that finishes sooner). Return 0 to go on, non-zero to
+ * cancel: the query then stops soon and its result is undecided with reason "cancelled" (for
+ * disassemble: the group being searched; groups already proven stuck still make the verdict
+ * not_separable). The callback must not call into libtsep with the objects of this check, nor
+ * longjmp out; if a C++ exception leaves it, the query stops and tsep_assembly_check returns
+ * TSEP_ERROR_INTERNAL. */
+typedef int32_t (*tsep_progress_callback)(const tsep_progress* progress, void* user_data);
 
 typedef struct tsep_query_options {
   size_t struct_size;         /* the caller's sizeof(tsep_query_options), set by _init */
@@ -228,6 +249,8 @@ typedef struct tsep_query_options {
   int32_t fixed_count;        /* entries of fixed_parts (default 0; fixed_parts may be NULL) */
   int32_t reduction;          /* oneshot: 1 (default) base-cell reduction of the disjunctions
                                * (2.2.4), 0 off (for comparison); added in 0.2 */
+  tsep_progress_callback progress; /* NULL (default): none; added in 0.2 */
+  void* progress_user_data;        /* passed to progress as is (default NULL); added in 0.2 */
 } tsep_query_options;
 
 /* Fills *options with the defaults, as far as struct_size (the caller's sizeof) reaches; see
@@ -243,11 +266,11 @@ typedef struct tsep_result tsep_result;
  * (NULL: the defaults). The verdict is in the result, never in the status.
  * TSEP_ERROR_BAD_INPUT: invalid geometry or an overlapping initial placement (the message
  * names every overlapping pair and by how much). TSEP_ERROR_UNSUPPORTED: a query or dimension
- * this version cannot answer yet (the message says which are available).
+ * this version cannot answer yet (overlap, 3D; the message says which are available).
  * TSEP_ERROR_INVALID_ARGUMENT: an unknown query, a NaN or infinite tolerance or time limit, a
  * negative limit, a part index out of range, min_hands or reduction neither 0 nor 1.
  * TSEP_ERROR_STRUCT_SIZE: options not initialised. TSEP_ERROR_INTERNAL: a plan failed its
- * independent exact verification (a bug). */
+ * independent exact verification (a bug), or a C++ exception left the progress callback. */
 TSEP_API int32_t tsep_assembly_check(tsep_result** out, const tsep_assembly* assembly,
                                      const tsep_query_options* options);
 TSEP_API void tsep_result_destroy(tsep_result* result);
@@ -294,6 +317,57 @@ TSEP_API int32_t tsep_result_step_move(int32_t* part, double* translation, int32
  * *count receives the dimension, or 0 when the result has no velocities. */
 TSEP_API int32_t tsep_result_velocity(int32_t* count, double* values, int32_t capacity,
                                       const tsep_result* result, int32_t i);
+
+/* ---- The disassembly tree (query disassemble; added in 0.2) ------------------------------ */
+
+/* A disassemble result holds a tree: every node is a group of parts with the sequence query's
+ * answer for that group alone, from the placement its parent's plan left it in; its children
+ * are the groups it falls into (in the order of its groups), each disassembled in turn. A single
+ * part is a separable leaf without a plan; a stuck group a not_separable leaf; a group whose
+ * search hit a limit (or was cancelled) an undecided leaf. The nodes are numbered in preorder:
+ * node 0 is the root (all parts; its groups and plan are those of tsep_result_group and
+ * tsep_result_step_*), and every node comes before its children, a child's subtree before its
+ * next sibling. The result's verdict is separable when every leaf is a single part,
+ * not_separable when some group is stuck, undecided otherwise. Node indices outside
+ * [0, node count) are INVALID_ARGUMENT. */
+
+/* Number of nodes of the tree; 0 when the result has none (queries other than disassemble). */
+TSEP_API int32_t tsep_result_node_count(int32_t* out, const tsep_result* result);
+
+typedef struct tsep_node_info {
+  size_t struct_size;  /* set by the caller to sizeof(tsep_node_info) */
+  int32_t parent;      /* node index of the parent; -1 for the root */
+  int32_t verdict;     /* TSEP_VERDICT_* of this group alone */
+  int32_t part_count;  /* parts of the group (1 for a single-part leaf) */
+  int32_t group_count; /* groups it falls into (separable; a single part: 1, itself); else 0 */
+  int32_t child_count; /* children: one per group of a separable node of two or more parts */
+  int32_t step_count;  /* steps of its plan (0: a leaf, or the groups were apart already) */
+} tsep_node_info;
+
+/* Fills the fields of *out that fit in out->struct_size (which the caller sets) for node. */
+TSEP_API int32_t tsep_result_node_info(tsep_node_info* out, const tsep_result* result,
+                                       int32_t node);
+/* Node index of child c (in [0, child count)) of node. */
+TSEP_API int32_t tsep_result_node_child(int32_t* out, const tsep_result* result, int32_t node,
+                                        int32_t c);
+/* Part indices of the node's group, count-then-fill as tsep_result_group. */
+TSEP_API int32_t tsep_result_node_parts(int32_t* count, int32_t* parts, int32_t capacity,
+                                        const tsep_result* result, int32_t node);
+/* Part indices of group g of the node, count-then-fill as tsep_result_group. */
+TSEP_API int32_t tsep_result_node_group(int32_t* count, int32_t* parts, int32_t capacity,
+                                        const tsep_result* result, int32_t node, int32_t g);
+/* Why the node is undecided ("time_limit", "cell_limit", "cancelled"; "" otherwise),
+ * count-then-fill on bytes as tsep_result_reason. */
+TSEP_API int32_t tsep_result_node_reason(size_t* length, char* buffer, size_t capacity,
+                                         const tsep_result* result, int32_t node);
+/* The node's plan, as tsep_result_step_move_count and tsep_result_step_move: it moves only the
+ * node's parts (part indices of the whole assembly), starting from where the parent's plan left
+ * them; every plan of the tree passed the independent exact check. */
+TSEP_API int32_t tsep_result_node_step_move_count(int32_t* out, const tsep_result* result,
+                                                  int32_t node, int32_t step);
+TSEP_API int32_t tsep_result_node_step_move(int32_t* part, double* translation, int32_t capacity,
+                                            const tsep_result* result, int32_t node, int32_t step,
+                                            int32_t move);
 
 typedef struct tsep_result_stats {
   size_t struct_size;          /* set by the caller to sizeof(tsep_result_stats) */
