@@ -101,7 +101,8 @@ int main(int argc, char** argv) {
           << ", \"V\": " << r.stats.visited
           << ", \"unboundedness_tests\": " << r.stats.unboundedness_tests
           << ", \"lp_solves\": " << r.stats.lp_solves << ", \"mean_entries\": " << entries
-          << ", \"guard_tests\": " << r.stats.guard_tests << ", \"seconds\": " << seconds << "}\n";
+          << ", \"guard_tests\": " << r.stats.guard_tests << ", \"readded\": " << r.stats.readded
+          << ", \"seconds\": " << seconds << "}\n";
     }
   }
   return 0;

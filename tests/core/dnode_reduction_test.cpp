@@ -4,6 +4,8 @@
 // independent verification (check_assembly throws otherwise).
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <set>
 
 #include "query_test_assemblies.hpp"
@@ -25,47 +27,51 @@ QueryResult run(const Assembly& a, Query q, DnodeReduction red, double time_limi
 
 // k boxes [3i+1, 3i+3] x [1, 3] in k slots of a fixed container, each slot exactly a box wide;
 // the slots open into a chamber of height `chamber` above them (0: no chamber, each box in its
-// own closed pocket), closed at the top, or open when `open`.
+// own closed pocket), closed at the top, or open when `open`. The container is made of boxes
+// (floor, side walls, dividers, roof), so that the test's own box check sees all of it.
 Assembly slots(int k, double chamber, bool open) {
-  const double w = 3.0 * k + 1.0;
-  Polygon2 hole;
-  const double top = 3.0 + chamber;
-  std::vector<Vec2> ring;
-  ring.push_back({1, 1});
-  for (int i = 0; i < k; ++i) {
-    const double x0 = 3.0 * i + 1.0, x1 = x0 + 2.0;
-    if (i > 0) ring.push_back({x0, 3}), ring.push_back({x0, 1});
-    ring.push_back({x1, 1});
-    if (i + 1 < k) ring.push_back({x1, 3});
-  }
+  const double w = 3.0 * k + 1.0, top = 3.0 + chamber;
+  const double height = open ? top : top + 1.0;
   Part frame;
   frame.name = "frame";
   frame.fixed = true;
-  if (chamber == 0.0) {
-    // Separate closed pockets: one hole per box.
-    Polygon2 p{{{0, 0}, {w, 0}, {w, 4}, {0, 4}}, {}};
-    for (int i = 0; i < k; ++i) {
-      const double x0 = 3.0 * i + 1.0;
-      p.holes.push_back({{x0, 1}, {x0, 3}, {x0 + 2, 3}, {x0 + 2, 1}});
-    }
-    frame.regions.push_back(p);
-  } else if (!open) {
-    ring.push_back({w - 1, top});
-    ring.push_back({1, top});
-    std::vector<Vec2> cw(ring.rbegin(), ring.rend());
-    frame.regions.push_back(Polygon2{{{0, 0}, {w, 0}, {w, top + 1}, {0, top + 1}}, {cw}});
-  } else {
-    std::vector<Vec2> outer{{0, 0}, {w, 0}, {w, top}, {w - 1, top}};
-    for (auto it = ring.rbegin(); it != ring.rend(); ++it) outer.push_back(*it);
-    outer.push_back({1, top});
-    outer.push_back({0, top});
-    frame.regions.push_back(Polygon2{outer, {}});
-  }
+  auto wall = [&frame](double x0, double y0, double x1, double y1) {
+    frame.regions.push_back(box("", x0, y0, x1, y1).regions.front());
+  };
+  wall(0, 0, w, 1);
+  wall(0, 1, 1, height);
+  wall(w - 1, 1, w, height);
+  for (int i = 0; i + 1 < k; ++i) wall(3.0 * i + 3.0, 1, 3.0 * i + 4.0, 3);
+  if (!open) wall(1, top, w - 1, top + 1);
   std::vector<Part> parts{frame};
   for (int i = 0; i < k; ++i) {
     parts.push_back(box("b" + std::to_string(i), 3.0 * i + 1.0, 1, 3.0 * i + 3.0, 3));
   }
   return make(parts);
+}
+
+// The test's own check of a separable answer's plan (the library's verifier passed already).
+void expect_plan_free(const Assembly& a, const QueryResult& r) {
+  ASSERT_EQ(r.verdict, Verdict::kSeparable);
+  EXPECT_TRUE(r.verified);
+  std::vector<std::array<mpq_class, 2>> pos(a.parts.size(), {mpq_class(0), mpq_class(0)});
+  EXPECT_EQ(test::box_plan_problem(a, r.plan, pos), "");
+}
+
+TEST(DnodeReduction, TheTestsOwnPlanCheckSeesCollisions) {
+  const Assembly a = slots(2, 2.0, true);
+  Plan sideways;
+  sideways.steps.push_back({{{1, {1.0, 0.0}}}});  // b0 into the divider
+  std::vector<std::array<mpq_class, 2>> pos(a.parts.size(), {mpq_class(0), mpq_class(0)});
+  EXPECT_NE(test::box_plan_problem(a, sideways, pos), "");
+  Plan up_then_right;
+  up_then_right.steps.push_back({{{1, {0.0, 2.0}}}});
+  up_then_right.steps.push_back({{{1, {1.0, 0.0}}}});  // in the chamber, b0 may slide right
+  pos.assign(a.parts.size(), {mpq_class(0), mpq_class(0)});
+  EXPECT_NE(test::box_plan_problem(a, up_then_right, pos), "");  // forever: into the side wall
+  up_then_right.steps.push_back({{{1, {0.0, 5.0}}}});
+  pos.assign(a.parts.size(), {mpq_class(0), mpq_class(0)});
+  EXPECT_EQ(test::box_plan_problem(a, up_then_right, pos), "");
 }
 
 TEST(DnodeReduction, ClosedPocketsNeedOnlyTheContainerPairs) {
@@ -95,7 +101,10 @@ TEST(DnodeReduction, SameVerdictsAsTheBasicSearch) {
         EXPECT_EQ(basic.verdict, open ? Verdict::kSeparable : Verdict::kNotSeparable);
         EXPECT_EQ(reduced.verdict, basic.verdict);
         EXPECT_LE(reduced.stats.dnode_entries, basic.stats.dnode_entries);
-        if (reduced.verdict == Verdict::kSeparable) EXPECT_TRUE(reduced.verified);
+        if (reduced.verdict == Verdict::kSeparable) {
+          expect_plan_free(a, basic);
+          expect_plan_free(a, reduced);
+        }
       }
     }
   }
@@ -112,8 +121,20 @@ TEST(DnodeReduction, ExpandCoversAtLeastWhatSequenceSaw) {
   EXPECT_EQ(all.stats.unboundedness_tests, all.stats.cells);
 }
 
-// Every node's parts are its children's parts together; leaves are single parts or stuck.
-void check_tree(const DisassemblyNode& n, std::set<int>& leaves) {
+// Every node's parts are its children's parts together; leaves are single parts or stuck; every
+// node's plan, applied to its parts alone from where the parent's plan left them, is free (the
+// test's own box check).
+void check_tree(const Assembly& a, const DisassemblyNode& n, std::set<int>& leaves,
+                std::vector<std::array<mpq_class, 2>> pos) {
+  if (!n.plan.steps.empty()) {
+    Assembly alone = a;
+    for (std::size_t p = 0; p < a.parts.size(); ++p) {
+      if (std::find(n.parts.begin(), n.parts.end(), static_cast<int>(p)) == n.parts.end()) {
+        alone.parts[p].regions.clear();
+      }
+    }
+    EXPECT_EQ(test::box_plan_problem(alone, n.plan, pos), "");
+  }
   if (n.children.empty()) {
     if (n.verdict == Verdict::kSeparable) {
       ASSERT_EQ(n.parts.size(), 1u);
@@ -128,9 +149,13 @@ void check_tree(const DisassemblyNode& n, std::set<int>& leaves) {
   for (std::size_t c = 0; c < n.children.size(); ++c) {
     EXPECT_EQ(n.children[c].parts, n.groups[c]);
     for (int p : n.children[c].parts) EXPECT_TRUE(below.insert(p).second);
-    check_tree(n.children[c], leaves);
+    check_tree(a, n.children[c], leaves, pos);
   }
   EXPECT_EQ(below, std::set<int>(n.parts.begin(), n.parts.end()));
+}
+
+std::vector<std::array<mpq_class, 2>> origin(const Assembly& a) {
+  return std::vector<std::array<mpq_class, 2>>(a.parts.size(), {mpq_class(0), mpq_class(0)});
 }
 
 TEST(Disassemble, OpenSlotsComeApartIntoSingleParts) {
@@ -141,17 +166,19 @@ TEST(Disassemble, OpenSlotsComeApartIntoSingleParts) {
   EXPECT_EQ(r.verdict, Verdict::kSeparable);
   ASSERT_TRUE(r.disassembly.has_value());
   std::set<int> leaves;
-  check_tree(*r.disassembly, leaves);
+  check_tree(a, *r.disassembly, leaves, origin(a));
   EXPECT_EQ(leaves.size(), 4u);
 }
 
 TEST(Disassemble, AStuckGroupMakesItNotSeparable) {
   // A box locked in a closed pocket of a block that itself lies free on a table: the block and
   // its prisoner leave the table together, then stay stuck.
-  Part block;
+  Part block;  // [0, 4] x [1, 5] around the pocket [1, 3] x [2, 4], made of four boxes
   block.name = "block";
-  block.regions.push_back(
-      Polygon2{{{0, 1}, {4, 1}, {4, 5}, {0, 5}}, {{{1, 2}, {1, 4}, {3, 4}, {3, 2}}}});
+  for (const auto& [x0, y0, x1, y1] :
+       std::vector<std::array<double, 4>>{{0, 1, 4, 2}, {0, 4, 4, 5}, {0, 2, 1, 4}, {3, 2, 4, 4}}) {
+    block.regions.push_back(box("", x0, y0, x1, y1).regions.front());
+  }
   const Assembly a = make({box("table", -5, 0, 10, 1, true), block, box("prisoner", 1, 2, 3, 4)});
   QueryOptions o;
   o.query = Query::kDisassemble;
@@ -162,7 +189,7 @@ TEST(Disassemble, AStuckGroupMakesItNotSeparable) {
   EXPECT_EQ(root.verdict, Verdict::kSeparable);
   ASSERT_EQ(root.children.size(), 2u);
   std::set<int> leaves;
-  check_tree(root, leaves);
+  check_tree(a, root, leaves, origin(a));
   EXPECT_EQ(leaves.size(), 3u);
   bool stuck = false;
   for (const DisassemblyNode& c : root.children) {

@@ -40,49 +40,8 @@ QueryResult run(const Assembly& a, Query q) {
   return check_assembly(a, o);
 }
 
-// An axis-parallel rectangle region as [x0, x1] x [y0, y1], or nullopt for other polygons.
-std::optional<std::array<mpq_class, 4>> as_box(const Polygon2& g) {
-  if (g.outer.size() != 4 || !g.holes.empty()) return std::nullopt;
-  double x0 = g.outer[0].x, x1 = x0, y0 = g.outer[0].y, y1 = y0;
-  for (const Vec2& v : g.outer) {
-    x0 = std::min(x0, v.x), x1 = std::max(x1, v.x), y0 = std::min(y0, v.y), y1 = std::max(y1, v.y);
-  }
-  for (const Vec2& v : g.outer) {
-    if ((v.x != x0 && v.x != x1) || (v.y != y0 && v.y != y1)) return std::nullopt;
-  }
-  return std::array<mpq_class, 4>{mpq_class(x0), mpq_class(x1), mpq_class(y0), mpq_class(y1)};
-}
-
-// Whether two open boxes moving with constant velocities da, db ever share a point for t >= 0
-// (exact): on each axis the open intervals overlap where a.lo + t da < b.hi + t db and
-// b.lo + t db < a.hi + t da; collision iff the four strict inequalities hold at one t >= 0.
-bool boxes_collide(const std::array<mpq_class, 4>& a, const std::array<mpq_class, 4>& b,
-                   const std::array<mpq_class, 2>& da, const std::array<mpq_class, 2>& db) {
-  std::optional<mpq_class> lower, upper;  // t > lower (strict), t < upper (strict)
-  for (int axis = 0; axis < 2; ++axis) {
-    const mpq_class w = da[axis] - db[axis];
-    // alpha + beta t > 0 for the two inequalities of this axis
-    const std::array<std::pair<mpq_class, mpq_class>, 2> ineq{
-        std::pair{mpq_class(b[2 * axis + 1] - a[2 * axis]), mpq_class(-w)},
-        std::pair{mpq_class(a[2 * axis + 1] - b[2 * axis]), w}};
-    for (const auto& [alpha, beta] : ineq) {
-      if (sgn(beta) == 0) {
-        if (sgn(alpha) <= 0) return false;
-        continue;
-      }
-      const mpq_class t = -alpha / beta;
-      if (sgn(beta) > 0) {
-        if (!lower || t > *lower) lower = t;
-      } else {
-        if (!upper || t < *upper) upper = t;
-      }
-    }
-  }
-  // The smallest admissible t is max(lower, 0), strict when lower >= 0.
-  if (!upper) return true;
-  if (lower && *lower >= 0) return *lower < *upper;
-  return sgn(*upper) > 0;
-}
+using test::as_box;
+using test::boxes_collide;
 
 // The test's own check of a one-step plan: along the step and on beyond it (the motion
 // continues to infinity), no two parts made of boxes ever have overlapping interiors; fixed
@@ -292,10 +251,16 @@ TEST(Oneshot2d, TwoHandsNeeded) {
   EXPECT_EQ(r.velocities[2][1], 0.0);
 }
 
-TEST(Oneshot2d, QueriesNotYetAvailableAreRefused) {
+TEST(Oneshot2d, OverlapIsRefusedDisassembleAndExpandRun) {
   Assembly a = make({box("table", 0, 0, 10, 1, true), box("block", 2, 1, 4, 3)});
-  EXPECT_THROW(run(a, Query::kDisassemble), UnsupportedError);
-  EXPECT_THROW(run(a, Query::kExpand), UnsupportedError);
+  EXPECT_THROW(run(a, Query::kOverlap), UnsupportedError);
+  // Disassemble and expand are available now (sequence search): the block lifts off.
+  for (const Query q : {Query::kDisassemble, Query::kExpand}) {
+    const QueryResult r = run(a, q);
+    EXPECT_EQ(r.verdict, Verdict::kSeparable);
+    std::vector<std::array<mpq_class, 2>> pos(2, {mpq_class(0), mpq_class(0)});
+    EXPECT_EQ(test::box_plan_problem(a, r.plan, pos), "");
+  }
   Assembly one = make({box("only", 0, 0, 1, 1)});
   auto r = run(one, Query::kOneshot);
   EXPECT_EQ(r.verdict, Verdict::kSeparable);

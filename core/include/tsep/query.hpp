@@ -41,9 +41,11 @@ struct QueryStats {
   long disjunctions_left = 0;
   // sequence: floorgraph entries kept by the D-node reduction, summed over the D-nodes created
   // (divided by cells: the mean size of a reduced D-node; pairs * cells without reduction), and
-  // the guard tests decided by LPs (the rest were table look-ups).
+  // the guard tests decided by LPs (the rest were table look-ups), and the eliminated entries
+  // that had to come back after a switch.
   long dnode_entries = 0;
   long guard_tests = 0;
+  long readded = 0;
 };
 
 // D-node reduction of the sequence search (3.4.4): none (the basic algorithm of Table 3.1) or

@@ -926,35 +926,36 @@ ExactCellRow pair_row_2d(int i, int j, const QPoint2& n, const Q& b, RowType t) 
   return r;
 }
 
+void add_pair_spaces_2d(Scene2& sc) {
+  sc.pairs.clear();
+  if (std::none_of(sc.fixed.begin(), sc.fixed.end(), [](char f) { return f != 0; }) && sc.k > 0) {
+    sc.fixed[0] = 1;
+  }
+  for (int i = 0; i < sc.k; ++i) {
+    for (int j = i + 1; j < sc.k; ++j) {
+      sc.pairs.push_back(build_pair_space_2d(i, j, sc.pieces[i], sc.pieces[j], sc.tolerance));
+    }
+  }
+}
+
 Scene2 build_scene_2d(const Assembly& a, const QueryOptions& opt) {
   Scene2 sc;
   sc.k = static_cast<int>(a.parts.size());
   sc.tolerance = opt.tolerance >= 0.0 ? opt.tolerance : a.tolerance;
   sc.fixed.assign(sc.k, 0);
-  bool any = false;
-  for (int i = 0; i < sc.k; ++i) {
-    sc.fixed[i] = a.parts[i].fixed;
-    any = any || a.parts[i].fixed;
-  }
+  for (int i = 0; i < sc.k; ++i) sc.fixed[i] = a.parts[i].fixed;
   for (int i : opt.extra_fixed) {
     if (i < 0 || i >= sc.k) throw std::invalid_argument("fixed part out of range");
     sc.fixed[i] = 1;
-    any = true;
   }
-  if (!any && sc.k > 0) sc.fixed[0] = 1;
   for (const Part& p : a.parts) sc.pieces.push_back(convex_pieces_2d(p));
+  add_pair_spaces_2d(sc);
   std::ostringstream overlaps;
   int n_overlap = 0;
-  for (int i = 0; i < sc.k; ++i) {
-    for (int j = i + 1; j < sc.k; ++j) {
-      sc.pairs.push_back(build_pair_space_2d(i, j, sc.pieces[i], sc.pieces[j], sc.tolerance));
-      const PairSpace2& pr = sc.pairs.back();
-      if (pr.overlapping) {
-        if (n_overlap++ < 10) {
-          overlaps << (n_overlap > 1 ? "; " : "") << '"' << a.parts[i].name << "\" and \""
-                   << a.parts[j].name << "\" by " << pr.overlap_depth << ' ' << a.units;
-        }
-      }
+  for (const PairSpace2& pr : sc.pairs) {
+    if (pr.overlapping && n_overlap++ < 10) {
+      overlaps << (n_overlap > 1 ? "; " : "") << '"' << a.parts[pr.i].name << "\" and \""
+               << a.parts[pr.j].name << "\" by " << pr.overlap_depth << ' ' << a.units;
     }
   }
   if (n_overlap > 0) {

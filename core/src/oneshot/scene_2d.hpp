@@ -36,6 +36,10 @@ double apart_scale_2d(const Scene2& scene, const std::vector<QPoint2>& start,
 // Parts with equal velocities (exact), in part order; the resting group first.
 std::vector<std::vector<int>> groups_by_velocity(const std::vector<QPoint2>& velocities);
 
+// The pair spaces of every pair of sc.pieces (with sc.tolerance), replacing sc.pairs; when no
+// part is fixed, the first one is held still (only relative motion matters).
+void add_pair_spaces_2d(Scene2& sc);
+
 // Pieces and pair spaces of a normalized 2D assembly. The file's fixed parts and
 // options.extra_fixed are held still; when none is, the first part is (only relative motion
 // matters). Throws BadInputError naming every overlapping pair with its depth.

@@ -193,9 +193,7 @@ class Search {
 
   int add_node(Node n) {
     const int id = static_cast<int>(nodes_.size());
-    res_.reduction.entries_total += static_cast<long>(n.tuple.size());
-    for (int v : n.tuple) res_.reduction.entries_present += v >= 0 ? 1 : 0;
-    res_.stats.dnode_entries = res_.reduction.entries_present;
+    for (int v : n.tuple) res_.stats.dnode_entries += v >= 0 ? 1 : 0;
     index_.emplace(n.tuple, id);
     nodes_.push_back(std::move(n));
     edges_.emplace_back();
@@ -213,50 +211,51 @@ class Search {
     Node cand = node;
     cand.tuple[q] = next;
     cand.pred = s;
-    if (!reduce_) {
-      if (const auto it = index_.find(cand.tuple); it != index_.end()) {
-        ++res_.stats.visited;
-        edges_[s].push_back(it->second);
-        return true;
-      }
-      ++res_.stats.door_tests;
-      if (!door_open(lp, p_.pairs[q].cells[next])) return true;
-      return create(std::move(cand), fresh, done);
-    }
-    // Eliminated entries guarded by a handcuff that was switched: still guarded?
-    std::vector<int> back;
     const EmbeddedFloorgraph& sw = p_.pairs[q];
-    for (std::size_t e = 0; e < cand.tuple.size(); ++e) {
-      if (cand.tuple[e] >= 0) continue;
-      const EmbeddedFloorgraph& pe = p_.pairs[e];
-      const int g = cand.guard[e];
-      const bool affected = (g == sw.i && (pe.i == sw.j || pe.j == sw.j)) ||
-                            (g == sw.j && (pe.i == sw.i || pe.j == sw.i));
-      if (!affected) continue;
-      if (guarded(static_cast<int>(e), g, cand)) continue;
-      const int other = find_guard(static_cast<int>(e), cand);
-      if (other >= 0) {
-        cand.guard[e] = other;
-      } else {
-        back.push_back(static_cast<int>(e));
+    if (reduce_) {
+      // Eliminated entries guarded by a handcuff that was switched: still guarded?
+      std::vector<int> back;
+      for (std::size_t e = 0; e < cand.tuple.size(); ++e) {
+        if (cand.tuple[e] >= 0) continue;
+        const EmbeddedFloorgraph& pe = p_.pairs[e];
+        const int g = cand.guard[e];
+        const bool affected = (g == sw.i && (pe.i == sw.j || pe.j == sw.j)) ||
+                              (g == sw.j && (pe.i == sw.i || pe.j == sw.i));
+        if (!affected || guarded(static_cast<int>(e), g, cand)) continue;
+        const int other = find_guard(static_cast<int>(e), cand);
+        if (other >= 0) {
+          cand.guard[e] = other;
+        } else {
+          back.push_back(static_cast<int>(e));
+        }
       }
-    }
-    if (back.empty()) {
+      if (!back.empty()) return come_back(s, cand, back, sw.cells[next], lp, fresh, done);
       reduce_pass(cand);
-      if (const auto it = index_.find(cand.tuple); it != index_.end()) {
-        ++res_.stats.visited;
-        edges_[s].push_back(it->second);
-        return true;
-      }
-      ++res_.stats.door_tests;
-      if (!door_open(lp, sw.cells[next])) return true;
-      return create(std::move(cand), fresh, done);
     }
+    if (seen(s, cand.tuple)) return true;
+    ++res_.stats.door_tests;
+    if (!door_open(lp, sw.cells[next])) return true;
+    return create(std::move(cand), fresh, done);
+  }
+
+  // A candidate already in the visited store: counted (V) and remembered as a D-graph edge.
+  bool seen(int s, const Tuple& t) {
+    const auto it = index_.find(t);
+    if (it == index_.end()) return false;
+    ++res_.stats.visited;
+    edges_[s].push_back(it->second);
+    return true;
+  }
+
+  // The eliminated entries `back` that lost their guard come back (3.4.4.1).
+  bool come_back(int s, Node& cand, const std::vector<int>& back,
+                 const std::vector<ExactCellRow>& door, DoorSystem& lp, std::vector<int>& fresh,
+                 bool& done) {
     // Entries that come back: every combination of their cells that meets the door, so that the
     // D-nodes created cover the door region (completeness).
-    res_.reduction.readded += static_cast<long>(back.size());
+    res_.stats.readded += static_cast<long>(back.size());
     const int mark = lp.checkpoint();
-    lp.add(sw.cells[next]);
+    lp.add(door);
     ++res_.stats.door_tests;
     bool ok = true;
     if (lp.feasible(res_.stats.lp_solves)) {
@@ -272,11 +271,7 @@ class Search {
     if (at == back.size()) {
       Node c = cand;
       reduce_pass(c);
-      if (const auto it = index_.find(c.tuple); it != index_.end()) {
-        ++res_.stats.visited;
-        edges_[s].push_back(it->second);
-        return true;
-      }
+      if (seen(s, c.tuple)) return true;
       return create(std::move(c), fresh, done);
     }
     const int e = back[at];
@@ -359,10 +354,8 @@ class Search {
     const int a = pair_of(pe.i, g), b = pair_of(pe.j, g);
     const int ca = n.tuple[a], cb = n.tuple[b];
     if (ca < 0 || cb < 0) return false;
-    ++res_.reduction.triple_lookups;
     const Tuple key{e, g, ca, cb};
     if (const auto it = triples_.find(key); it != triples_.end()) return it->second;
-    ++res_.reduction.triple_tests;
     ++res_.stats.guard_tests;
     const bool safe = apart(pe, g, p_.pairs[a].cells[ca], p_.pairs[b].cells[cb]);
     triples_.emplace(key, safe);

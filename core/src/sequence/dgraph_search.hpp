@@ -41,15 +41,6 @@ struct DgraphProblem {
   bool reducible = true;
 };
 
-// What the D-node reduction (3.4.4.1) did, for benchmarks and tests.
-struct ReductionStats {
-  long triple_lookups = 0;   // guard tests asked (each a table look-up)
-  long triple_tests = 0;     // of those, decided by LPs (new entries of the table)
-  long readded = 0;          // eliminated entries that had to come back after a switch
-  long entries_present = 0;  // summed over the D-nodes created: entries kept
-  long entries_total = 0;    // summed over the D-nodes created: all entries (pairs)
-};
-
 struct DgraphResult {
   enum class Status { kSeparable, kNotSeparable, kLimit } status = Status::kNotSeparable;
   std::string reason;  // kLimit: time_limit or cell_limit
@@ -60,7 +51,6 @@ struct DgraphResult {
   std::vector<QVector> waypoints;
   QVector direction;
   QueryStats stats;  // cells (T), door_tests (D), visited (V), unboundedness_tests, lp_solves
-  ReductionStats reduction;
 };
 
 // Depth-first D-graph search (Table 3.1): from the D-node of the initial placement, every

@@ -20,25 +20,18 @@ Scene2 group_scene(const Scene2& root, const std::vector<char>& user_fixed,
   Scene2 sc;
   sc.k = static_cast<int>(parts.size());
   sc.tolerance = root.tolerance;
-  sc.fixed.assign(sc.k, 0);
-  bool any = false;
-  for (int a = 0; a < sc.k; ++a) {
-    sc.fixed[a] = user_fixed[parts[a]];
-    any = any || sc.fixed[a];
-    std::vector<ConvexPolygon2> moved = root.pieces[parts[a]];
+  for (int p : parts) {
+    sc.fixed.push_back(user_fixed[p]);
+    std::vector<ConvexPolygon2> moved = root.pieces[p];
     for (ConvexPolygon2& piece : moved) {
-      for (QPoint2& v : piece.vertices) v = {v.x + pos[parts[a]].x, v.y + pos[parts[a]].y};
+      for (QPoint2& v : piece.vertices) v = {v.x + pos[p].x, v.y + pos[p].y};
     }
     sc.pieces.push_back(std::move(moved));
   }
-  if (!any) sc.fixed[0] = 1;
-  for (int a = 0; a < sc.k; ++a) {
-    for (int b = a + 1; b < sc.k; ++b) {
-      sc.pairs.push_back(build_pair_space_2d(a, b, sc.pieces[a], sc.pieces[b], sc.tolerance));
-      if (sc.pairs.back().overlapping) {
-        throw InternalError("disassemble: a verified plan left two parts overlapping");
-      }
-    }
+  add_pair_spaces_2d(sc);
+  for (const PairSpace2& pr : sc.pairs) {
+    if (pr.overlapping)
+      throw InternalError("disassemble: a verified plan left two parts overlapping");
   }
   return sc;
 }
@@ -142,6 +135,7 @@ class Disassembler {
     a.lp_solves += b.lp_solves;
     a.dnode_entries += b.dnode_entries;
     a.guard_tests += b.guard_tests;
+    a.readded += b.readded;
     return a;
   }
 
