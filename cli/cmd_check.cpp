@@ -437,7 +437,8 @@ CLI::App* setup_check(CLI::App& app, CheckCommandOptions& options) {
            options.target = name;
            options.has_target = true;
          },
-         "Only PART must come free of all the others")
+         "Only PART must come free of all the others (single, sequence, expand; with "
+         "disassemble: the sequence that frees it)")
       ->type_name("PART");
   // One name per --fixed (and per --before): "--fixed a b" would swallow FILE otherwise.
   cmd->add_option("--fixed", options.fixed, "Hold PART still as well (repeatable)")
@@ -458,6 +459,20 @@ CLI::App* setup_check(CLI::App& app, CheckCommandOptions& options) {
                 "oneshot: the motion with the fewest distinct velocities, with the proof");
   cmd->add_flag("--no-reduction", options.no_reduction,
                 "oneshot: skip the base-cell reduction of the disjunctions (for comparison)");
+  cmd->add_option("--order", options.order,
+                  "Sequence search: expansion order (depth_first, h, h0, counters, active); "
+                  "never changes the verdict")
+      ->check(CLI::IsMember({"depth_first", "h", "h0", "counters", "active"}))
+      ->type_name("ORDER")
+      ->capture_default_str();
+  cmd->add_option("--dnode-reduction", options.dnode_reduction,
+                  "Sequence search: D-node reduction (auto, none, triples)")
+      ->check(CLI::IsMember({"auto", "none", "triples"}))
+      ->type_name("MODE")
+      ->capture_default_str();
+  cmd->add_flag("--no-decouple", options.no_decouple,
+                "Sequence search: one search over all parts, no independent subproblems (for "
+                "comparison)");
   return cmd;
 }
 
@@ -482,6 +497,14 @@ int run_check(const CheckCommandOptions& options) {
     query.max_cells = options.max_cells;
     query.min_hands = options.min_hands ? 1 : 0;
     query.reduction = options.no_reduction ? 0 : 1;
+    // The parser admits only these names.
+    const std::vector<std::string> orders{"depth_first", "h", "h0", "counters", "active"};
+    query.order = static_cast<int32_t>(std::find(orders.begin(), orders.end(), options.order) -
+                                       orders.begin());
+    query.dnode_reduction = options.dnode_reduction == "none"      ? TSEP_DNODE_REDUCTION_NONE
+                            : options.dnode_reduction == "triples" ? TSEP_DNODE_REDUCTION_TRIPLES
+                                                                   : TSEP_DNODE_REDUCTION_AUTO;
+    query.decouple = options.no_decouple ? 0 : 1;
     if (options.has_target) {
       query.target = resolve_part(assembly.get(), options.target, "--target", options.file);
     }
@@ -525,11 +548,14 @@ int run_check(const CheckCommandOptions& options) {
                                    return tsep_result_json(length, buffer, capacity, result.get());
                                  }) +
                                  "\n";
+    // With --target, disassemble asks for the sequence that frees the target.
+    const std::string asked =
+        options.has_target && options.query == "disassemble" ? "sequence" : options.query;
     const std::string out =
         options.json ? document
-        : options.query == "disassemble"
+        : asked == "disassemble"
             ? disassembly_report(result.get(), part_names(assembly.get()))
-            : human_report(result.get(), part_names(assembly.get()), options.query, options);
+            : human_report(result.get(), part_names(assembly.get()), asked, options);
     // The files first: when one fails, stdout is still empty, as after any other error.
     if (!options.plan_out.empty() && !write_file(options.plan_out, document)) return kNoInput;
     if (!options.svg.empty()) {

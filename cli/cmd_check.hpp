@@ -25,6 +25,9 @@ struct CheckCommandOptions {
   std::string svg;
   bool min_hands = false;
   bool no_reduction = false;
+  std::string order = "depth_first";     // sequence search: expansion order (docs/sequence.md)
+  std::string dnode_reduction = "auto";  // auto, none, triples
+  bool no_decouple = false;              // one search over all parts
 };
 
 // Registers the subcommand on app; the parsed values land in options.

@@ -5,6 +5,9 @@ target_sources(tsep_core PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/src/oneshot/oneshot_2d.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/sequence/dgraph_search.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/sequence/difference_constraints.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/sequence/visited_store.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/sequence/target_direction.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/sequence/subproblems.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/sequence/sequence_2d.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/sequence/disassemble_2d.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/plan/verify_2d.cpp

@@ -67,6 +67,24 @@ tsep::QueryOptions query_options(const tsep_query_options& o, int32_t part_count
   q.min_hands = o.min_hands == 1;
   require(o.reduction == 0 || o.reduction == 1, function, "options->reduction is neither 0 nor 1");
   q.reduction = o.reduction == 1;
+  constexpr tsep::SearchOrder kOrders[] = {
+      tsep::SearchOrder::kDepthFirst, tsep::SearchOrder::kNearCurrent,
+      tsep::SearchOrder::kNearInitial, tsep::SearchOrder::kCounters,
+      tsep::SearchOrder::kActiveParts};
+  require(o.order >= 0 && o.order < static_cast<int32_t>(std::size(kOrders)), function,
+          "options->order is not a TSEP_ORDER_* value");
+  q.order = kOrders[o.order];
+  constexpr tsep::DnodeReduction kReductions[] = {
+      tsep::DnodeReduction::kAuto, tsep::DnodeReduction::kNone, tsep::DnodeReduction::kTriples};
+  require(
+      o.dnode_reduction >= 0 && o.dnode_reduction < static_cast<int32_t>(std::size(kReductions)),
+      function, "options->dnode_reduction is not a TSEP_DNODE_REDUCTION_* value");
+  q.dnode_reduction = kReductions[o.dnode_reduction];
+  require(o.decouple == 0 || o.decouple == 1, function, "options->decouple is neither 0 nor 1");
+  q.decouple = o.decouple == 1;
+  require(o.difference_constraints == 0 || o.difference_constraints == 1, function,
+          "options->difference_constraints is neither 0 nor 1");
+  q.difference_constraints = o.difference_constraints == 1;
   require(o.fixed_count >= 0, function, "options->fixed_count is negative");
   require(o.fixed_count == 0 || o.fixed_parts != nullptr, function, "options->fixed_parts is NULL");
   for (int32_t k = 0; k < o.fixed_count; ++k) {
@@ -184,6 +202,10 @@ int32_t tsep_query_options_init(tsep_query_options* options, size_t struct_size)
     defaults.reduction = 1;
     defaults.progress = nullptr;
     defaults.progress_user_data = nullptr;
+    defaults.order = TSEP_ORDER_DEPTH_FIRST;
+    defaults.dnode_reduction = TSEP_DNODE_REDUCTION_AUTO;
+    defaults.decouple = 1;
+    defaults.difference_constraints = 1;
     std::memcpy(options, &defaults, std::min(struct_size, sizeof(tsep_query_options)));
     return TSEP_OK;
   });
@@ -222,6 +244,14 @@ int32_t tsep_assembly_check(tsep_result** out, const tsep_assembly* assembly,
       if (size < TSEP_FIELD_END(tsep_query_options, progress)) given.progress = nullptr;
       if (size < TSEP_FIELD_END(tsep_query_options, progress_user_data)) {
         given.progress_user_data = nullptr;
+      }
+      if (size < TSEP_FIELD_END(tsep_query_options, order)) given.order = defaults.order;
+      if (size < TSEP_FIELD_END(tsep_query_options, dnode_reduction)) {
+        given.dnode_reduction = defaults.dnode_reduction;
+      }
+      if (size < TSEP_FIELD_END(tsep_query_options, decouple)) given.decouple = defaults.decouple;
+      if (size < TSEP_FIELD_END(tsep_query_options, difference_constraints)) {
+        given.difference_constraints = defaults.difference_constraints;
       }
     }
     tsep::QueryOptions q = query_options(given, part_count, kFn);

@@ -45,9 +45,8 @@ QueryResult check_assembly(const Assembly& input, const QueryOptions& options) {
                            "' is not available yet (available: single, oneshot, sequence, "
                            "disassemble, expand)");
   }
-  if (options.query != Query::kSingle && options.target >= 0) {
-    throw UnsupportedError(std::string("a target part is not available yet with the ") +
-                           to_string(options.query) + " query");
+  if (options.query == Query::kOneshot && options.target >= 0) {
+    throw UnsupportedError("a target part is not available yet with the oneshot query");
   }
   switch (options.query) {
     case Query::kSingle:
@@ -57,7 +56,14 @@ QueryResult check_assembly(const Assembly& input, const QueryOptions& options) {
       r = detail::oneshot_2d(a, scene, options);
       break;
     case Query::kDisassemble:
-      r = detail::disassemble_2d(a, scene, options);
+      if (options.target >= 0) {
+        // With a target the question is that part alone: the sequence query that frees it.
+        QueryOptions sequence = options;
+        sequence.query = Query::kSequence;
+        r = detail::sequence_2d(a, scene, sequence);
+      } else {
+        r = detail::disassemble_2d(a, scene, options);
+      }
       break;
     default:
       r = detail::sequence_2d(a, scene, options);

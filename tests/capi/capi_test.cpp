@@ -1086,7 +1086,7 @@ TEST(AssemblyArguments, BadValuesAreInvalidArgument) {
   // Every options field is checked and named.
   const int32_t bad_part[1] = {2};
   const int32_t good_part[1] = {1};
-  std::vector<tsep_query_options> bad(11, query_options(TSEP_QUERY_SINGLE));
+  std::vector<tsep_query_options> bad(17, query_options(TSEP_QUERY_SINGLE));
   bad[0].query = 6;
   bad[1].query = -1;
   bad[2].tolerance = std::numeric_limits<double>::quiet_NaN();
@@ -1100,6 +1100,12 @@ TEST(AssemblyArguments, BadValuesAreInvalidArgument) {
   bad[9].fixed_parts = nullptr;
   bad[9].fixed_count = 1;
   bad[10].reduction = 2;
+  bad[11].order = 5;
+  bad[12].order = -1;
+  bad[13].dnode_reduction = 3;
+  bad[14].decouple = 2;
+  bad[15].difference_constraints = -1;
+  bad[16].dnode_reduction = -1;
   for (size_t k = 0; k < bad.size(); ++k) {
     SCOPED_TRACE(k);
     tsep_result* r = reinterpret_cast<tsep_result*>(context.get());
@@ -1142,6 +1148,10 @@ TEST(AssemblyArguments, QueryOptionsInitSetsSizeAndDefaults) {
   EXPECT_EQ(options.reduction, 1);
   EXPECT_EQ(options.progress, nullptr);
   EXPECT_EQ(options.progress_user_data, nullptr);
+  EXPECT_EQ(options.order, TSEP_ORDER_DEPTH_FIRST);
+  EXPECT_EQ(options.dnode_reduction, TSEP_DNODE_REDUCTION_AUTO);
+  EXPECT_EQ(options.decouple, 1);
+  EXPECT_EQ(options.difference_constraints, 1);
 
   // An older client's struct that ends after struct_size: nothing past it is written.
   struct {
@@ -1172,10 +1182,14 @@ TEST(AssemblyArguments, QueryOptionsStructSizeIsChecked) {
   // (reduction) are not read but take their defaults, whatever lies beyond the struct.
   options.struct_size = offsetof(tsep_query_options, fixed_count) + sizeof options.fixed_count;
   options.reduction = 7;
+  options.order = 99;  // beyond a first-version struct: never read
+  options.decouple = 99;
   ASSERT_EQ(tsep_assembly_check(&result, a.get(), &options), TSEP_OK);
   QueryResultPtr first_version(result);
   EXPECT_EQ(int_of(tsep_result_verdict, result), TSEP_VERDICT_SEPARABLE);
   options.reduction = 1;
+  options.order = TSEP_ORDER_DEPTH_FIRST;
+  options.decouple = 1;
   // A newer client's larger struct is accepted.
   options.struct_size = sizeof options + 64;
   ASSERT_EQ(tsep_assembly_check(&result, a.get(), &options), TSEP_OK);
@@ -1942,8 +1956,8 @@ int32_t log_progress(const tsep_progress* progress, void* user_data) {
   return 0;
 }
 
-// boxes_in_slots_4_closed: a sequence search of many seconds (thousands of D-nodes).
-const char* const kLongSearch = "boxes_in_slots_4_closed";
+// partition_22266: a sequence search of several seconds (thousands of D-nodes).
+const char* const kLongSearch = "partition_22266";
 
 void expect_calls_in_order(const ProgressLog& log) {
   for (size_t k = 0; k < log.calls.size(); ++k) {
@@ -2133,6 +2147,43 @@ TEST(AssemblyArguments, NodeAccessorsCheckTheirArguments) {
   EXPECT_EQ(int_of(tsep_result_node_count, single.get()), 0);
   info.struct_size = sizeof info;
   EXPECT_INVALID(tsep_result_node_info(&info, single.get(), 0));
+}
+
+// The search options reach the search: decoupling proves the 8 holes stuck in a few cells,
+// one search over all parts runs into the cell budget; every order, reduction and engine gives
+// the same verdict, with a verified plan.
+TEST(AssemblySearchOptions, ChangeTheWorkNotTheVerdict) {
+  ContextPtr context = make_context();
+  AssemblyPtr holes = load_example(context.get(), "boxes_in_slots_8_holes");
+  tsep_query_options o = query_options(TSEP_QUERY_SEQUENCE);
+  o.max_cells = 2000;
+  QueryResultPtr split = run_query(holes.get(), o);
+  EXPECT_EQ(int_of(tsep_result_verdict, split.get()), TSEP_VERDICT_NOT_SEPARABLE);
+  tsep_result_stats stats{};
+  stats.struct_size = sizeof stats;
+  ASSERT_EQ(tsep_result_get_stats(&stats, split.get()), TSEP_OK);
+  EXPECT_LT(stats.cells, 100);
+  o.decouple = 0;
+  QueryResultPtr whole = run_query(holes.get(), o);
+  EXPECT_EQ(int_of(tsep_result_verdict, whole.get()), TSEP_VERDICT_UNDECIDED);
+
+  AssemblyPtr lock = load_example(context.get(), "lock_bolt_removable");
+  for (int32_t order = TSEP_ORDER_DEPTH_FIRST; order <= TSEP_ORDER_ACTIVE; ++order) {
+    for (int32_t reduction :
+         {TSEP_DNODE_REDUCTION_AUTO, TSEP_DNODE_REDUCTION_NONE, TSEP_DNODE_REDUCTION_TRIPLES}) {
+      for (int32_t difference : {0, 1}) {
+        SCOPED_TRACE(std::to_string(order) + " " + std::to_string(reduction) + " " +
+                     std::to_string(difference));
+        tsep_query_options p = query_options(TSEP_QUERY_SEQUENCE);
+        p.order = order;
+        p.dnode_reduction = reduction;
+        p.difference_constraints = difference;
+        QueryResultPtr r = run_query(lock.get(), p);
+        EXPECT_EQ(int_of(tsep_result_verdict, r.get()), TSEP_VERDICT_SEPARABLE);
+        EXPECT_EQ(int_of(tsep_result_verified, r.get()), 1);
+      }
+    }
+  }
 }
 
 }  // namespace

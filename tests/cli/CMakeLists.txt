@@ -152,6 +152,35 @@ add_test(NAME cli.check.fixed_twice
           --query oneshot --fixed low --fixed high)
 add_test(NAME cli.check.target
   COMMAND ${_driver} check_run ${_tsep} 0 separable "${_table}" --query single --target block)
+# --target with sequences: freed from every other part, or proven stuck while others can leave.
+set(_lock "${_2d}/lock_bolt_removable.json")
+add_test(NAME cli.check.target_sequence
+  COMMAND ${_driver} check_run ${_tsep} 0 separable "${_lock}" --query sequence --target bolt)
+add_test(NAME cli.check.target_default_query
+  COMMAND ${_driver} check_run ${_tsep} 0 separable "${_lock}" --target bolt)
+add_test(NAME cli.check.target_expand
+  COMMAND ${_driver} check_run ${_tsep} 0 separable "${_lock}" --query expand --target bolt)
+add_test(NAME cli.check.target_sequence_stuck
+  COMMAND ${_driver} check_run ${_tsep} 1 not_separable "${_lock}" --query sequence --target lock)
+add_test(NAME cli.check.human.target_sequence_stuck
+  COMMAND ${_driver} check_human ${_tsep} 1
+          "not separable: no sequence of translations separates \"lock\" from the other parts (query sequence)"
+          "${_lock}" --target lock)
+# Search options change the work, never the verdict.
+set(_holes "${_2d}/boxes_in_slots_8_holes.json")
+add_test(NAME cli.check.decoupled
+  COMMAND ${_driver} check_run ${_tsep} 1 not_separable "${_holes}" --query sequence
+          --max-cells 2000)
+add_test(NAME cli.check.no_decouple_hits_the_budget
+  COMMAND ${_driver} check_run ${_tsep} 2 undecided "${_holes}" --query sequence
+          --max-cells 2000 --no-decouple)
+foreach(order IN ITEMS depth_first h h0 counters active)
+  add_test(NAME cli.check.order.${order}
+    COMMAND ${_driver} check_run ${_tsep} 0 separable "${_lock}" --query sequence --order ${order}
+            --dnode-reduction triples)
+endforeach()
+add_test(NAME cli.check.usage.unknown_order
+  COMMAND ${_driver} error ${_tsep} 64 "--order" check "${_lock}" --order widest)
 # Not available yet: refused with a usage error, never silently ignored.
 add_test(NAME cli.check.target_oneshot_unsupported
   COMMAND ${_driver} error ${_tsep} 64 "target part is not available yet" check "${_table}"
@@ -202,11 +231,11 @@ add_test(NAME cli.check.human.expand
 add_test(NAME cli.check.human.disassemble_undecided
   COMMAND ${_driver} check_human ${_tsep} 2
           "undecided: the cell budget (--max-cells) was used up (query disassemble)"
-          "${_2d}/boxes_in_slots_4_closed.json" --max-cells 20)
+          "${_2d}/partition_22266.json" --max-cells 20)
 
-# Progress on stderr when it is a terminal, and Ctrl-C: boxes_in_slots_4_closed searches for
-# many seconds (thousands of D-nodes).
-set(_long "${_2d}/boxes_in_slots_4_closed.json")
+# Progress on stderr when it is a terminal, and Ctrl-C: partition_22266 searches for several
+# seconds (thousands of D-nodes: every arrangement of the blocks).
+set(_long "${_2d}/partition_22266.json")
 add_test(NAME cli.check.progress_on_terminal
   COMMAND ${_driver} progress_pty ${_tsep} "${_long}" --query sequence --time-limit 0.7)
 foreach(query IN ITEMS sequence disassemble expand)

@@ -514,15 +514,21 @@ def cmd_check_run(tsep, exit_code, verdict, *args):
     doc = one_document(out, err, rc, exit_code)
     expect(doc["verdict"] == verdict, f"verdict {doc['verdict']!r}, expected {verdict!r}")
     query = option_values(list(args), "--query")
+    target = option_values(list(args), "--target")
     want_query = query[0] if query else "disassemble"  # CONTRACT.md section 3: the default
+    if target and want_query == "disassemble":
+        want_query = "sequence"  # docs/cli.md: with a target, the sequence that frees it
     expect(doc["query"] == want_query, f"query {doc['query']!r}, expected {want_query!r}")
     check_plan(args[0], doc, option_values(list(args), "--fixed"))
-    target = option_values(list(args), "--target")
-    if target and verdict == "separable":
+    if target and verdict == "separable" and want_query == "single":
         # Kept to what holds under every reading of --target: the target is among the movers.
         moves = doc["plan"]["steps"][0]["moves"]
         expect(any(m["part"] == target[0] for m in moves),
                f"the plan does not move the target {target[0]!r}")
+    elif target and verdict == "separable":
+        # Sequences: the target ends alone, apart from every other part (the plan was checked).
+        expect([target[0]] in doc["groups"],
+               f"the target {target[0]!r} is not a group of its own: {doc['groups']}")
 
 
 def cmd_check_human(tsep, exit_code, lines, *args):

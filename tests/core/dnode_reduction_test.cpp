@@ -16,38 +16,15 @@ namespace {
 
 using test::box;
 using test::make;
+using test::slots;
 
 QueryResult run(const Assembly& a, Query q, DnodeReduction red, double time_limit = 0.0) {
   QueryOptions o;
   o.query = q;
   o.dnode_reduction = red;
   o.time_limit = time_limit;
+  o.decouple = false;  // the reduction of one search over all parts (subproblems_test.cpp)
   return check_assembly(a, o);
-}
-
-// k boxes [3i+1, 3i+3] x [1, 3] in k slots of a fixed container, each slot exactly a box wide;
-// the slots open into a chamber of height `chamber` above them (0: no chamber, each box in its
-// own closed pocket), closed at the top, or open when `open`. The container is made of boxes
-// (floor, side walls, dividers, roof), so that the test's own box check sees all of it.
-Assembly slots(int k, double chamber, bool open) {
-  const double w = 3.0 * k + 1.0, top = 3.0 + chamber;
-  const double height = open ? top : top + 1.0;
-  Part frame;
-  frame.name = "frame";
-  frame.fixed = true;
-  auto wall = [&frame](double x0, double y0, double x1, double y1) {
-    frame.regions.push_back(box("", x0, y0, x1, y1).regions.front());
-  };
-  wall(0, 0, w, 1);
-  wall(0, 1, 1, height);
-  wall(w - 1, 1, w, height);
-  for (int i = 0; i + 1 < k; ++i) wall(3.0 * i + 3.0, 1, 3.0 * i + 4.0, 3);
-  if (!open) wall(1, top, w - 1, top + 1);
-  std::vector<Part> parts{frame};
-  for (int i = 0; i < k; ++i) {
-    parts.push_back(box("b" + std::to_string(i), 3.0 * i + 1.0, 1, 3.0 * i + 3.0, 3));
-  }
-  return make(parts);
 }
 
 // The test's own check of a separable answer's plan (the library's verifier passed already).

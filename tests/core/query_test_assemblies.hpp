@@ -124,4 +124,29 @@ inline std::string box_plan_problem(const Assembly& a, const Plan& plan,
   return "";
 }
 
+// k boxes [3i+1, 3i+3] x [1, 3] in k slots of a fixed container, each slot exactly a box wide;
+// the slots open into a chamber of height `chamber` above them (0: no chamber, each box in its
+// own closed pocket), closed at the top, or open when `open`. The container is made of boxes
+// (floor, side walls, dividers, roof), so that the test's own box check sees all of it.
+inline Assembly slots(int k, double chamber, bool open) {
+  const double w = 3.0 * k + 1.0, top = 3.0 + chamber;
+  const double height = open ? top : top + 1.0;
+  Part frame;
+  frame.name = "frame";
+  frame.fixed = true;
+  auto wall = [&frame](double x0, double y0, double x1, double y1) {
+    frame.regions.push_back(box("", x0, y0, x1, y1).regions.front());
+  };
+  wall(0, 0, w, 1);
+  wall(0, 1, 1, height);
+  wall(w - 1, 1, w, height);
+  for (int i = 0; i + 1 < k; ++i) wall(3.0 * i + 3.0, 1, 3.0 * i + 4.0, 3);
+  if (!open) wall(1, top, w - 1, top + 1);
+  std::vector<Part> parts{frame};
+  for (int i = 0; i < k; ++i) {
+    parts.push_back(box("b" + std::to_string(i), 3.0 * i + 1.0, 1, 3.0 * i + 3.0, 3));
+  }
+  return make(parts);
+}
+
 }  // namespace tsep::test

@@ -251,7 +251,27 @@ typedef struct tsep_query_options {
                                * (2.2.4), 0 off (for comparison); added in 0.2 */
   tsep_progress_callback progress; /* NULL (default): none; added in 0.2 */
   void* progress_user_data;        /* passed to progress as is (default NULL); added in 0.2 */
+  /* The sequence search (sequence, disassemble, expand; all added in 0.2, a client whose
+   * struct_size ends before one gets its default). Verdicts never depend on them; the counts,
+   * the time and the plan found do. */
+  int32_t order;                  /* TSEP_ORDER_*: expansion order (default depth first) */
+  int32_t dnode_reduction;        /* TSEP_DNODE_REDUCTION_* (default AUTO) */
+  int32_t decouple;               /* 1 (default): independent subproblems searched apart; 0 off */
+  int32_t difference_constraints; /* 1 (default): graph algorithms for axis-parallel parts; 0:
+                                   * always the simplex (for comparison) */
 } tsep_query_options;
+
+/* Expansion orders of the sequence search (3.5.1; docs/sequence.md). */
+#define TSEP_ORDER_DEPTH_FIRST 0 /* the new successors first, in the order found (Table 3.1) */
+#define TSEP_ORDER_H 1           /* successors by the length of the step to their door */
+#define TSEP_ORDER_H0 2          /* successors by their door's distance from the start */
+#define TSEP_ORDER_COUNTERS 3    /* floorgraph-node counters: the least visited D-node next */
+#define TSEP_ORDER_ACTIVE 4      /* fewest active parts: switches between active parts first */
+
+/* D-node reduction of the sequence search (3.4.4). */
+#define TSEP_DNODE_REDUCTION_AUTO 0    /* triples, unless the difference engine applies */
+#define TSEP_DNODE_REDUCTION_NONE 1    /* the basic algorithm (Table 3.1) */
+#define TSEP_DNODE_REDUCTION_TRIPLES 2 /* guards by triples (3.4.4.1, Table 3.3) */
 
 /* Fills *options with the defaults, as far as struct_size (the caller's sizeof) reaches; see
  * tsep_cell_options_init. */
@@ -268,7 +288,8 @@ typedef struct tsep_result tsep_result;
  * names every overlapping pair and by how much). TSEP_ERROR_UNSUPPORTED: a query or dimension
  * this version cannot answer yet (overlap, 3D; the message says which are available).
  * TSEP_ERROR_INVALID_ARGUMENT: an unknown query, a NaN or infinite tolerance or time limit, a
- * negative limit, a part index out of range, min_hands or reduction neither 0 nor 1.
+ * negative limit, a part index out of range, min_hands, reduction, decouple or
+ * difference_constraints neither 0 nor 1, an unknown order or dnode_reduction.
  * TSEP_ERROR_STRUCT_SIZE: options not initialised. TSEP_ERROR_INTERNAL: a plan failed its
  * independent exact verification (a bug), or a C++ exception left the progress callback. */
 TSEP_API int32_t tsep_assembly_check(tsep_result** out, const tsep_assembly* assembly,

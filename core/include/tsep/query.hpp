@@ -46,12 +46,37 @@ struct QueryStats {
   long dnode_entries = 0;
   long guard_tests = 0;
   long readded = 0;
+  // sequence: searches run on parts of the assembly by the decoupling of independent
+  // subproblems (3.5.3); 0 when the assembly was searched as one.
+  long subproblems = 0;
 };
 
 // D-node reduction of the sequence search (3.4.4): none (the basic algorithm of Table 3.1) or
 // triple-based guards with dynamic verification (Table 3.3, 3.4.4.1); auto: triples unless the
 // difference-constraint engine applies (measured in docs/bench-sequence.md).
 enum class DnodeReduction { kAuto, kNone, kTriples };
+
+// The order in which the sequence search expands its open D-nodes (3.5.1 A). Every order
+// expands the same reachable component (each D-node created is expanded once, all its
+// successors are tried), so verdicts never depend on it; only the counts and the plan found do.
+enum class SearchOrder {
+  kDepthFirst,   // the new successors first, in the order found (Table 3.1)
+  kNearCurrent,  // H: the successors first, the largest step first (the distance from the
+                 // point where the search entered the D-node to the door point of the successor)
+  kNearInitial,  // H0: the successors first, the door point farthest from the initial
+                 // placement first (Table 6.2, row S9)
+  kCounters,     // floorgraph-node counters (3.5.1, 3.5.3): the open D-node of smallest weight
+  kActiveParts,  // minimise the set of active parts (3.5.1): prefer switches between active parts
+};
+// The visited store of the sequence search (5.2): a hash table of packed tuples, or a trie.
+enum class VisitedStore { kHash, kTrie };
+
+// Names: "depth_first", "h", "h0", "counters", "active"; "hash", "trie". The parsers return
+// nullopt for other names.
+const char* to_string(SearchOrder o);
+const char* to_string(VisitedStore v);
+std::optional<SearchOrder> search_order_from_string(const std::string& name);
+std::optional<VisitedStore> visited_store_from_string(const std::string& name);
 
 struct QueryOptions {
   Query query = Query::kDisassemble;
@@ -63,9 +88,14 @@ struct QueryOptions {
   bool min_hands = false;        // oneshot: fewest distinct non-zero velocities
   bool reduction = true;         // oneshot: base-cell reduction of the disjunctions (2.2.4)
   DnodeReduction dnode_reduction = DnodeReduction::kAuto;  // sequence, disassemble, expand
+  SearchOrder order = SearchOrder::kDepthFirst;            // sequence, disassemble, expand
+  VisitedStore visited = VisitedStore::kHash;              // sequence, disassemble, expand
   // sequence: door and cell tests by graph algorithms when every row is a difference row
   // (axis-parallel parts, 5.3); false: always the simplex (for comparison).
   bool difference_constraints = true;
+  // sequence: split the search at a part that separates the others in the reduced initial
+  // D-node (independent subproblems, 3.5.3); false: one search over all parts (for comparison).
+  bool decouple = true;
   bool branch_and_bound = true;  // oneshot: false = test every cell of the disjunctive normal
                                  // form (the naive approach, for benchmarks only)
   // Called about every 0.2 s by long searches with the statistics so far (seconds set);

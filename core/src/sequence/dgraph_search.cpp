@@ -1,17 +1,58 @@
-// The D-graph search of Table 3.1 (basic incremental algorithm): depth first over D-nodes, door
-// tests by LP warm-started from the current D-node (5.3), the unboundedness test of Chapter 4 on
-// every new D-node, exact certificates for every verdict.
+// The D-graph search of Table 3.1 (basic incremental algorithm): depth first over D-nodes (or
+// in one of the orders of 3.5.1 A), door tests by LP warm-started from the current D-node (5.3),
+// the unboundedness test of Chapter 4 on every new D-node, exact certificates for every verdict,
+// the visited D-nodes in a hash table or a trie (5.2).
 #include "sequence/dgraph_search.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <deque>
+#include <queue>
 #include <unordered_map>
 
 #include "lp/linear_program.hpp"
 #include "sequence/difference_constraints.hpp"
+#include "sequence/target_direction.hpp"
+#include "sequence/visited_store.hpp"
 #include "tsep/error.hpp"
 #include "unbounded/double_direction.hpp"
+
+namespace tsep {
+
+const char* to_string(SearchOrder o) {
+  switch (o) {
+    case SearchOrder::kDepthFirst:
+      return "depth_first";
+    case SearchOrder::kNearCurrent:
+      return "h";
+    case SearchOrder::kNearInitial:
+      return "h0";
+    case SearchOrder::kCounters:
+      return "counters";
+    case SearchOrder::kActiveParts:
+      return "active";
+  }
+  return "depth_first";
+}
+
+const char* to_string(VisitedStore v) { return v == VisitedStore::kTrie ? "trie" : "hash"; }
+
+std::optional<SearchOrder> search_order_from_string(const std::string& name) {
+  for (SearchOrder o :
+       {SearchOrder::kDepthFirst, SearchOrder::kNearCurrent, SearchOrder::kNearInitial,
+        SearchOrder::kCounters, SearchOrder::kActiveParts}) {
+    if (name == to_string(o)) return o;
+  }
+  return std::nullopt;
+}
+
+std::optional<VisitedStore> visited_store_from_string(const std::string& name) {
+  if (name == "hash") return VisitedStore::kHash;
+  if (name == "trie") return VisitedStore::kTrie;
+  return std::nullopt;
+}
+
+}  // namespace tsep
 
 namespace tsep::detail {
 
@@ -45,24 +86,39 @@ LpSense sense_of(RowType t) {
   return t == RowType::kEqual ? LpSense::kEqual : LpSense::kGreaterEqual;
 }
 
+std::vector<double> doubles(const QVector& x) {
+  std::vector<double> d(x.size());
+  for (std::size_t k = 0; k < x.size(); ++k) d[k] = to_double(x[k]);
+  return d;
+}
+
 // The exact verdict behind a float solve: feasible (a rational witness), infeasible (an exact
-// Farkas certificate), else the exact simplex decides.
-bool decide_feasible(LinearProgram& lp, long& lp_solves) {
+// Farkas certificate), else the exact simplex decides. `point` (if given) gets the witness of a
+// feasible answer in doubles, for the search orders (never for a decision).
+bool decide_feasible(LinearProgram& lp, long& lp_solves, std::vector<double>* point = nullptr) {
   ++lp_solves;
   std::optional<QVector> witness;
   const LpStatus st = lp.confirm_feasible(lp.solve(), witness);
-  if (st == LpStatus::kOptimal) return true;
+  if (st == LpStatus::kOptimal) {
+    if (point != nullptr && witness) *point = doubles(*witness);
+    return true;
+  }
   if (st == LpStatus::kInfeasible && lp.exact_farkas()) return false;
   ++lp_solves;
-  return lp.solve_exact() == LpStatus::kOptimal;
+  if (lp.solve_exact() != LpStatus::kOptimal) return false;
+  if (point != nullptr) {
+    if (auto w = lp.exact_witness()) *point = doubles(*w);
+  }
+  return true;
 }
 
 // The rows of a D-node with door cells added and removed on top (checkpoint / rollback): the
 // LP facade, or for difference rows (axis-parallel parts, 5.3) the graph engine, whose verdicts
-// are exact by themselves (a witness, or a negative cycle).
+// are exact by themselves (a witness, or a negative cycle). With `points`, every feasible answer
+// also leaves its witness in point() (in doubles: the orders H and H0 rank door points).
 class DoorSystem {
  public:
-  DoorSystem(int n, int dim, bool difference) {
+  DoorSystem(int n, int dim, bool difference, bool points) : points_(points) {
     if (difference) {
       ds_.emplace(n, dim);
     } else {
@@ -85,19 +141,55 @@ class DoorSystem {
     }
   }
   bool feasible(long& lp_solves) {
-    if (ds_) return ds_->feasible();
-    return decide_feasible(*lp_, lp_solves);
+    if (ds_) {
+      if (!ds_->feasible()) return false;
+      if (points_) point_ = doubles(ds_->witness());
+      return true;
+    }
+    return decide_feasible(*lp_, lp_solves, points_ ? &point_ : nullptr);
   }
+  // The witness of the last feasible answer (points only).
+  const std::vector<double>& point() const { return point_; }
 
  private:
   std::optional<LinearProgram> lp_;
   std::optional<DifferenceSystem> ds_;
+  bool points_ = false;
+  std::vector<double> point_;
 };
+
+// Euclidean distance of a and b; an empty b is the origin (the initial placement).
+double distance(const std::vector<double>& a, const std::vector<double>& b) {
+  double s = 0.0;
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    const double d = a[k] - (k < b.size() ? b[k] : 0.0);
+    s += d * d;
+  }
+  return std::sqrt(s);
+}
+
+std::vector<int> cell_counts(const DgraphProblem& p) {
+  std::vector<int> c;
+  for (const EmbeddedFloorgraph& g : p.pairs) c.push_back(static_cast<int>(g.cells.size()));
+  return c;
+}
+
+// The visited-store report of this thread (take_visited_store_report).
+thread_local bool store_timing = false;
+thread_local VisitedStoreReport store_report;
+
+Clock::time_point store_clock() { return store_timing ? Clock::now() : Clock::time_point{}; }
+
+void store_time(Clock::time_point since) {
+  if (!store_timing) return;
+  store_report.seconds += std::chrono::duration<double>(Clock::now() - since).count();
+  ++store_report.operations;
+}
 
 class Search {
  public:
   Search(const DgraphProblem& p, const QueryOptions& o, Clock::time_point t0)
-      : p_(p), opt_(o), t0_(t0) {
+      : p_(p), opt_(o), t0_(t0), index_(o.visited, cell_counts(p)) {
     const int n = p.parts * p.dim;
     for (int q = 0; q < p.parts; ++q) {
       if (!p.fixed[q]) continue;
@@ -125,6 +217,33 @@ class Search {
                          (o.dnode_reduction == DnodeReduction::kAuto && !difference_);
     reduce_ = triples && p.reducible && p.parts >= 3 &&
               p.pairs.size() == static_cast<std::size_t>(p.parts) * (p.parts - 1) / 2;
+    order_ = o.order;
+    points_ = order_ == SearchOrder::kNearCurrent || order_ == SearchOrder::kNearInitial;
+    if (order_ == SearchOrder::kCounters) {
+      for (const EmbeddedFloorgraph& g : p.pairs) {
+        counter_first_.push_back(static_cast<int>(counters_.size()));
+        counters_.resize(counters_.size() + g.cells.size(), 0);
+      }
+    }
+    if (order_ == SearchOrder::kActiveParts) {
+      buckets_.resize(p.pairs.size() + 1);
+      active_.assign(p.parts, 0);
+    }
+  }
+
+  std::size_t store_bytes() const { return index_.bytes(); }
+
+  // The initial D-node reduced by triples (whatever options.dnode_reduction says): its present
+  // entries are the pairs whose constraints the initial placement needs (3.4.4.1, Fig. 6.10 b).
+  Tuple initial_reduced() {
+    Node n0;
+    for (const EmbeddedFloorgraph& g : p_.pairs) n0.tuple.push_back(g.initial);
+    n0.guard.assign(n0.tuple.size(), -1);
+    if (p_.reducible && p_.parts >= 3 &&
+        p_.pairs.size() == static_cast<std::size_t>(p_.parts) * (p_.parts - 1) / 2) {
+      reduce_pass(n0);
+    }
+    return n0.tuple;
   }
 
   DgraphResult run() {
@@ -141,13 +260,13 @@ class Search {
       if (finish(0)) return res_;
       unfinished_ = true;
     }
-    std::deque<int> list{0};
-    while (!list.empty()) {
+    open_push({0});
+    while (!open_empty()) {
       if (over_limit()) return limit();
-      const int s = list.front();
-      list.pop_front();
+      const int s = open_pop();
       const Node node = nodes_[s];  // copied: nodes_ grows below
       DoorSystem lp = door_system(node.tuple);
+      door_ = &lp;  // create() reads the door point of the successor from it (H, H0)
       std::vector<int> fresh;
       for (std::size_t q = 0; q < p_.pairs.size(); ++q) {
         if (node.tuple[q] < 0) continue;  // eliminated: no constraint to cross
@@ -159,8 +278,8 @@ class Search {
           if (done) return res_;
         }
       }
-      // The new successors go to the front, in the order found (depth first, Table 3.1).
-      list.insert(list.begin(), fresh.begin(), fresh.end());
+      door_ = nullptr;
+      open_push(fresh);
     }
     if (expand_) {
       // The whole reachable component is known: it is unbounded iff one of its cells is.
@@ -187,17 +306,143 @@ class Search {
     Tuple tuple;
     std::vector<int> guard;
     int pred = -1;
+    int switched = -1;  // the pair whose entry the step from pred switched (-1: the first)
   };
+
+  // The open D-nodes (created, not expanded yet) in the order of QueryOptions::order (3.5.1 A).
+  // Completeness does not depend on it: every D-node created is pushed once and expanded once
+  // with all its successors, so every order expands the same reachable component (without
+  // D-node reduction exactly the same D-nodes; with it, the reduced tuples may depend on the
+  // path, the region covered does not).
+  //
+  // kDepthFirst, H, H0: the successors of the D-node just expanded go to the front of the list
+  // (depth first, Table 3.1), in the order found or sorted by their key (largest first, stable).
+  // kCounters: the smallest weight first, the newest among equal weights; a weight is fixed when
+  // its D-node is created (the counters only grow, so re-evaluation would reorder the open set
+  // by how often its nodes were seen *since*, at the cost of a sweep per expansion; the weight
+  // at creation already says how novel the D-node was when found).
+  // kActiveParts: per switched pair a stack; see pop_active().
+  void open_push(const std::vector<int>& fresh) {
+    switch (order_) {
+      case SearchOrder::kDepthFirst:
+        list_.insert(list_.begin(), fresh.begin(), fresh.end());
+        return;
+      case SearchOrder::kNearCurrent:
+      case SearchOrder::kNearInitial: {
+        std::vector<int> sorted = fresh;
+        std::stable_sort(sorted.begin(), sorted.end(),
+                         [&](int a, int b) { return key_[a] > key_[b]; });
+        list_.insert(list_.begin(), sorted.begin(), sorted.end());
+        return;
+      }
+      case SearchOrder::kCounters:
+        for (int id : fresh) heap_.emplace(-weight_[id], id);
+        return;
+      case SearchOrder::kActiveParts:
+        for (int id : fresh) {
+          const int q = nodes_[id].switched;
+          buckets_[q < 0 ? buckets_.size() - 1 : static_cast<std::size_t>(q)].push_back(id);
+        }
+        open_count_ += static_cast<long>(fresh.size());
+        return;
+    }
+  }
+
+  bool open_empty() const {
+    switch (order_) {
+      case SearchOrder::kCounters:
+        return heap_.empty();
+      case SearchOrder::kActiveParts:
+        return open_count_ == 0;
+      default:
+        return list_.empty();
+    }
+  }
+
+  int open_pop() {
+    if (order_ == SearchOrder::kCounters) {
+      const int id = heap_.top().second;
+      heap_.pop();
+      return id;
+    }
+    if (order_ == SearchOrder::kActiveParts) return pop_active();
+    const int id = list_.front();
+    list_.pop_front();
+    return id;
+  }
+
+  // Minimising the set of active parts (3.5.1 A): the parts of the pairs switched by the
+  // D-nodes expanded so far are active. Next comes an open D-node whose switch joins two active
+  // parts; when there is none, one that joins an active part to the part linked to the most
+  // active parts by present entries (edges of the reduced D-node's graph), which becomes
+  // active; else any (the first steps). Ties: the newest D-node (depth first).
+  int pop_active() {
+    --open_count_;
+    std::vector<int>& first = buckets_.back();  // the initial D-node
+    if (!first.empty()) {
+      const int id = first.back();
+      first.pop_back();
+      return id;
+    }
+    int best = -1, best_class = 3, best_links = -1, best_id = -1;
+    for (std::size_t q = 0; q + 1 < buckets_.size(); ++q) {
+      if (buckets_[q].empty()) continue;
+      const EmbeddedFloorgraph& g = p_.pairs[q];
+      const int cls = (active_[g.i] ? 0 : 1) + (active_[g.j] ? 0 : 1);
+      const int id = buckets_[q].back();
+      int links = 0;
+      if (cls == 1) {
+        const int fresh_part = active_[g.i] ? g.j : g.i;
+        for (int a = 0; a < p_.parts; ++a) {
+          if (a == fresh_part || !active_[a]) continue;
+          const int pq = pair_of(fresh_part, a);
+          links += pq >= 0 && nodes_[id].tuple[pq] >= 0 ? 1 : 0;
+        }
+      }
+      if (cls < best_class || (cls == best_class && links > best_links) ||
+          (cls == best_class && links == best_links && id > best_id)) {
+        best = static_cast<int>(q), best_class = cls, best_links = links, best_id = id;
+      }
+    }
+    buckets_[best].pop_back();
+    active_[p_.pairs[best].i] = active_[p_.pairs[best].j] = 1;
+    return best_id;
+  }
+
+  // The ordering data of a D-node being created (H, H0: its door point; counters: its weight).
+  void rank(int id) {
+    const Node& n = nodes_[id];
+    if (points_) {
+      std::vector<double> at =
+          n.pred < 0 || door_ == nullptr ? std::vector<double>(dimension_, 0.0) : door_->point();
+      key_.push_back(order_ == SearchOrder::kNearInitial || n.pred < 0
+                         ? distance(at, {})
+                         : distance(at, entry_[n.pred]));
+      if (order_ == SearchOrder::kNearCurrent) entry_.push_back(std::move(at));
+    }
+    if (order_ == SearchOrder::kCounters) {
+      // Weight: how often the D-node's floorgraph nodes were seen in earlier D-nodes; then this
+      // one is counted.
+      long w = 0;
+      for (std::size_t q = 0; q < n.tuple.size(); ++q) {
+        if (n.tuple[q] >= 0) w += counters_[counter_first_[q] + n.tuple[q]]++;
+      }
+      weight_.push_back(w);
+    }
+  }
 
   int pair_of(int a, int b) const { return pair_of_[a * p_.parts + b]; }
 
   int add_node(Node n) {
     const int id = static_cast<int>(nodes_.size());
     for (int v : n.tuple) res_.stats.dnode_entries += v >= 0 ? 1 : 0;
-    index_.emplace(n.tuple, id);
+    const auto t = store_clock();
+    index_.insert(n.tuple, id);
+    store_time(t);
     nodes_.push_back(std::move(n));
     edges_.emplace_back();
     ++res_.stats.cells;
+    rank(id);
     return id;
   }
 
@@ -211,6 +456,7 @@ class Search {
     Node cand = node;
     cand.tuple[q] = next;
     cand.pred = s;
+    cand.switched = q;
     const EmbeddedFloorgraph& sw = p_.pairs[q];
     if (reduce_) {
       // Eliminated entries guarded by a handcuff that was switched: still guarded?
@@ -240,10 +486,12 @@ class Search {
 
   // A candidate already in the visited store: counted (V) and remembered as a D-graph edge.
   bool seen(int s, const Tuple& t) {
-    const auto it = index_.find(t);
-    if (it == index_.end()) return false;
+    const auto t0 = store_clock();
+    const int hit = index_.find(t);
+    store_time(t0);
+    if (hit < 0) return false;
     ++res_.stats.visited;
-    edges_[s].push_back(it->second);
+    edges_[s].push_back(hit);
     return true;
   }
 
@@ -422,7 +670,7 @@ class Search {
   }
 
   DoorSystem door_system(const Tuple& t) const {
-    DoorSystem d(dimension_, p_.dim, difference_);
+    DoorSystem d(dimension_, p_.dim, difference_, points_);
     d.add(rows_of(t));
     return d;
   }
@@ -449,7 +697,7 @@ class Search {
       }
       if (d->verdict != CellVerdict::kUnbounded) return false;
       res_.direction = d->direction;  // entries in {-1, 0, 1}: doubles
-      return true;
+      return target_free(cell);
     }
     UnboundedResult u = test_unboundedness_exact(cell, {});
     res_.stats.lp_solves += u.stats.lp_solves;
@@ -463,6 +711,16 @@ class Search {
     if (!all_doubles(res_.direction)) {
       if (auto d = double_direction(cell, res_.direction)) res_.direction = std::move(*d);
     }
+    return target_free(cell);
+  }
+
+  // With a target part, an unbounded cell ends the search only when the target can leave every
+  // other part in it (then res_.direction is such a direction).
+  bool target_free(const ExactCell& cell) {
+    if (p_.target < 0) return true;
+    auto d = target_direction(cell, p_.dim, p_.target, res_.direction, res_.stats.lp_solves);
+    if (!d) return false;
+    res_.direction = std::move(*d);
     return true;
   }
 
@@ -612,7 +870,7 @@ class Search {
   int dimension_ = 0;
   std::vector<ExactCellRow> fixed_rows_;
   std::vector<Node> nodes_;
-  std::unordered_map<Tuple, int, TupleHash> index_;
+  VisitedTuples index_;                  // tuple -> D-node id (5.2)
   std::vector<std::vector<int>> edges_;  // D-graph edges found (doors tested or visited hits)
   std::vector<int> pair_of_;             // parts (a, b) -> pair index
   bool reduce_ = false;
@@ -623,14 +881,46 @@ class Search {
   bool expand_ = false;      // Query::kExpand: the whole component first, cell tests after
   bool cancelled_ = false;
   double next_report_ = 0.2;
+
+  // The order (3.5.1 A) and its data.
+  SearchOrder order_ = SearchOrder::kDepthFirst;
+  std::deque<int> list_;                    // depth first, H, H0
+  bool points_ = false;                     // H, H0: door tests keep their witnesses
+  DoorSystem* door_ = nullptr;              // the door system of the D-node being expanded
+  std::vector<double> key_;                 // H, H0: per D-node, the distance ranked
+  std::vector<std::vector<double>> entry_;  // H: per D-node, the point the search entered it by
+  std::vector<long> counters_;              // counters: per floorgraph node (pair, cell)
+  std::vector<int> counter_first_;          // counters: index of each pair's first cell
+  std::vector<long> weight_;                // counters: per D-node, its weight at creation
+  std::priority_queue<std::pair<long, int>> heap_;  // counters: (-weight, id), largest first
+  std::vector<std::vector<int>> buckets_;  // active: open D-nodes by switched pair (+ the first)
+  std::vector<char> active_;               // active: per part
+  long open_count_ = 0;                    // active: open D-nodes
 };
 
 }  // namespace
 
+void time_visited_store(bool on) { store_timing = on; }
+
+VisitedStoreReport take_visited_store_report() {
+  const VisitedStoreReport r = store_report;
+  store_report = {};
+  return r;
+}
+
 DgraphResult search_dgraph(const DgraphProblem& problem, const QueryOptions& options,
                            std::chrono::steady_clock::time_point start) {
   Search s(problem, options, start);
-  return s.run();
+  DgraphResult r = s.run();
+  store_report.bytes = std::max(store_report.bytes, s.store_bytes());
+  return r;
+}
+
+std::vector<int> initial_dnode(const DgraphProblem& problem) {
+  QueryOptions options;
+  options.dnode_reduction = DnodeReduction::kTriples;
+  Search s(problem, options, std::chrono::steady_clock::now());
+  return s.initial_reduced();
 }
 
 }  // namespace tsep::detail

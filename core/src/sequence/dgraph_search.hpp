@@ -4,6 +4,7 @@
 #pragma once
 
 #include <chrono>
+#include <cstddef>
 #include <functional>
 #include <string>
 #include <vector>
@@ -39,6 +40,9 @@ struct DgraphProblem {
   // Whether `obstacle` describes exactly what the cells avoid (false with a contact tolerance:
   // the cells are then dilated); the D-node reduction needs it.
   bool reducible = true;
+  // --target: the search ends only at a D-node whose cell lets this part leave every other part
+  // (target_direction); -1: at the first unbounded one.
+  int target = -1;
 };
 
 struct DgraphResult {
@@ -64,7 +68,27 @@ struct DgraphResult {
 // integer linear algebra); when an unbounded D-node has no such plan (a door that is a single
 // non-dyadic point on every path found), the search goes on for another one, and InternalError
 // is thrown if it ends without a plan (never kNotSeparable: the component is unbounded).
+// QueryOptions::order chooses the order of expansion (3.5.1 A; the verdict never depends on
+// it), QueryOptions::visited the visited store (5.2).
 DgraphResult search_dgraph(const DgraphProblem& problem, const QueryOptions& options,
                            std::chrono::steady_clock::time_point start);
+
+// For bench/sequence (which declares these itself: the internal headers are not on its include
+// path). The visited stores of the searches on this thread since the previous take: the largest
+// number of bytes held at the end of a search, and, when timing is on (off by default: two clock
+// reads per operation), the seconds spent in lookups and insertions and their number.
+struct VisitedStoreReport {
+  std::size_t bytes = 0;
+  double seconds = 0.0;
+  long operations = 0;
+};
+void time_visited_store(bool on);
+VisitedStoreReport take_visited_store_report();
+
+// The initial D-node reduced by triples (3.4.4.1): one entry per pair, its initial floorgraph
+// cell, or -1 where the pair's constraints are implied by a guard's (the pair needs no edge in
+// the D-node's graph, Fig. 6.10 b). Without reduction (a tolerance, fewer than three parts)
+// every entry is present.
+std::vector<int> initial_dnode(const DgraphProblem& problem);
 
 }  // namespace tsep::detail

@@ -65,6 +65,8 @@ class Disassembler {
       n.groups = {parts};
       return n;
     }
+    // A cancel ends the whole disassembly, not only the group being searched.
+    if (cancelled_) return undecided(std::move(n), "cancelled");
     QueryOptions sub = opt_;
     sub.query = Query::kSequence;
     const double used = std::chrono::duration<double>(Clock::now() - t0_).count();
@@ -96,6 +98,7 @@ class Disassembler {
     stats = add(stats, r.stats);
     n.verdict = r.verdict;
     n.reason = r.reason;
+    cancelled_ = cancelled_ || r.reason == "cancelled";
     if (r.verdict != Verdict::kSeparable) return n;
     const std::string problem = verify_plan_2d(sc, r);
     if (!problem.empty()) {
@@ -144,6 +147,7 @@ class Disassembler {
   const QueryOptions& opt_;
   Clock::time_point t0_;
   std::vector<char> user_fixed_;
+  bool cancelled_ = false;
 };
 
 // separable: every leaf a single part; not_separable: some leaf stuck; else undecided (the

@@ -7,6 +7,7 @@
 #include "cspace/floorgraph_2d.hpp"
 #include "oneshot/scene_2d.hpp"
 #include "sequence/dgraph_search.hpp"
+#include "sequence/subproblems.hpp"
 #include "tsep/error.hpp"
 
 namespace tsep::detail {
@@ -47,6 +48,39 @@ EmbeddedFloorgraph embed_floorgraph(const PairSpace2& pr, const Floorgraph2& fg)
 }
 
 bool is_double(const Q& q) { return to_rational(to_double(q)) == q; }
+
+QPoint2 relative(const QVector& x, int i, int j) {
+  return {x[2 * i] - x[2 * j], x[2 * i + 1] - x[2 * j + 1]};
+}
+
+// The exact motion checks of the decoupling, on the pairs of the parts in `among`.
+SubproblemGeometry subproblem_geometry(const Scene2& sc) {
+  SubproblemGeometry g;
+  g.segment_free = [&sc](const QVector& from, const QVector& to, const std::vector<char>& among) {
+    for (const PairSpace2& pr : sc.pairs) {
+      if (!among[pr.i] || !among[pr.j]) continue;
+      if (!segment_avoids_obstacle(pr.obstacle, relative(from, pr.i, pr.j),
+                                   relative(to, pr.i, pr.j), sc.tolerance)) {
+        return false;
+      }
+    }
+    return true;
+  };
+  // Beyond T (apart_scale_2d) every pair with distinct velocities is past its obstacle; pairs
+  // with equal ones keep their relative position: the segment to T decides the whole ray.
+  g.ray_free = [g, &sc](const QVector& from, const QVector& dir, const std::vector<char>& among) {
+    std::vector<QPoint2> start(sc.k), vel(sc.k);
+    for (int p = 0; p < sc.k; ++p) {
+      start[p] = {from[2 * p], from[2 * p + 1]};
+      vel[p] = {dir[2 * p], dir[2 * p + 1]};
+    }
+    const Q scale = to_rational(apart_scale_2d(sc, start, vel));
+    QVector to = from;
+    for (std::size_t c = 0; c < to.size(); ++c) to[c] += scale * dir[c];
+    return g.segment_free(from, to, among);
+  };
+  return g;
+}
 
 }  // namespace
 
@@ -90,7 +124,14 @@ QueryResult sequence_2d(const Assembly& assembly, const Scene2& sc, const QueryO
     }
     return true;
   };
-  DgraphResult found = search_dgraph(problem, opt, t0);
+  problem.target = opt.target;
+  DgraphResult found;
+  if (opt.decouple && opt.query == Query::kSequence && opt.target < 0 && problem.reducible &&
+      sc.k >= 3) {
+    found = search_decoupled(problem, subproblem_geometry(sc), opt, t0);
+  } else {
+    found = search_dgraph(problem, opt, t0);
+  }
   res.stats = found.stats;
   if (found.status != DgraphResult::Status::kSeparable) {
     res.verdict =
