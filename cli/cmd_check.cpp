@@ -92,6 +92,32 @@ int32_t resolve_part(const tsep_assembly* assembly, const std::string& name, con
   return index;
 }
 
+// --before A:B: the colon that splits the text into two part names of the file (names may hold
+// colons themselves; exactly one split must name two parts).
+std::pair<int32_t, int32_t> resolve_pair(const tsep_assembly* assembly, const std::string& text,
+                                         const std::string& file) {
+  std::vector<std::pair<int32_t, int32_t>> found;
+  for (std::size_t at = text.find(':'); at != std::string::npos; at = text.find(':', at + 1)) {
+    int32_t a = -1, b = -1;
+    check(tsep_assembly_find_part(&a, assembly, text.substr(0, at).c_str()));
+    check(tsep_assembly_find_part(&b, assembly, text.substr(at + 1).c_str()));
+    if (a >= 0 && b >= 0) found.emplace_back(a, b);
+  }
+  // Appended piece by piece (GCC 12 warns falsely on the chained operator+ here).
+  std::string message = "--before: \"";
+  message += text;
+  if (found.size() != 1) {
+    message += "\" is not A:B with two part names of ";
+    message += file;
+    throw UsageError{message};
+  }
+  if (found.front().first == found.front().second) {
+    message += "\" names the same part twice";
+    throw UsageError{message};
+  }
+  return found.front();
+}
+
 std::vector<std::string> part_names(const tsep_assembly* assembly) {
   int32_t count = 0;
   check(tsep_assembly_part_count(&count, assembly));
@@ -110,7 +136,8 @@ std::string subject(const CheckCommandOptions& options) {
 }
 
 std::string not_separable_sentence(const std::string& query, const CheckCommandOptions& options) {
-  const std::string what = subject(options);
+  const std::string what =
+      subject(options) + (options.before.empty() ? "" : " in the order --before asks");
   if (query == "single") return "no single-handed translation separates " + what;
   if (query == "oneshot") return "no one-shot m-handed translation separates " + what;
   if (query == "disassemble") return "the assembly cannot be taken apart into single parts";
@@ -445,7 +472,8 @@ CLI::App* setup_check(CLI::App& app, CheckCommandOptions& options) {
       ->allow_extra_args(false)
       ->type_name("PART");
   cmd->add_option("--before", options.before,
-                  "Part A must be separated before B moves out (repeatable; not available yet)")
+                  "Part A must be separated before B moves out: B leaves the fixed parts' group "
+                  "only with A leaving alone (sequence, disassemble, expand; repeatable)")
       ->allow_extra_args(false)
       ->type_name("A:B");
   cmd->add_option("--plan-out", options.plan_out,
@@ -477,11 +505,6 @@ CLI::App* setup_check(CLI::App& app, CheckCommandOptions& options) {
 }
 
 int run_check(const CheckCommandOptions& options) {
-  // Refused before any work: the answer would not honour them.
-  if (!options.before.empty()) {
-    print_error("--before is not available yet (see 'tsep check --help')");
-    return kUsage;
-  }
   try {
     ContextPtr context = make_context();
 
@@ -514,6 +537,14 @@ int run_check(const CheckCommandOptions& options) {
     }
     query.fixed_parts = fixed.data();
     query.fixed_count = static_cast<int32_t>(fixed.size());
+    std::vector<int32_t> before;
+    for (const std::string& pair : options.before) {
+      const auto [a, b] = resolve_pair(assembly.get(), pair, options.file);
+      before.push_back(a);
+      before.push_back(b);
+    }
+    query.before_parts = before.data();
+    query.before_count = static_cast<int32_t>(before.size() / 2);
 
     // Only the searches (sequence, disassemble, expand) call the progress callback, so only
     // they take over Ctrl-C; single and oneshot end on it as any program does.

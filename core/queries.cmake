@@ -6,7 +6,7 @@ target_sources(tsep_core PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/src/sequence/dgraph_search.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/sequence/difference_constraints.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/sequence/visited_store.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/src/sequence/target_direction.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/sequence/goal_direction.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/sequence/subproblems.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/sequence/sequence_2d.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/sequence/disassemble_2d.cpp

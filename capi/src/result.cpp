@@ -85,6 +85,16 @@ tsep::QueryOptions query_options(const tsep_query_options& o, int32_t part_count
   require(o.difference_constraints == 0 || o.difference_constraints == 1, function,
           "options->difference_constraints is neither 0 nor 1");
   q.difference_constraints = o.difference_constraints == 1;
+  require(o.before_count >= 0, function, "options->before_count is negative");
+  require(o.before_count == 0 || o.before_parts != nullptr, function,
+          "options->before_parts is NULL");
+  for (int32_t k = 0; k < o.before_count; ++k) {
+    const int32_t a = o.before_parts[2 * k], b = o.before_parts[2 * k + 1];
+    require(a >= 0 && a < part_count && b >= 0 && b < part_count, function,
+            "options->before_parts holds an index outside [0, part count)");
+    require(a != b, function, "options->before_parts holds a pair of one part with itself");
+    q.before.emplace_back(a, b);
+  }
   require(o.fixed_count >= 0, function, "options->fixed_count is negative");
   require(o.fixed_count == 0 || o.fixed_parts != nullptr, function, "options->fixed_parts is NULL");
   for (int32_t k = 0; k < o.fixed_count; ++k) {
@@ -206,6 +216,8 @@ int32_t tsep_query_options_init(tsep_query_options* options, size_t struct_size)
     defaults.dnode_reduction = TSEP_DNODE_REDUCTION_AUTO;
     defaults.decouple = 1;
     defaults.difference_constraints = 1;
+    defaults.before_parts = nullptr;
+    defaults.before_count = 0;
     std::memcpy(options, &defaults, std::min(struct_size, sizeof(tsep_query_options)));
     return TSEP_OK;
   });
@@ -252,6 +264,10 @@ int32_t tsep_assembly_check(tsep_result** out, const tsep_assembly* assembly,
       if (size < TSEP_FIELD_END(tsep_query_options, decouple)) given.decouple = defaults.decouple;
       if (size < TSEP_FIELD_END(tsep_query_options, difference_constraints)) {
         given.difference_constraints = defaults.difference_constraints;
+      }
+      if (size < TSEP_FIELD_END(tsep_query_options, before_count)) {
+        given.before_parts = nullptr;
+        given.before_count = 0;
       }
     }
     tsep::QueryOptions q = query_options(given, part_count, kFn);

@@ -18,6 +18,13 @@ QueryResult check_assembly(const Assembly& input, const QueryOptions& options) {
   if (options.target >= static_cast<int>(a.parts.size())) {
     throw std::invalid_argument("target part out of range");
   }
+  for (const auto& [first, then] : options.before) {
+    const int k = static_cast<int>(a.parts.size());
+    if (first < 0 || first >= k || then < 0 || then >= k) {
+      throw std::invalid_argument("precedence constraint part out of range");
+    }
+    if (first == then) throw std::invalid_argument("precedence constraint of a part on itself");
+  }
   QueryResult r;
   if (a.parts.size() < 2 && options.query != Query::kOverlap) {
     // Nothing to separate: one part (or none) is trivially apart from the rest.
@@ -47,6 +54,12 @@ QueryResult check_assembly(const Assembly& input, const QueryOptions& options) {
   }
   if (options.query == Query::kOneshot && options.target >= 0) {
     throw UnsupportedError("a target part is not available yet with the oneshot query");
+  }
+  if ((options.query == Query::kSingle || options.query == Query::kOneshot) &&
+      !options.before.empty()) {
+    throw UnsupportedError(std::string("precedence constraints are not available with the ") +
+                           to_string(options.query) +
+                           " query (available: sequence, disassemble, expand)");
   }
   switch (options.query) {
     case Query::kSingle:

@@ -1106,6 +1106,15 @@ TEST(AssemblyArguments, BadValuesAreInvalidArgument) {
   bad[14].decouple = 2;
   bad[15].difference_constraints = -1;
   bad[16].dnode_reduction = -1;
+  const int32_t same_twice[2] = {1, 1};
+  const int32_t out_of_range[2] = {0, 2};
+  bad.resize(20, query_options(TSEP_QUERY_SEQUENCE));
+  bad[17].before_parts = same_twice;
+  bad[17].before_count = 1;
+  bad[18].before_parts = out_of_range;
+  bad[18].before_count = 1;
+  bad[19].before_parts = nullptr;
+  bad[19].before_count = 1;
   for (size_t k = 0; k < bad.size(); ++k) {
     SCOPED_TRACE(k);
     tsep_result* r = reinterpret_cast<tsep_result*>(context.get());
@@ -1152,6 +1161,8 @@ TEST(AssemblyArguments, QueryOptionsInitSetsSizeAndDefaults) {
   EXPECT_EQ(options.dnode_reduction, TSEP_DNODE_REDUCTION_AUTO);
   EXPECT_EQ(options.decouple, 1);
   EXPECT_EQ(options.difference_constraints, 1);
+  EXPECT_EQ(options.before_parts, nullptr);
+  EXPECT_EQ(options.before_count, 0);
 
   // An older client's struct that ends after struct_size: nothing past it is written.
   struct {
@@ -2184,6 +2195,28 @@ TEST(AssemblySearchOptions, ChangeTheWorkNotTheVerdict) {
       }
     }
   }
+}
+
+// Precedence: the lock can never leave, so "lock before bolt" keeps the bolt in; "bolt before
+// lock" lets the bolt leave alone; single refuses constraints it could not honour.
+TEST(AssemblySearchOptions, BeforeConstrainsTheOrder) {
+  ContextPtr context = make_context();
+  AssemblyPtr lock = load_example(context.get(), "lock_bolt_removable");  // container, lock, bolt
+  const int32_t lock_first[2] = {1, 2};
+  const int32_t bolt_first[2] = {2, 1};
+  tsep_query_options o = query_options(TSEP_QUERY_SEQUENCE);
+  o.before_parts = lock_first;
+  o.before_count = 1;
+  QueryResultPtr stuck = run_query(lock.get(), o);
+  EXPECT_EQ(int_of(tsep_result_verdict, stuck.get()), TSEP_VERDICT_NOT_SEPARABLE);
+  o.before_parts = bolt_first;
+  QueryResultPtr free = run_query(lock.get(), o);
+  EXPECT_EQ(int_of(tsep_result_verdict, free.get()), TSEP_VERDICT_SEPARABLE);
+  EXPECT_EQ(int_of(tsep_result_verified, free.get()), 1);
+  o.query = TSEP_QUERY_SINGLE;
+  tsep_result* r = nullptr;
+  EXPECT_EQ(tsep_assembly_check(&r, lock.get(), &o), TSEP_ERROR_UNSUPPORTED);
+  EXPECT_EQ(r, nullptr);
 }
 
 }  // namespace

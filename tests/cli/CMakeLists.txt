@@ -166,6 +166,25 @@ add_test(NAME cli.check.human.target_sequence_stuck
   COMMAND ${_driver} check_human ${_tsep} 1
           "not separable: no sequence of translations separates \"lock\" from the other parts (query sequence)"
           "${_lock}" --target lock)
+# --before A:B: B leaves the fixed parts' group only with A leaving alone.
+add_test(NAME cli.check.before_possible
+  COMMAND ${_driver} check_run ${_tsep} 0 separable "${_lock}" --query sequence --before bolt:lock)
+add_test(NAME cli.check.before_impossible
+  COMMAND ${_driver} check_run ${_tsep} 1 not_separable "${_lock}" --query sequence
+          --before lock:bolt)
+add_test(NAME cli.check.human.before_impossible
+  COMMAND ${_driver} check_human ${_tsep} 1
+          "not separable: no sequence of translations separates the assembly in the order --before asks (query sequence)"
+          "${_lock}" --query sequence --before lock:bolt)
+add_test(NAME cli.check.usage.before_same_part
+  COMMAND ${_driver} error ${_tsep} 64 "names the same part twice" check "${_lock}"
+          --before bolt:bolt)
+add_test(NAME cli.check.usage.before_not_a_pair
+  COMMAND ${_driver} error ${_tsep} 64 "is not A:B with two part names" check "${_lock}"
+          --before bolt)
+add_test(NAME cli.check.before_single_unsupported
+  COMMAND ${_driver} error ${_tsep} 64 "precedence constraints are not available with the single"
+          check "${_lock}" --query single --before bolt:lock)
 # Search options change the work, never the verdict.
 set(_holes "${_2d}/boxes_in_slots_8_holes.json")
 add_test(NAME cli.check.decoupled
@@ -295,9 +314,9 @@ add_test(NAME cli.check.usage.unknown_fixed
 add_test(NAME cli.check.usage.unknown_target
   COMMAND ${_driver} error ${_tsep} 64 "--target: no part named \"chair\"" check "${_table}"
           --query single --target chair)
-add_test(NAME cli.check.usage.before
-  COMMAND ${_driver} error ${_tsep} 64 "--before is not available yet" check "${_table}"
-          --query single --before block:table)
+add_test(NAME cli.check.usage.before_unknown_part
+  COMMAND ${_driver} error ${_tsep} 64 "is not A:B with two part names" check "${_table}"
+          --before block:chair)
 # --svg writes a drawing with one outline per part and frame and the verdict.
 add_test(NAME cli.check.svg
   COMMAND sh -c "rm -f two_hands.svg && \"$1\" check \"$2\" --query oneshot --svg two_hands.svg >/dev/null && grep -q '2 hands' two_hands.svg && test $(grep -c '<path d=' two_hands.svg) -eq 7"

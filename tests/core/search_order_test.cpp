@@ -119,7 +119,10 @@ TEST(SearchOrder, EveryOrderGivesTheSameVerdictOnExamples) {
       {"fig6_4c", Verdict::kSeparable},
       {"fig6_4d", Verdict::kNotSeparable},
       {"fig3_13", Verdict::kNotSeparable},
-      {"partition_13356", Verdict::kSeparable},
+      // partition_13356 takes a million door tests with the active-parts order: in
+      // NearCurrentAndNearInitialNeedFewerDoorTestsWhereMeasured and bench/sequence instead.
+      {"fig6_4b", Verdict::kSeparable},
+      {"fig6_4f_nocenter", Verdict::kSeparable},
       {"boxes_in_slots_3_closed", Verdict::kNotSeparable},
       {"boxes_in_slots_4", Verdict::kSeparable},
       {"random_boxes_4", Verdict::kSeparable},

@@ -5,8 +5,10 @@
 
 #include <algorithm>
 #include <array>
+#include <utility>
 
 #include "query_test_assemblies.hpp"
+#include "tsep/error.hpp"
 #include "tsep/query.hpp"
 
 namespace tsep {
@@ -233,6 +235,114 @@ TEST(Subproblems, TheExamplesKeepTheirVerdicts) {
     EXPECT_EQ(run(a, Query::kSequence, true).verdict, c.verdict) << c.file;
     EXPECT_EQ(run(a, Query::kSequence, false).verdict, c.verdict) << c.file;
   }
+}
+
+}  // namespace
+}  // namespace tsep
+
+namespace tsep {
+namespace {
+
+using test::box;
+using test::make;
+using test::slots;
+
+QueryResult run_before(const Assembly& a, Query q, std::vector<std::pair<int, int>> before) {
+  QueryOptions o;
+  o.query = q;
+  o.before = std::move(before);
+  return check_assembly(a, o);
+}
+
+// The base of a group: its fixed parts, else its first part (what the search holds still).
+int base_of(const Assembly& a, const std::vector<int>& parts) {
+  for (int p : parts) {
+    if (a.parts[p].fixed) return p;
+  }
+  return parts.front();
+}
+
+// Every split honours (A, B): when B's group is not the base group, A is a group of its own.
+void expect_order(const Assembly& a, const std::vector<int>& parts,
+                  const std::vector<std::vector<int>>& groups,
+                  const std::vector<std::pair<int, int>>& before) {
+  const int base = base_of(a, parts);
+  auto group_of = [&](int p) {
+    for (const auto& g : groups) {
+      if (std::find(g.begin(), g.end(), p) != g.end()) return g;
+    }
+    return std::vector<int>{};
+  };
+  for (const auto& [first, then] : before) {
+    if (std::find(parts.begin(), parts.end(), first) == parts.end() ||
+        std::find(parts.begin(), parts.end(), then) == parts.end()) {
+      continue;
+    }
+    const std::vector<int> g = group_of(then);
+    if (std::find(g.begin(), g.end(), base) != g.end()) continue;
+    EXPECT_EQ(group_of(first), std::vector<int>{first})
+        << a.parts[then].name << " left before " << a.parts[first].name;
+  }
+}
+
+void expect_tree_order(const Assembly& a, const DisassemblyNode& n,
+                       const std::vector<std::pair<int, int>>& before) {
+  if (n.verdict == Verdict::kSeparable && n.parts.size() > 1) {
+    expect_order(a, n.parts, n.groups, before);
+  }
+  for (const DisassemblyNode& c : n.children) expect_tree_order(a, c, before);
+}
+
+TEST(Before, TheSecondPartLeavesOnlyAfterTheFirst) {
+  // Two boxes in slots under a common chamber open at the top: each can leave first.
+  const Assembly a = slots(2, 2.0, true);
+  for (const std::pair<int, int> order : {std::pair{1, 2}, std::pair{2, 1}}) {
+    const QueryResult r = run_before(a, Query::kSequence, {order});
+    ASSERT_EQ(r.verdict, Verdict::kSeparable);
+    expect_order(a, {0, 1, 2}, r.groups, {order});
+    const QueryResult d = run_before(a, Query::kDisassemble, {order});
+    EXPECT_EQ(d.verdict, Verdict::kSeparable);
+    ASSERT_TRUE(d.disassembly.has_value());
+    expect_tree_order(a, *d.disassembly, {order});
+  }
+}
+
+TEST(Before, APartThatNeverLeavesHoldsTheOtherBack) {
+  // Pocket 1 open: b1 can leave, b0 cannot; "b0 before b1" leaves no way out at all.
+  Part frame;
+  frame.name = "frame";
+  frame.fixed = true;
+  for (const auto& [x0, y0, x1, y1] : std::vector<std::array<double, 4>>{{0, 0, 10, 1},
+                                                                         {0, 1, 1, 4},
+                                                                         {9, 1, 10, 4},
+                                                                         {3, 1, 4, 4},
+                                                                         {6, 1, 7, 4},
+                                                                         {1, 3, 3, 4},
+                                                                         {7, 3, 9, 4}}) {
+    frame.regions.push_back(box("", x0, y0, x1, y1).regions.front());
+  }
+  const Assembly p =
+      make({frame, box("b0", 1, 1, 3, 3), box("b1", 4, 1, 6, 3), box("b2", 7, 1, 9, 3)});
+  EXPECT_EQ(run_before(p, Query::kSequence, {}).verdict, Verdict::kSeparable);
+  EXPECT_EQ(run_before(p, Query::kSequence, {{1, 2}}).verdict, Verdict::kNotSeparable);
+  EXPECT_EQ(run_before(p, Query::kExpand, {{1, 2}}).verdict, Verdict::kNotSeparable);
+  // b1 before b0: b1 leaves alone first, as asked.
+  const QueryResult r = run_before(p, Query::kSequence, {{2, 1}});
+  ASSERT_EQ(r.verdict, Verdict::kSeparable);
+  expect_order(p, {0, 1, 2, 3}, r.groups, {{2, 1}});
+}
+
+TEST(Before, RefusedWhereItCannotBeHonoured) {
+  const Assembly a = slots(2, 2.0, true);
+  QueryOptions o;
+  o.query = Query::kSingle;
+  o.before = {{1, 2}};
+  EXPECT_THROW(check_assembly(a, o), UnsupportedError);
+  o.query = Query::kSequence;
+  o.before = {{1, 1}};
+  EXPECT_THROW(check_assembly(a, o), std::invalid_argument);
+  o.before = {{1, 7}};
+  EXPECT_THROW(check_assembly(a, o), std::invalid_argument);
 }
 
 }  // namespace

@@ -259,6 +259,11 @@ typedef struct tsep_query_options {
   int32_t decouple;               /* 1 (default): independent subproblems searched apart; 0 off */
   int32_t difference_constraints; /* 1 (default): graph algorithms for axis-parallel parts; 0:
                                    * always the simplex (for comparison) */
+  /* Precedence constraints (sequence, disassemble, expand; added in 0.2): before_count pairs
+   * (A, B) as before_parts[2k], before_parts[2k + 1], borrowed for the call: B may leave the
+   * group of the fixed parts only when A leaves it too, in a group of its own. Default none. */
+  const int32_t* before_parts;
+  int32_t before_count;
 } tsep_query_options;
 
 /* Expansion orders of the sequence search (3.5.1; docs/sequence.md). */
@@ -289,7 +294,8 @@ typedef struct tsep_result tsep_result;
  * this version cannot answer yet (overlap, 3D; the message says which are available).
  * TSEP_ERROR_INVALID_ARGUMENT: an unknown query, a NaN or infinite tolerance or time limit, a
  * negative limit, a part index out of range, min_hands, reduction, decouple or
- * difference_constraints neither 0 nor 1, an unknown order or dnode_reduction.
+ * difference_constraints neither 0 nor 1, an unknown order or dnode_reduction, a precedence
+ * pair with a part out of range or twice the same part.
  * TSEP_ERROR_STRUCT_SIZE: options not initialised. TSEP_ERROR_INTERNAL: a plan failed its
  * independent exact verification (a bug), or a C++ exception left the progress callback. */
 TSEP_API int32_t tsep_assembly_check(tsep_result** out, const tsep_assembly* assembly,

@@ -4,6 +4,7 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "tsep/assembly.hpp"
@@ -85,8 +86,12 @@ struct QueryOptions {
   long max_cells = 0;            // 0 = none
   std::vector<int> extra_fixed;  // parts held still in addition to the file's
   int target = -1;               // --target: only this part must come free
-  bool min_hands = false;        // oneshot: fewest distinct non-zero velocities
-  bool reduction = true;         // oneshot: base-cell reduction of the disjunctions (2.2.4)
+  // --before A:B (sequence, disassemble, expand): B may leave the group of the fixed parts
+  // (without fixed parts: of the first part) only when A leaves it too, in a group of its own
+  // (docs/sequence.md). Pairs of part indices (A, B), A != B.
+  std::vector<std::pair<int, int>> before;
+  bool min_hands = false;  // oneshot: fewest distinct non-zero velocities
+  bool reduction = true;   // oneshot: base-cell reduction of the disjunctions (2.2.4)
   DnodeReduction dnode_reduction = DnodeReduction::kAuto;  // sequence, disassemble, expand
   SearchOrder order = SearchOrder::kDepthFirst;            // sequence, disassemble, expand
   VisitedStore visited = VisitedStore::kHash;              // sequence, disassemble, expand

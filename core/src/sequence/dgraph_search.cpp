@@ -12,7 +12,7 @@
 
 #include "lp/linear_program.hpp"
 #include "sequence/difference_constraints.hpp"
-#include "sequence/target_direction.hpp"
+#include "sequence/goal_direction.hpp"
 #include "sequence/visited_store.hpp"
 #include "tsep/error.hpp"
 #include "unbounded/double_direction.hpp"
@@ -697,7 +697,7 @@ class Search {
       }
       if (d->verdict != CellVerdict::kUnbounded) return false;
       res_.direction = d->direction;  // entries in {-1, 0, 1}: doubles
-      return target_free(cell);
+      return goal_met(cell);
     }
     UnboundedResult u = test_unboundedness_exact(cell, {});
     res_.stats.lp_solves += u.stats.lp_solves;
@@ -711,14 +711,19 @@ class Search {
     if (!all_doubles(res_.direction)) {
       if (auto d = double_direction(cell, res_.direction)) res_.direction = std::move(*d);
     }
-    return target_free(cell);
+    return goal_met(cell);
   }
 
-  // With a target part, an unbounded cell ends the search only when the target can leave every
-  // other part in it (then res_.direction is such a direction).
-  bool target_free(const ExactCell& cell) {
-    if (p_.target < 0) return true;
-    auto d = target_direction(cell, p_.dim, p_.target, res_.direction, res_.stats.lp_solves);
+  // With a target part or precedence constraints, an unbounded cell ends the search only when
+  // its cone has a direction that takes the parts apart as asked (then res_.direction is one).
+  bool goal_met(const ExactCell& cell) {
+    if (p_.target < 0 && p_.before.empty()) return true;
+    GoalRequest request;
+    request.dim = p_.dim;
+    request.fixed = p_.fixed;
+    request.target = p_.target;
+    request.before = p_.before;
+    auto d = goal_direction(cell, request, res_.direction, res_.stats.lp_solves);
     if (!d) return false;
     res_.direction = std::move(*d);
     return true;

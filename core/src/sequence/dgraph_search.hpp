@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <functional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "tsep/query.hpp"
@@ -41,8 +42,11 @@ struct DgraphProblem {
   // the cells are then dilated); the D-node reduction needs it.
   bool reducible = true;
   // --target: the search ends only at a D-node whose cell lets this part leave every other part
-  // (target_direction); -1: at the first unbounded one.
+  // (goal_direction); -1: at the first unbounded one.
   int target = -1;
+  // --before (A, B): only splits in which B stays with the fixed parts, or A leaves in a group of
+  // its own, end the search (goal_direction).
+  std::vector<std::pair<int, int>> before;
 };
 
 struct DgraphResult {

@@ -1,5 +1,6 @@
 // Complete disassembly of 2D assemblies (query disassemble): the sequence query, then the same
 // recursively on every group it leaves, each from the placement the plan left it in.
+#include <algorithm>
 #include <chrono>
 #include <string>
 
@@ -69,6 +70,16 @@ class Disassembler {
     if (cancelled_) return undecided(std::move(n), "cancelled");
     QueryOptions sub = opt_;
     sub.query = Query::kSequence;
+    // The precedence constraints between parts of this group, in its own numbering.
+    sub.before.clear();
+    for (const auto& [first, then] : opt_.before) {
+      const auto a = std::find(parts.begin(), parts.end(), first);
+      const auto b = std::find(parts.begin(), parts.end(), then);
+      if (a != parts.end() && b != parts.end()) {
+        sub.before.emplace_back(static_cast<int>(a - parts.begin()),
+                                static_cast<int>(b - parts.begin()));
+      }
+    }
     const double used = std::chrono::duration<double>(Clock::now() - t0_).count();
     if (opt_.time_limit > 0.0) {
       if (used >= opt_.time_limit) return undecided(std::move(n), "time_limit");

@@ -125,9 +125,10 @@ QueryResult sequence_2d(const Assembly& assembly, const Scene2& sc, const QueryO
     return true;
   };
   problem.target = opt.target;
+  problem.before = opt.before;
   DgraphResult found;
-  if (opt.decouple && opt.query == Query::kSequence && opt.target < 0 && problem.reducible &&
-      sc.k >= 3) {
+  if (opt.decouple && opt.query == Query::kSequence && opt.target < 0 && opt.before.empty() &&
+      problem.reducible && sc.k >= 3) {
     found = search_decoupled(problem, subproblem_geometry(sc), opt, t0);
   } else {
     found = search_dgraph(problem, opt, t0);

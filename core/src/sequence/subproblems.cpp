@@ -211,6 +211,9 @@ DgraphProblem restrict_problem(const DgraphProblem& p, const std::vector<int>& p
   std::vector<int> local(p.parts, -1);
   for (std::size_t a = 0; a < parts.size(); ++a) local[parts[a]] = static_cast<int>(a);
   if (p.target >= 0) sub.target = local[p.target];
+  for (const auto& [a, b] : p.before) {
+    if (local[a] >= 0 && local[b] >= 0) sub.before.emplace_back(local[a], local[b]);
+  }
   bool any_fixed = false;
   for (int q : parts) {
     sub.fixed.push_back(p.fixed[q]);
