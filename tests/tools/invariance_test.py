@@ -513,12 +513,10 @@ def moving_parts(doc):
 
 # Known bugs, reported as such (not hidden, not counted as failures) until fixed: (example,
 # transform label, query, text of the error). Each is listed in the summary.
-KNOWN_BUGS = [
-    # The 3-4-5 rotation turns the lock's zero-clearance channel into a slanted segment that the
-    # floorgraph's slab lines cut at x = 20, where the only door of the plan is one point with
-    # y = 80/3: no plan in doubles exists through it (exit 70). Issue 4 note.
-    ("lock_bolt_removable", "rotscale", "sequence", "no plan with waypoints representable"),
-]
+# (file, transform, query, text of the error): failures reported, not counted. Empty: the
+# 3-4-5 rotation of lock_bolt_removable (a slanted zero-clearance channel cut at a non-dyadic
+# point) is planned through a grid point of the next cell now.
+KNOWN_BUGS = []
 
 
 def known_bug(case, query, run):

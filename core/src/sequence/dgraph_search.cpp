@@ -813,6 +813,12 @@ class Search {
           }
         }
       }
+      // A lower-dimensional next cell (a slanted zero-clearance channel cut at a non-dyadic
+      // point): a grid point exactly on its implicit equalities, reached straight from `prev`.
+      if (auto q = grid_point(next, *exact, 40, &res_.stats.lp_solves);
+          q && on_grid(*q) && p_.segment_free(prev, *q)) {
+        return q;
+      }
     }
     return std::nullopt;
   }
