@@ -175,7 +175,10 @@ std::string stats_line(const tsep_result* result) {
   return "stats: cells " + std::to_string(stats.cells) + ", door tests " +
          std::to_string(stats.door_tests) + ", visited " + std::to_string(stats.visited) +
          ", unboundedness tests " + std::to_string(stats.unboundedness_tests) + ", lp solves " +
-         std::to_string(stats.lp_solves) + ", time " + ms(stats.seconds) + "\n";
+         std::to_string(stats.lp_solves) + ", time " + ms(stats.seconds) + "\n" +
+         (stats.subproblems > 0 ? "independent subproblems searched apart: " +
+                                      std::to_string(stats.subproblems) + "\n"
+                                : "");
 }
 
 // One node of the disassembly tree and, indented below it, its plan and its children (preorder).

@@ -584,6 +584,7 @@ int32_t tsep_result_get_stats(tsep_result_stats* out, const tsep_result* result)
     if (size >= TSEP_FIELD_END(tsep_result_stats, disjunctions)) out->disjunctions = s.disjunctions;
     if (size >= TSEP_FIELD_END(tsep_result_stats, disjunctions_left))
       out->disjunctions_left = s.disjunctions_left;
+    if (size >= TSEP_FIELD_END(tsep_result_stats, subproblems)) out->subproblems = s.subproblems;
     return TSEP_OK;
   });
 }

@@ -2174,9 +2174,12 @@ TEST(AssemblySearchOptions, ChangeTheWorkNotTheVerdict) {
   stats.struct_size = sizeof stats;
   ASSERT_EQ(tsep_result_get_stats(&stats, split.get()), TSEP_OK);
   EXPECT_LT(stats.cells, 100);
+  EXPECT_EQ(stats.subproblems, 8);  // one per hole: {container, box}
   o.decouple = 0;
   QueryResultPtr whole = run_query(holes.get(), o);
   EXPECT_EQ(int_of(tsep_result_verdict, whole.get()), TSEP_VERDICT_UNDECIDED);
+  ASSERT_EQ(tsep_result_get_stats(&stats, whole.get()), TSEP_OK);
+  EXPECT_EQ(stats.subproblems, 0);
 
   AssemblyPtr lock = load_example(context.get(), "lock_bolt_removable");
   for (int32_t order = TSEP_ORDER_DEPTH_FIRST; order <= TSEP_ORDER_ACTIVE; ++order) {

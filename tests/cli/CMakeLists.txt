@@ -190,6 +190,10 @@ set(_holes "${_2d}/boxes_in_slots_8_holes.json")
 add_test(NAME cli.check.decoupled
   COMMAND ${_driver} check_run ${_tsep} 1 not_separable "${_holes}" --query sequence
           --max-cells 2000)
+add_test(NAME cli.check.human.decoupled
+  COMMAND ${_driver} check_human ${_tsep} 1
+          "independent subproblems searched apart: 8|not separable: no sequence of translations separates the assembly (query sequence)"
+          "${_holes}" --query sequence)
 add_test(NAME cli.check.no_decouple_hits_the_budget
   COMMAND ${_driver} check_run ${_tsep} 2 undecided "${_holes}" --query sequence
           --max-cells 2000 --no-decouple)

@@ -406,6 +406,8 @@ typedef struct tsep_result_stats {
   double seconds;              /* wall time of the query */
   int64_t disjunctions;        /* oneshot: pairs needing a disjunction (initially separated) */
   int64_t disjunctions_left;   /* oneshot: of those, left after the base-cell reduction */
+  int64_t subproblems; /* sequence: searches on parts of the assembly (independent subproblems,
+                        * 3.5.3); 0 when searched as one; added in 0.2 */
 } tsep_result_stats;
 
 /* Fills the fields of *out that fit in out->struct_size (which the caller sets); zeros where
