@@ -296,7 +296,7 @@ void expect_tree_order(const Assembly& a, const DisassemblyNode& n,
 TEST(Before, TheSecondPartLeavesOnlyAfterTheFirst) {
   // Two boxes in slots under a common chamber open at the top: each can leave first.
   const Assembly a = slots(2, 2.0, true);
-  for (const std::pair<int, int> order : {std::pair{1, 2}, std::pair{2, 1}}) {
+  for (const std::pair<int, int>& order : {std::pair{1, 2}, std::pair{2, 1}}) {
     const QueryResult r = run_before(a, Query::kSequence, {order});
     ASSERT_EQ(r.verdict, Verdict::kSeparable);
     expect_order(a, {0, 1, 2}, r.groups, {order});
