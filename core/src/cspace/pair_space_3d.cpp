@@ -1,0 +1,98 @@
+// Pairwise configuration obstacles of 3D parts (2.2.7, 5.1) in exact rational arithmetic.
+//
+// CO(i,j) = P_j (+) (-P_i) is kept as the union of the convex pieces A (+) (-B) over the convex
+// pieces A of P_j and B of P_i; for convex polytopes A (+) (-B) = conv{a - b : a, b vertices},
+// whose exact hull comes from geometry/convex_pieces_3d.cpp (the CGAL unit), so this file
+// includes no CGAL. As in 2D, the forbidden placements are the union of the open pieces.
+#include "cspace/pair_space_3d.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <optional>
+#include <utility>
+
+#include "tsep/error.hpp"
+
+namespace tsep::detail {
+namespace {
+
+Q dot3(const QPoint3& a, const QPoint3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+
+}  // namespace
+
+ObstaclePiece3 obstacle_piece_3d(const ConvexPolyhedron3& a, const ConvexPolyhedron3& b) {
+  std::vector<QPoint3> diffs;
+  diffs.reserve(a.vertices.size() * b.vertices.size());
+  for (const QPoint3& p : a.vertices)
+    for (const QPoint3& q : b.vertices) diffs.push_back({p.x - q.x, p.y - q.y, p.z - q.z});
+  std::optional<ConvexPolyhedron3> hull = convex_hull_3d(diffs);
+  // A and B have volume, so does their Minkowski sum.
+  if (!hull) throw InternalError("obstacle_piece_3d: Minkowski sum without volume");
+  return {std::move(hull->vertices), std::move(hull->normals), std::move(hull->offsets)};
+}
+
+PairSpace3 build_pair_space_3d(int i, int j, const std::vector<ConvexPolyhedron3>& pieces_i,
+                               const std::vector<ConvexPolyhedron3>& pieces_j) {
+  PairSpace3 out;
+  out.i = i;
+  out.j = j;
+  out.pieces_i = static_cast<int>(pieces_i.size());
+  out.pieces_j = static_cast<int>(pieces_j.size());
+  out.obstacle.reserve(pieces_i.size() * pieces_j.size());
+  for (const ConvexPolyhedron3& a : pieces_j) {
+    for (const ConvexPolyhedron3& b : pieces_i) {
+      out.obstacle.push_back(obstacle_piece_3d(a, b));
+      const ObstaclePiece3& piece = out.obstacle.back();
+      // The origin (x = 0: the initial placement) strictly inside: a_k . 0 = 0 < c_k for all k.
+      const bool inside = std::all_of(piece.offsets.begin(), piece.offsets.end(),
+                                      [](const Q& c) { return sgn(c) > 0; });
+      if (!inside) continue;
+      out.overlapping = true;
+      // Depth: the distance from the origin to the nearest facet plane, min c_k / |a_k|.
+      double depth = std::numeric_limits<double>::infinity();
+      for (std::size_t k = 0; k < piece.normals.size(); ++k) {
+        const QPoint3& n = piece.normals[k];
+        const double norm = std::hypot(to_double(n.x), to_double(n.y), to_double(n.z));
+        depth = std::min(depth, to_double(piece.offsets[k]) / norm);
+      }
+      out.overlap_depth = std::max(out.overlap_depth, depth);
+    }
+  }
+  return out;
+}
+
+bool segment_avoids_obstacle_3d(const std::vector<ObstaclePiece3>& obstacle, const QPoint3& start,
+                                const QPoint3& end) {
+  const QPoint3 d{end.x - start.x, end.y - start.y, end.z - start.z};
+  for (const ObstaclePiece3& piece : obstacle) {
+    // {t in [0,1] : a_k.(s + t d) < c_k for all k} is empty iff the open interval (lo, hi) cut
+    // out by the strict constraints misses [0, 1]; stop at the first constraint that empties it.
+    bool empty = false, has_lo = false, has_hi = false;
+    Q lo, hi;
+    for (std::size_t k = 0; k < piece.normals.size() && !empty; ++k) {
+      const QPoint3& a = piece.normals[k];
+      const Q rhs = piece.offsets[k] - dot3(a, start);
+      const Q slope = dot3(a, d);
+      const int s = sgn(slope);
+      if (s == 0) {
+        empty = sgn(rhs) <= 0;  // 0 < rhs needed for every t
+        continue;
+      }
+      Q bound = rhs / slope;
+      if (s > 0) {
+        if (!has_hi || bound < hi) hi = std::move(bound);
+        has_hi = true;
+      } else {
+        if (!has_lo || bound > lo) lo = std::move(bound);
+        has_lo = true;
+      }
+      empty = (has_lo && lo >= 1) || (has_hi && hi <= 0) || (has_lo && has_hi && lo >= hi);
+    }
+    if (empty) continue;
+    return false;  // a t in [0,1] strictly inside every constraint
+  }
+  return true;
+}
+
+}  // namespace tsep::detail

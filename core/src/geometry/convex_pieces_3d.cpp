@@ -1,0 +1,178 @@
+// Convex pieces of 3D parts and exact 3D convex hulls. The only CGAL translation unit of the 3D
+// pipeline so far (TOOLCHAIN.md: convex_hull_3 costs about 16 s to compile), so nothing else
+// includes these headers; pair_space_3d.cpp calls convex_hull_3d for its Minkowski pieces.
+//
+// Exactness: the hull runs on Simple_cartesian<mpq_class>, so every predicate is exact on the
+// exact input (Minkowski differences of doubles are not doubles, which rules out Epick).
+// The facet planes are then recomputed here in Q from three hull vertices of each triangle,
+// scaled to primitive integer normals, and coplanar triangles merge by equal normals (distinct
+// facets of a convex polytope have distinct outward normals). The inputs here are small (tens
+// of points), so the unfiltered rational kernel costs little.
+#include "geometry/convex_pieces_3d.hpp"
+
+// clang-format off
+#include <CGAL/gmpxx.h>
+// clang-format on
+#include <CGAL/Simple_cartesian.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/convex_hull_3.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <map>
+#include <string>
+#include <utility>
+
+#include "tsep/error.hpp"
+
+namespace tsep::detail {
+namespace {
+
+using Kernel = CGAL::Simple_cartesian<mpq_class>;
+using Point = Kernel::Point_3;
+using Mesh = CGAL::Surface_mesh<Point>;
+
+QPoint3 sub(const QPoint3& a, const QPoint3& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
+QPoint3 cross(const QPoint3& a, const QPoint3& b) {
+  return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
+}
+Q dot3(const QPoint3& a, const QPoint3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+bool is_zero(const QPoint3& a) { return sgn(a.x) == 0 && sgn(a.y) == 0 && sgn(a.z) == 0; }
+
+using Key = std::array<Q, 3>;
+Key key(const QPoint3& p) { return {p.x, p.y, p.z}; }
+QPoint3 point(const Key& k) { return {k[0], k[1], k[2]}; }
+
+QPoint3 primitive(const QPoint3& d) {
+  const QVector v = primitive_integer_vector({d.x, d.y, d.z});
+  return {v[0], v[1], v[2]};
+}
+
+QPoint3 exact(const Vec3& v, const std::string& what) {
+  if (!std::isfinite(v.x) || !std::isfinite(v.y) || !std::isfinite(v.z))
+    throw BadInputError(what + " has a coordinate that is not finite");
+  return {to_rational(v.x), to_rational(v.y), to_rational(v.z)};
+}
+
+}  // namespace
+
+std::optional<ConvexPolyhedron3> convex_hull_3d(const std::vector<QPoint3>& points) {
+  std::vector<Key> pts;
+  pts.reserve(points.size());
+  for (const QPoint3& p : points) pts.push_back(key(p));
+  std::sort(pts.begin(), pts.end());
+  pts.erase(std::unique(pts.begin(), pts.end()), pts.end());
+  // Four affinely independent points (exact), else no volume. Their centroid is strictly inside
+  // the hull and orients the facet normals, whatever orientation CGAL's triangles have.
+  std::vector<QPoint3> q;
+  q.reserve(pts.size());
+  for (const Key& k : pts) q.push_back(point(k));
+  if (q.size() < 4) return std::nullopt;
+  std::size_t i1 = 1, i2, i3;
+  for (i2 = 2; i2 < q.size(); ++i2)
+    if (!is_zero(cross(sub(q[i1], q[0]), sub(q[i2], q[0])))) break;
+  if (i2 == q.size()) return std::nullopt;
+  const QPoint3 n012 = cross(sub(q[i1], q[0]), sub(q[i2], q[0]));
+  for (i3 = 2; i3 < q.size(); ++i3)
+    if (sgn(dot3(n012, sub(q[i3], q[0]))) != 0) break;
+  if (i3 == q.size()) return std::nullopt;
+  const QPoint3 inner{(q[0].x + q[i1].x + q[i2].x + q[i3].x) / 4,
+                      (q[0].y + q[i1].y + q[i2].y + q[i3].y) / 4,
+                      (q[0].z + q[i1].z + q[i2].z + q[i3].z) / 4};
+
+  std::vector<Point> cgal_points;
+  cgal_points.reserve(q.size());
+  for (const QPoint3& p : q) cgal_points.emplace_back(p.x, p.y, p.z);
+  Mesh mesh;
+  CGAL::convex_hull_3(cgal_points.begin(), cgal_points.end(), mesh);
+
+  std::map<Key, Q> facets;  // primitive outward normal -> offset
+  std::vector<QPoint3> hull_points;
+  for (Mesh::Vertex_index v : mesh.vertices()) {
+    const Point& p = mesh.point(v);
+    hull_points.push_back({p.x(), p.y(), p.z()});
+  }
+  for (Mesh::Face_index f : mesh.faces()) {
+    std::vector<QPoint3> tri;
+    for (Mesh::Vertex_index v : mesh.vertices_around_face(mesh.halfedge(f))) {
+      const Point& p = mesh.point(v);
+      tri.push_back({p.x(), p.y(), p.z()});
+    }
+    if (tri.size() != 3) throw InternalError("convex_hull_3d: hull face is not a triangle");
+    QPoint3 n = cross(sub(tri[1], tri[0]), sub(tri[2], tri[0]));
+    if (is_zero(n)) throw InternalError("convex_hull_3d: degenerate hull triangle");
+    n = primitive(n);
+    Q c = dot3(n, tri[0]);
+    const int side = cmp(dot3(n, inner), c);
+    if (side == 0) throw InternalError("convex_hull_3d: interior point on a hull facet");
+    if (side > 0) {  // the centroid must satisfy n.x < c: flip
+      n = {-n.x, -n.y, -n.z};
+      c = -c;
+    }
+    auto [it, inserted] = facets.emplace(key(n), c);
+    if (!inserted && it->second != c) throw InternalError("convex_hull_3d: parallel facets");
+  }
+
+  ConvexPolyhedron3 out;
+  for (const auto& [n, c] : facets) {
+    out.normals.push_back(point(n));
+    out.offsets.push_back(c);
+  }
+  // Extreme points lie on at least three facets; a point inside an edge lies on two, inside a
+  // facet on one (CGAL may keep such coplanar points as mesh vertices).
+  std::vector<Key> vertices;
+  for (const QPoint3& p : hull_points) {
+    int on = 0;
+    for (std::size_t k = 0; k < out.normals.size(); ++k) {
+      const int s = cmp(dot3(out.normals[k], p), out.offsets[k]);
+      if (s > 0) throw InternalError("convex_hull_3d: hull vertex outside a facet");
+      on += s == 0 ? 1 : 0;
+    }
+    if (on >= 3) vertices.push_back(key(p));
+  }
+  std::sort(vertices.begin(), vertices.end());
+  vertices.erase(std::unique(vertices.begin(), vertices.end()), vertices.end());
+  for (const Key& k : vertices) out.vertices.push_back(point(k));
+  return out;
+}
+
+std::vector<ConvexPolyhedron3> convex_pieces_3d(const Part& part) {
+  const std::string name = "part '" + part.name + "'";
+  std::vector<ConvexPolyhedron3> out;
+  auto add = [&](const std::vector<QPoint3>& points, const std::string& what) {
+    std::optional<ConvexPolyhedron3> hull = convex_hull_3d(points);
+    if (!hull)
+      throw BadInputError(name + ": " + what + " has no volume (its vertices are coplanar)");
+    out.push_back(std::move(*hull));
+  };
+  switch (part.kind) {
+    case GeometryKind::kMesh:
+      throw UnsupportedError(name + ": 3D meshes need the convex decomposition, not available yet");
+    case GeometryKind::kBoxes:
+      for (std::size_t b = 0; b < part.boxes3.size(); ++b) {
+        const std::string what = "box " + std::to_string(b);
+        const std::string full = name + ": " + what;
+        const QPoint3 lo = exact(part.boxes3[b].min, full), hi = exact(part.boxes3[b].max, full);
+        std::vector<QPoint3> corners;
+        for (int c = 0; c < 8; ++c)
+          corners.push_back({(c & 1) ? hi.x : lo.x, (c & 2) ? hi.y : lo.y, (c & 4) ? hi.z : lo.z});
+        add(corners, what);
+      }
+      break;
+    case GeometryKind::kConvexPieces:
+      for (std::size_t k = 0; k < part.convex_pieces.size(); ++k) {
+        const std::string what = "convex piece " + std::to_string(k);
+        std::vector<QPoint3> points;
+        for (const Vec3& v : part.convex_pieces[k].vertices)
+          points.push_back(exact(v, name + ": " + what));
+        add(points, what);
+      }
+      break;
+    case GeometryKind::kPolygons:
+      throw BadInputError(name + " has 2D geometry, not a 3D mesh, boxes or convex pieces");
+  }
+  return out;
+}
+
+}  // namespace tsep::detail

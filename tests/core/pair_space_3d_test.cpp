@@ -1,0 +1,338 @@
+#include "cspace/pair_space_3d.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <random>
+#include <set>
+#include <string>
+
+#include "geometry/convex_pieces_3d.hpp"
+#include "tsep/error.hpp"
+
+namespace tsep::detail {
+namespace {
+
+Part box_part(std::vector<Box3> boxes, std::string name = "p") {
+  Part p;
+  p.name = std::move(name);
+  p.kind = GeometryKind::kBoxes;
+  p.boxes3 = std::move(boxes);
+  return p;
+}
+
+Part pieces_part(std::vector<ConvexPiece3> pieces, std::string name = "p") {
+  Part p;
+  p.name = std::move(name);
+  p.kind = GeometryKind::kConvexPieces;
+  p.convex_pieces = std::move(pieces);
+  return p;
+}
+
+Box3 box(double x0, double y0, double z0, double x1, double y1, double z1) {
+  return {{x0, y0, z0}, {x1, y1, z1}};
+}
+
+const ConvexPiece3 kTetra{{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}}};
+
+// Part i moves relative to the fixed part j.
+PairSpace3 pair_of(const Part& i, const Part& j) {
+  return build_pair_space_3d(0, 1, convex_pieces_3d(i), convex_pieces_3d(j));
+}
+
+QPoint3 qp(long x, long y, long z) { return {Q(x), Q(y), Q(z)}; }
+Q dot3(const QPoint3& a, const QPoint3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+QPoint3 cross(const QPoint3& a, const QPoint3& b) {
+  return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
+}
+QPoint3 sub(const QPoint3& a, const QPoint3& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
+using Key = std::array<Q, 3>;
+Key key(const QPoint3& p) { return {p.x, p.y, p.z}; }
+
+// Independent facet normals of conv(points) by brute force: every plane through three
+// non-collinear points with all points on one side, normal made primitive and outward.
+std::set<Key> brute_force_facets(const std::vector<QPoint3>& pts) {
+  std::set<Key> out;
+  const std::size_t n = pts.size();
+  for (std::size_t a = 0; a < n; ++a)
+    for (std::size_t b = a + 1; b < n; ++b)
+      for (std::size_t c = b + 1; c < n; ++c) {
+        QPoint3 nrm = cross(sub(pts[b], pts[a]), sub(pts[c], pts[a]));
+        if (sgn(nrm.x) == 0 && sgn(nrm.y) == 0 && sgn(nrm.z) == 0) continue;
+        const Q off = dot3(nrm, pts[a]);
+        int above = 0, below = 0;
+        for (const QPoint3& p : pts) {
+          const int s = cmp(dot3(nrm, p), off);
+          above += s > 0;
+          below += s < 0;
+        }
+        if (above > 0 && below > 0) continue;
+        if (above > 0) nrm = {-nrm.x, -nrm.y, -nrm.z};
+        const QVector v = primitive_integer_vector({nrm.x, nrm.y, nrm.z});
+        out.insert({v[0], v[1], v[2]});
+      }
+  return out;
+}
+
+TEST(ConvexPieces3, BoxHasSixFacetsAndEightVertices) {
+  const auto pieces = convex_pieces_3d(box_part({box(0, 0, 0, 1, 2, 3)}));
+  ASSERT_EQ(pieces.size(), 1u);
+  EXPECT_EQ(pieces[0].vertices.size(), 8u);
+  ASSERT_EQ(pieces[0].normals.size(), 6u);
+  for (std::size_t k = 0; k < 6; ++k) {
+    const QPoint3& n = pieces[0].normals[k];
+    EXPECT_EQ(abs(n.x) + abs(n.y) + abs(n.z), 1);  // a unit axis vector
+    // Upper faces at 1, 2, 3; lower faces at 0.
+    const Q expected = sgn(n.x + n.y + n.z) > 0 ? Q(n.x + 2 * n.y + 3 * n.z) : Q(0);
+    EXPECT_EQ(pieces[0].offsets[k], expected);
+  }
+}
+
+TEST(ConvexPieces3, HullDropsInteriorAndCoplanarPoints) {
+  // The cube's corners plus its centre, face centres and edge midpoints: still 8 vertices.
+  ConvexPiece3 piece;
+  for (int x = 0; x <= 2; ++x)
+    for (int y = 0; y <= 2; ++y)
+      for (int z = 0; z <= 2; ++z) piece.vertices.push_back({double(x), double(y), double(z)});
+  const auto pieces = convex_pieces_3d(pieces_part({piece}));
+  ASSERT_EQ(pieces.size(), 1u);
+  EXPECT_EQ(pieces[0].vertices.size(), 8u);
+  EXPECT_EQ(pieces[0].normals.size(), 6u);
+}
+
+TEST(ConvexPieces3, TwoBoxesGiveTwoPieces) {
+  const auto pieces = convex_pieces_3d(box_part({box(0, 0, 0, 1, 1, 1), box(1, 0, 0, 3, 1, 1)}));
+  ASSERT_EQ(pieces.size(), 2u);
+  EXPECT_EQ(pieces[1].vertices.size(), 8u);
+  EXPECT_EQ(pieces[1].normals.size(), 6u);
+}
+
+TEST(ConvexPieces3, FlatPiecesAreBadInputNamingThePart) {
+  try {
+    convex_pieces_3d(box_part({box(0, 0, 0, 1, 1, 1), box(0, 0, 0, 1, 1, 0)}, "lid"));
+    FAIL() << "flat box accepted";
+  } catch (const BadInputError& e) {
+    EXPECT_NE(std::string(e.what()).find("'lid'"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("box 1"), std::string::npos) << e.what();
+  }
+  const ConvexPiece3 square{{{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0.5, 0.5, 0}}};
+  try {
+    convex_pieces_3d(pieces_part({kTetra, kTetra, square}, "plate"));
+    FAIL() << "coplanar piece accepted";
+  } catch (const BadInputError& e) {
+    EXPECT_NE(std::string(e.what()).find("'plate'"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("convex piece 2"), std::string::npos) << e.what();
+  }
+  const ConvexPiece3 collinear{{{0, 0, 0}, {1, 1, 1}, {2, 2, 2}, {3, 3, 3}}};
+  EXPECT_THROW(convex_pieces_3d(pieces_part({collinear})), BadInputError);
+}
+
+TEST(ConvexPieces3, MeshIsUnsupported) {
+  Part p;
+  p.name = "m";
+  p.kind = GeometryKind::kMesh;
+  p.mesh.vertices = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  p.mesh.triangles = {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}};
+  EXPECT_THROW(convex_pieces_3d(p), UnsupportedError);
+}
+
+TEST(PairSpace3, TwoUnitCubesGiveTheBoxMinusOneToOne) {
+  // Part i at [0,1]^3, part j at [0,1]^3 as well: CO = [0,1]^3 (+) -[0,1]^3 = [-1,1]^3.
+  const PairSpace3 ps =
+      pair_of(box_part({box(0, 0, 0, 1, 1, 1)}), box_part({box(0, 0, 0, 1, 1, 1)}));
+  ASSERT_EQ(ps.obstacle.size(), 1u);
+  const ObstaclePiece3& piece = ps.obstacle[0];
+  ASSERT_EQ(piece.vertices.size(), 8u);
+  for (const QPoint3& v : piece.vertices) {
+    EXPECT_EQ(abs(v.x), 1);
+    EXPECT_EQ(abs(v.y), 1);
+    EXPECT_EQ(abs(v.z), 1);
+  }
+  ASSERT_EQ(piece.normals.size(), 6u);
+  std::set<Key> normals;
+  for (std::size_t k = 0; k < 6; ++k) {
+    normals.insert(key(piece.normals[k]));
+    EXPECT_EQ(piece.offsets[k], 1);
+  }
+  EXPECT_EQ(normals.size(), 6u);
+  EXPECT_TRUE(normals.count(key(qp(0, 0, -1))));
+  EXPECT_TRUE(normals.count(key(qp(1, 0, 0))));
+  // Same placement: overlapping by the half-width 1.
+  EXPECT_TRUE(ps.overlapping);
+  EXPECT_DOUBLE_EQ(ps.overlap_depth, 1.0);
+}
+
+TEST(PairSpace3, CubeAndTetrahedronMatchBruteForceHull) {
+  const Part cube = box_part({box(2, 0, 0, 3, 1, 1)});
+  const Part tetra = pieces_part({kTetra});
+  const PairSpace3 ps = pair_of(tetra, cube);  // tetra moves, cube is the frame
+  ASSERT_EQ(ps.obstacle.size(), 1u);
+  const ObstaclePiece3& piece = ps.obstacle[0];
+  std::vector<QPoint3> diffs;
+  const auto cube_pieces = convex_pieces_3d(cube), tetra_pieces = convex_pieces_3d(tetra);
+  for (const QPoint3& a : cube_pieces[0].vertices)
+    for (const QPoint3& b : tetra_pieces[0].vertices) diffs.push_back(sub(a, b));
+  ASSERT_EQ(diffs.size(), 32u);
+  // Every vertex difference satisfies every facet, and each facet is tight at >= 3 of them.
+  for (std::size_t k = 0; k < piece.normals.size(); ++k) {
+    int tight = 0;
+    for (const QPoint3& d : diffs) {
+      const int s = cmp(dot3(piece.normals[k], d), piece.offsets[k]);
+      EXPECT_LE(s, 0);
+      tight += s == 0;
+    }
+    EXPECT_GE(tight, 3);
+  }
+  std::set<Key> normals;
+  for (const QPoint3& n : piece.normals) normals.insert(key(n));
+  EXPECT_EQ(normals.size(), piece.normals.size());  // each facet once
+  EXPECT_EQ(normals, brute_force_facets(diffs));
+  // More than the cube's 6 facets and the slanted one: edge-edge facets appear too.
+  EXPECT_EQ(piece.normals.size(), brute_force_facets(diffs).size());
+  // 6 cube + (-1,-1,-1) + (-1,-1,0), (-1,0,-1), (0,-1,-1) (checked by hand with a separate
+  // script as well).
+  EXPECT_EQ(piece.normals.size(), 10u);
+  // Vertices: the extreme differences, each tight on >= 3 facets, all among the differences.
+  for (const QPoint3& v : piece.vertices) {
+    EXPECT_NE(std::find_if(diffs.begin(), diffs.end(),
+                           [&](const QPoint3& d) { return key(d) == key(v); }),
+              diffs.end());
+  }
+  EXPECT_FALSE(ps.overlapping);  // disjoint parts (the cube starts at x = 2)
+  EXPECT_EQ(ps.overlap_depth, 0.0);
+}
+
+TEST(PairSpace3, PiecesOfBothPartsMultiply) {
+  const PairSpace3 ps = pair_of(box_part({box(0, 0, 0, 1, 1, 1), box(1, 0, 0, 2, 1, 1)}),
+                                box_part({box(5, 0, 0, 6, 1, 1)}));
+  EXPECT_EQ(ps.pieces_i, 2);
+  EXPECT_EQ(ps.pieces_j, 1);
+  EXPECT_EQ(ps.obstacle.size(), 2u);
+  EXPECT_FALSE(ps.overlapping);
+}
+
+TEST(PairSpace3, OverlapDepth) {
+  // [0,4]^3 against [3,5] x [1,3] x [1,3]: CO = [3,5]x[1,3]x[1,3] (+) [-4,0]^3 =
+  // [-1,5] x [-3,3] x [-3,3]; the origin is 1 from the x = -1 face.
+  const PairSpace3 ps =
+      pair_of(box_part({box(0, 0, 0, 4, 4, 4)}), box_part({box(3, 1, 1, 5, 3, 3)}));
+  EXPECT_TRUE(ps.overlapping);
+  EXPECT_DOUBLE_EQ(ps.overlap_depth, 1.0);
+  // A tetrahedron with a small box at its corner: the slanted and edge-edge facets count with
+  // the lengths of their normals.
+  const PairSpace3 pt = pair_of(pieces_part({kTetra}), box_part({box(0, 0, 0, 0.5, 0.5, 0.5)}));
+  // CO = [0,.5]^3 (+) -T: x,y,z <= 0.5 (depth 0.5), x,y,z >= -1, x+y+z >= -1 (1/sqrt 3) and
+  // edge-edge facets such as x+y <= 1 (1/sqrt 2): the depth is 0.5.
+  EXPECT_TRUE(pt.overlapping);
+  double expected = 1e300;
+  for (std::size_t k = 0; k < pt.obstacle[0].normals.size(); ++k) {
+    const QPoint3& n = pt.obstacle[0].normals[k];
+    expected =
+        std::min(expected, to_double(pt.obstacle[0].offsets[k]) / std::sqrt(to_double(dot3(n, n))));
+  }
+  EXPECT_DOUBLE_EQ(pt.overlap_depth, expected);
+  EXPECT_DOUBLE_EQ(pt.overlap_depth, 0.5);
+}
+
+TEST(PairSpace3, TouchingIsNotOverlapping) {
+  // Face contact, edge contact, vertex contact.
+  for (const Box3& b : {box(1, 0, 0, 2, 1, 1), box(1, 1, 0, 2, 2, 1), box(1, 1, 1, 2, 2, 2)}) {
+    const PairSpace3 ps = pair_of(box_part({box(0, 0, 0, 1, 1, 1)}), box_part({b}));
+    EXPECT_FALSE(ps.overlapping);
+    EXPECT_EQ(ps.overlap_depth, 0.0);
+  }
+  // The tetrahedron against its mirror image across x + y + z = 1: they share that face.
+  const PairSpace3 ps =
+      pair_of(pieces_part({kTetra}),
+              pieces_part({ConvexPiece3{{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {1, 1, 1}}}}));
+  EXPECT_FALSE(ps.overlapping);
+}
+
+// Independent segment test for boxes: the open Minkowski box (lo, hi) meets the segment
+// s + t d, t in [0,1], iff the open t-intervals of the three axes and [0,1] intersect.
+bool segment_hits_open_box(const QPoint3& lo, const QPoint3& hi, const QPoint3& s,
+                           const QPoint3& e) {
+  Q t_lo = 0, t_hi = 1;  // running intersection; open on a side once an axis bounds it
+  bool open_lo = false, open_hi = false;
+  const Q ls[3] = {lo.x, lo.y, lo.z}, hs[3] = {hi.x, hi.y, hi.z};
+  const Q ss[3] = {s.x, s.y, s.z}, es[3] = {e.x, e.y, e.z};
+  for (int a = 0; a < 3; ++a) {
+    const Q d = es[a] - ss[a];
+    if (sgn(d) == 0) {
+      if (!(ls[a] < ss[a] && ss[a] < hs[a])) return false;
+      continue;
+    }
+    Q t0 = (ls[a] - ss[a]) / d, t1 = (hs[a] - ss[a]) / d;
+    if (t0 > t1) std::swap(t0, t1);
+    if (t0 >= t_lo) t_lo = t0, open_lo = true;
+    if (t1 <= t_hi) t_hi = t1, open_hi = true;
+  }
+  return (open_lo || open_hi) ? t_lo < t_hi : t_lo <= t_hi;
+}
+
+TEST(PairSpace3, SegmentAvoidsObstacleMatchesBoxCheck) {
+  std::mt19937 rng(20240611);
+  std::uniform_int_distribution<int> coord(-3, 3), size(1, 3), pt(-5, 5);
+  int hits = 0, misses = 0, touches = 0;
+  for (int round = 0; round < 40; ++round) {
+    std::vector<Box3> bi, bj;
+    for (int n = 1 + round % 2; n > 0; --n) {
+      const int x = coord(rng), y = coord(rng), z = coord(rng);
+      bi.push_back(box(x, y, z, x + size(rng), y + size(rng), z + size(rng)));
+    }
+    const int x = coord(rng), y = coord(rng), z = coord(rng);
+    bj.push_back(box(x, y, z, x + size(rng), y + size(rng), z + size(rng)));
+    const PairSpace3 ps = pair_of(box_part(bi), box_part(bj));
+    ASSERT_EQ(ps.obstacle.size(), bi.size());
+    for (int seg = 0; seg < 10; ++seg) {
+      const QPoint3 s = qp(pt(rng), pt(rng), pt(rng));
+      // Every third segment is degenerate in some axis (lies in an axis plane): many of those
+      // slide along faces or edges of the Minkowski boxes.
+      QPoint3 e = qp(pt(rng), pt(rng), pt(rng));
+      if (seg % 3 == 0) e.x = s.x;
+      if (seg % 6 == 0) e.y = s.y;
+      bool hit = false, closed_hit = false;
+      for (std::size_t b = 0; b < bi.size(); ++b) {
+        // CO piece of box B (moving) and A (frame): [A.min - B.max, A.max - B.min].
+        const Box3& A = bj[0];
+        const Box3& B = bi[b];
+        const QPoint3 lo{Q(A.min.x - B.max.x), Q(A.min.y - B.max.y), Q(A.min.z - B.max.z)};
+        const QPoint3 hi{Q(A.max.x - B.min.x), Q(A.max.y - B.min.y), Q(A.max.z - B.min.z)};
+        hit = hit || segment_hits_open_box(lo, hi, s, e);
+        // The closed box, by slightly growing it: hits it but not the open one = touching.
+        const Q eps(1, 1000);
+        closed_hit =
+            closed_hit || segment_hits_open_box({lo.x - eps, lo.y - eps, lo.z - eps},
+                                                {hi.x + eps, hi.y + eps, hi.z + eps}, s, e);
+      }
+      EXPECT_EQ(segment_avoids_obstacle_3d(ps.obstacle, s, e), !hit);
+      hits += hit;
+      misses += !hit;
+      touches += !hit && closed_hit;
+    }
+  }
+  EXPECT_GT(hits, 50);
+  EXPECT_GT(misses, 50);
+  EXPECT_GT(touches, 5);  // grazing segments were exercised
+}
+
+TEST(PairSpace3, SegmentsTouchingFacesEdgesAndVerticesAvoid) {
+  const PairSpace3 ps =
+      pair_of(box_part({box(0, 0, 0, 1, 1, 1)}), box_part({box(0, 0, 0, 1, 1, 1)}));
+  const auto& co = ps.obstacle;                                              // [-1,1]^3
+  EXPECT_TRUE(segment_avoids_obstacle_3d(co, qp(1, -3, 0), qp(1, 3, 0)));    // along a face
+  EXPECT_TRUE(segment_avoids_obstacle_3d(co, qp(1, 1, -3), qp(1, 1, 3)));    // along an edge
+  EXPECT_TRUE(segment_avoids_obstacle_3d(co, qp(3, 3, -1), qp(-1, -1, 3)));  // through an edge
+  EXPECT_TRUE(segment_avoids_obstacle_3d(co, qp(2, 2, 2), qp(1, 1, 1)));     // ends at a vertex
+  EXPECT_TRUE(segment_avoids_obstacle_3d(co, qp(0, 0, 1), qp(0, 0, 5)));     // leaves from a face
+  EXPECT_TRUE(segment_avoids_obstacle_3d(co, qp(2, 0, 0), qp(3, 0, 0)));     // far away
+  EXPECT_FALSE(segment_avoids_obstacle_3d(co, qp(0, 0, 1), qp(0, 0, 0)));    // enters
+  EXPECT_FALSE(segment_avoids_obstacle_3d(co, qp(2, 0, 0), qp(-2, 0, 0)));   // crosses
+  EXPECT_FALSE(segment_avoids_obstacle_3d(co, qp(0, 0, 0), qp(0, 0, 0)));    // inside, at rest
+  EXPECT_TRUE(segment_avoids_obstacle_3d(co, qp(1, 0, 0), qp(1, 0, 0)));     // on a face, at rest
+  const QPoint3 a{Q(1), Q(1), Q(-3)}, b{Q(999, 1000), Q(999, 1000), Q(3)};   // just inside the edge
+  EXPECT_FALSE(segment_avoids_obstacle_3d(co, a, b));
+}
+
+}  // namespace
+}  // namespace tsep::detail
