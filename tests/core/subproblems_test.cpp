@@ -122,6 +122,7 @@ TEST(Subproblems, DisassemblyDecouplesEveryGroup) {
   ASSERT_TRUE(r.disassembly.has_value());
   ASSERT_EQ(r.disassembly->children.size(), 2u);
   EXPECT_EQ(r.disassembly->verdict, Verdict::kSeparable);
+  EXPECT_GT(r.stats.subproblems, 2);  // the tree's sums: the root's and the stuck group's
   const QueryResult whole = run(a, Query::kDisassemble, false);
   EXPECT_EQ(whole.verdict, Verdict::kNotSeparable);
 }

@@ -927,6 +927,19 @@ DgraphResult search_dgraph(const DgraphProblem& problem, const QueryOptions& opt
   return r;
 }
 
+QueryStats add_stats(QueryStats a, const QueryStats& b) {
+  a.cells += b.cells;
+  a.door_tests += b.door_tests;
+  a.visited += b.visited;
+  a.unboundedness_tests += b.unboundedness_tests;
+  a.lp_solves += b.lp_solves;
+  a.dnode_entries += b.dnode_entries;
+  a.guard_tests += b.guard_tests;
+  a.readded += b.readded;
+  a.subproblems += b.subproblems;
+  return a;
+}
+
 std::vector<int> initial_dnode(const DgraphProblem& problem) {
   QueryOptions options;
   options.dnode_reduction = DnodeReduction::kTriples;

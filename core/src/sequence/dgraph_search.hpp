@@ -89,6 +89,10 @@ struct VisitedStoreReport {
 void time_visited_store(bool on);
 VisitedStoreReport take_visited_store_report();
 
+// The counts of two searches added (T, D, V, cell tests, LPs, entries, guard tests, re-added
+// entries, subproblems; not the seconds): disassembly trees and decoupled searches.
+QueryStats add_stats(QueryStats a, const QueryStats& b);
+
 // The initial D-node reduced by triples (3.4.4.1): one entry per pair, its initial floorgraph
 // cell, or -1 where the pair's constraints are implied by a guard's (the pair needs no edge in
 // the D-node's graph, Fig. 6.10 b). Without reduction (a tolerance, fewer than three parts)

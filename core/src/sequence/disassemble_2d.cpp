@@ -5,6 +5,7 @@
 #include <string>
 
 #include "oneshot/scene_2d.hpp"
+#include "sequence/dgraph_search.hpp"
 #include "tsep/error.hpp"
 
 namespace tsep::detail {
@@ -93,7 +94,7 @@ class Disassembler {
       const QueryStats before = stats;
       const auto outer = opt_.progress;
       sub.progress = [before, outer, this](const QueryStats& s) {
-        QueryStats sum = add(before, s);
+        QueryStats sum = add_stats(before, s);
         sum.seconds = std::chrono::duration<double>(Clock::now() - t0_).count();
         return outer(sum);
       };
@@ -106,7 +107,7 @@ class Disassembler {
     part_names.units = a_.units;
     for (int p : parts) part_names.parts.push_back(a_.parts[p]);
     QueryResult r = sequence_2d(part_names, sc, sub);
-    stats = add(stats, r.stats);
+    stats = add_stats(stats, r.stats);
     n.verdict = r.verdict;
     n.reason = r.reason;
     cancelled_ = cancelled_ || r.reason == "cancelled";
@@ -139,18 +140,6 @@ class Disassembler {
     n.verdict = Verdict::kUndecided;
     n.reason = reason;
     return n;
-  }
-
-  static QueryStats add(QueryStats a, const QueryStats& b) {
-    a.cells += b.cells;
-    a.door_tests += b.door_tests;
-    a.visited += b.visited;
-    a.unboundedness_tests += b.unboundedness_tests;
-    a.lp_solves += b.lp_solves;
-    a.dnode_entries += b.dnode_entries;
-    a.guard_tests += b.guard_tests;
-    a.readded += b.readded;
-    return a;
   }
 
   const Assembly& a_;

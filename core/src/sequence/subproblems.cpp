@@ -26,19 +26,6 @@ std::vector<ExactCellRow> remap_rows(const std::vector<ExactCellRow>& rows,
   return out;
 }
 
-QueryStats add(QueryStats a, const QueryStats& b) {
-  a.cells += b.cells;
-  a.door_tests += b.door_tests;
-  a.visited += b.visited;
-  a.unboundedness_tests += b.unboundedness_tests;
-  a.lp_solves += b.lp_solves;
-  a.dnode_entries += b.dnode_entries;
-  a.guard_tests += b.guard_tests;
-  a.readded += b.readded;
-  a.subproblems += b.subproblems;
-  return a;
-}
-
 class Decoupler {
  public:
   Decoupler(const DgraphProblem& p, const SubproblemGeometry& g, const QueryOptions& o,
@@ -170,13 +157,13 @@ class Decoupler {
     if (opt_.progress) {
       const QueryStats before = stats_;
       o.progress = [before, this](const QueryStats& st) {
-        QueryStats sum = add(before, st);
+        QueryStats sum = add_stats(before, st);
         sum.seconds = st.seconds;
         return opt_.progress(sum);
       };
     }
     DgraphResult r = search_dgraph(sub, o, t0_);
-    stats_ = add(stats_, r.stats);
+    stats_ = add_stats(stats_, r.stats);
     if (r.status == DgraphResult::Status::kSeparable) {
       for (QVector& w : r.waypoints) w = embed(s, w);
       r.direction = embed(s, r.direction);
