@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 #include <random>
 #include <set>
 #include <string>
@@ -127,13 +129,159 @@ TEST(ConvexPieces3, FlatPiecesAreBadInputNamingThePart) {
   EXPECT_THROW(convex_pieces_3d(pieces_part({collinear})), BadInputError);
 }
 
-TEST(ConvexPieces3, MeshIsUnsupported) {
+// The prism over a counterclockwise polygon (z in [0, h]) as a closed outward mesh: bottom
+// vertices 0..n-1, top n..2n-1, caps fanned from vertex `fan` (it must see the whole polygon).
+Part prism_mesh(const std::vector<std::pair<double, double>>& poly, double h, int fan = 0,
+                std::string name = "m") {
+  Part p;
+  p.name = std::move(name);
+  p.kind = GeometryKind::kMesh;
+  const int n = static_cast<int>(poly.size());
+  for (double z : {0.0, h})
+    for (const auto& [x, y] : poly) p.mesh.vertices.push_back({x, y, z});
+  for (int k = 1; k + 1 < n; ++k) {
+    const int a = fan, b = (fan + k) % n, c = (fan + k + 1) % n;
+    p.mesh.triangles.push_back({a, c, b});              // bottom, normal -z
+    p.mesh.triangles.push_back({a + n, b + n, c + n});  // top, normal +z
+  }
+  for (int i = 0; i < n; ++i) {
+    const int j = (i + 1) % n;
+    p.mesh.triangles.push_back({i, j, j + n});
+    p.mesh.triangles.push_back({i, j + n, i + n});
+  }
+  return p;
+}
+
+Part cube_mesh(std::string name = "m") {
+  return prism_mesh({{0, 0}, {1, 0}, {1, 1}, {0, 1}}, 1, 0, std::move(name));
+}
+// The L: [0,2]x[0,2] minus the notch (1,2]x(1,2], times [0,1]; volume 3. Fanned from the
+// reflex vertex (1,1), index 3.
+Part l_mesh(std::string name = "m") {
+  return prism_mesh({{0, 0}, {2, 0}, {2, 1}, {1, 1}, {1, 2}, {0, 2}}, 1, 3, std::move(name));
+}
+
+bool in_piece(const ConvexPolyhedron3& p, const QPoint3& x) {
+  for (std::size_t k = 0; k < p.normals.size(); ++k)
+    if (cmp(dot3(p.normals[k], x), p.offsets[k]) > 0) return false;
+  return true;
+}
+bool in_some_piece(const std::vector<ConvexPolyhedron3>& ps, const QPoint3& x) {
+  return std::any_of(ps.begin(), ps.end(), [&](const auto& p) { return in_piece(p, x); });
+}
+
+TEST(ConvexPieces3, TetrahedronMeshIsOnePiece) {
   Part p;
   p.name = "m";
   p.kind = GeometryKind::kMesh;
   p.mesh.vertices = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
   p.mesh.triangles = {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}};
-  EXPECT_THROW(convex_pieces_3d(p), UnsupportedError);
+  const auto pieces = convex_pieces_3d(p);
+  ASSERT_EQ(pieces.size(), 1u);
+  EXPECT_EQ(pieces[0].vertices.size(), 4u);
+  EXPECT_EQ(pieces[0].normals.size(), 4u);
+  EXPECT_EQ(volume_3d(pieces[0]), Q(1, 6));
+}
+
+TEST(ConvexPieces3, CubeMeshEqualsTheBox) {
+  const Part m = cube_mesh();
+  ASSERT_EQ(m.mesh.triangles.size(), 12u);
+  const auto pieces = convex_pieces_3d(m);
+  const auto boxes = convex_pieces_3d(box_part({box(0, 0, 0, 1, 1, 1)}));
+  ASSERT_EQ(pieces.size(), 1u);
+  ASSERT_EQ(pieces[0].vertices.size(), 8u);
+  for (std::size_t k = 0; k < 8; ++k)
+    EXPECT_EQ(key(pieces[0].vertices[k]), key(boxes[0].vertices[k]));
+  ASSERT_EQ(pieces[0].normals.size(), 6u);
+  for (std::size_t k = 0; k < 6; ++k) {
+    EXPECT_EQ(key(pieces[0].normals[k]), key(boxes[0].normals[k]));
+    EXPECT_EQ(pieces[0].offsets[k], boxes[0].offsets[k]);
+  }
+  EXPECT_EQ(volume_3d(pieces[0]), 1);
+}
+
+TEST(ConvexPieces3, LShapedMeshIsDecomposedExactly) {
+  const auto pieces = convex_pieces_3d(l_mesh());
+  ASSERT_GE(pieces.size(), 2u);  // non-convex: more than one piece
+  Q total = 0;
+  for (const ConvexPolyhedron3& p : pieces) {
+    total += volume_3d(p);
+    EXPECT_GT(volume_3d(p), 0);
+    for (const QPoint3& v : p.vertices) {  // inside the bounding box, not inside the notch
+      EXPECT_TRUE(v.x >= 0 && v.x <= 2 && v.y >= 0 && v.y <= 2 && v.z >= 0 && v.z <= 1);
+      EXPECT_FALSE(v.x > 1 && v.y > 1);
+      EXPECT_TRUE(in_piece(p, v));  // each piece is the hull of its vertices: convex
+    }
+  }
+  EXPECT_EQ(total, 3);
+  const Q h(1, 2), e(1, 1000);
+  for (const QPoint3& x : {QPoint3{h, h, h}, QPoint3{Q(3, 2), h, h}, QPoint3{h, Q(3, 2), h},
+                           QPoint3{Q(19, 10), Q(99, 100), e}, QPoint3{Q(1), Q(1), h},
+                           QPoint3{e, Q(1999, 1000), Q(999, 1000)}})
+    EXPECT_TRUE(in_some_piece(pieces, x)) << to_string(x.x) << " " << to_string(x.y);
+  for (const QPoint3& x : {QPoint3{Q(3, 2), Q(3, 2), h}, QPoint3{1 + e, 1 + e, h},
+                           QPoint3{Q(2), Q(2), Q(0)}, QPoint3{h, h, 1 + e}, QPoint3{-e, h, h}})
+    EXPECT_FALSE(in_some_piece(pieces, x)) << to_string(x.x) << " " << to_string(x.y);
+}
+
+void expect_bad_mesh(const Part& p, const std::string& text) {
+  try {
+    convex_pieces_3d(p);
+    ADD_FAILURE() << "accepted, expected: " << text;
+  } catch (const BadInputError& e) {
+    EXPECT_NE(std::string(e.what()).find("part '" + p.name + "'"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(text), std::string::npos) << e.what();
+  }
+}
+
+TEST(ConvexPieces3, BadMeshesAreBadInputNamingThePart) {
+  Part p = cube_mesh("lid");
+  p.mesh.triangles[4][2] = 99;
+  expect_bad_mesh(p, "mesh triangle 4 has vertex index 99 out of range (the mesh has 8 vertices)");
+  p = cube_mesh("lid");
+  p.mesh.triangles[5][2] = -1;
+  expect_bad_mesh(p, "vertex index -1 out of range");
+  p = cube_mesh("lid");
+  p.mesh.triangles[3] = {1, 2, 1};
+  expect_bad_mesh(p, "mesh triangle 3 is degenerate (zero area)");
+  p = cube_mesh("lid");
+  p.mesh.vertices.push_back({0.5, 0, 0});  // on the edge (0, 1): collinear with it
+  p.mesh.triangles[0] = {0, 8, 1};
+  expect_bad_mesh(p, "mesh triangle 0 is degenerate (zero area)");
+  p = cube_mesh("lid");
+  p.mesh.triangles.pop_back();  // {3, 4, 7} of the last side quad
+  expect_bad_mesh(p, "the mesh is not closed: edge (");
+  expect_bad_mesh(p, "is not shared by exactly two triangles (it is in 1)");
+  p = cube_mesh("lid");
+  std::swap(p.mesh.triangles[6][1], p.mesh.triangles[6][2]);
+  expect_bad_mesh(p, "the mesh is not consistently oriented: edge (");
+  p = cube_mesh("lid");
+  for (auto& t : p.mesh.triangles) std::swap(t[1], t[2]);
+  expect_bad_mesh(p, "inward-facing normals (negative volume)");
+  p = cube_mesh("lid");
+  p.mesh.vertices[2].z = std::nan("");
+  expect_bad_mesh(p, "mesh vertex 2 has a coordinate that is not finite");
+  p.mesh.vertices[2].z = std::numeric_limits<double>::infinity();
+  expect_bad_mesh(p, "mesh vertex 2 has a coordinate that is not finite");
+  // Two overlapping cubes as one mesh: each closed and outward, together self-intersecting.
+  p = cube_mesh("lid");
+  const Part q = cube_mesh();
+  for (const Vec3& v : q.mesh.vertices) p.mesh.vertices.push_back({v.x + 0.5, v.y + 0.5, v.z});
+  for (const auto& t : q.mesh.triangles) p.mesh.triangles.push_back({t[0] + 8, t[1] + 8, t[2] + 8});
+  expect_bad_mesh(p, "the mesh intersects itself");
+  p.mesh.triangles.clear();
+  expect_bad_mesh(p, "the mesh has no triangles");
+}
+
+TEST(ConvexPieces3, DisjointCubesInOneMeshArePieces) {
+  // Two components, so not convex: the decomposition keeps them apart.
+  Part p = cube_mesh();
+  const Part q = cube_mesh();
+  for (const Vec3& v : q.mesh.vertices) p.mesh.vertices.push_back({v.x + 3, v.y, v.z});
+  for (const auto& t : q.mesh.triangles) p.mesh.triangles.push_back({t[0] + 8, t[1] + 8, t[2] + 8});
+  const auto pieces = convex_pieces_3d(p);
+  ASSERT_EQ(pieces.size(), 2u);
+  EXPECT_EQ(volume_3d(pieces[0]) + volume_3d(pieces[1]), 2);
 }
 
 TEST(PairSpace3, TwoUnitCubesGiveTheBoxMinusOneToOne) {
@@ -209,6 +357,24 @@ TEST(PairSpace3, PiecesOfBothPartsMultiply) {
   EXPECT_EQ(ps.pieces_j, 1);
   EXPECT_EQ(ps.obstacle.size(), 2u);
   EXPECT_FALSE(ps.overlapping);
+}
+
+TEST(PairSpace3, LMeshAgainstABox) {
+  const Part l = l_mesh("l");
+  const Part b = box_part({box(3, 0, 0, 4, 1, 1)}, "b");
+  const std::size_t n = convex_pieces_3d(l).size();
+  const PairSpace3 ps = pair_of(l, b);
+  EXPECT_EQ(ps.pieces_i, static_cast<int>(n));
+  EXPECT_EQ(ps.pieces_j, 1);
+  EXPECT_EQ(ps.obstacle.size(), n);
+  EXPECT_FALSE(ps.overlapping);
+  // Moving the L by +1.5 in x puts its arm x in [1.5, 3.5] into the box [3, 4]: overlap.
+  EXPECT_FALSE(segment_avoids_obstacle_3d(ps.obstacle, qp(0, 0, 0), qp(2, 0, 0)));
+  // Moving it up by 2 first clears the box (heights [0, 1]).
+  EXPECT_TRUE(segment_avoids_obstacle_3d(ps.obstacle, qp(0, 0, 0), qp(0, 0, 2)));
+  // A box part moving against the L.
+  const PairSpace3 rev = pair_of(box_part({box(1.25, 1.25, 0, 1.75, 1.75, 1)}), l);
+  EXPECT_FALSE(rev.overlapping);  // a box inside the notch does not overlap the L
 }
 
 TEST(PairSpace3, OverlapDepth) {

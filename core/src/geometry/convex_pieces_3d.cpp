@@ -137,6 +137,115 @@ std::optional<ConvexPolyhedron3> convex_hull_3d(const std::vector<QPoint3>& poin
   return out;
 }
 
+Q volume_3d(const ConvexPolyhedron3& piece) {
+  // The vertices are extreme and span a volume, so their centroid is strictly inside.
+  const std::vector<QPoint3>& v = piece.vertices;
+  if (v.size() < 4) return Q(0);
+  QPoint3 inner{0, 0, 0};
+  for (const QPoint3& p : v) inner = {inner.x + p.x, inner.y + p.y, inner.z + p.z};
+  const Q n(static_cast<long>(v.size()));
+  inner = {inner.x / n, inner.y / n, inner.z / n};
+  std::vector<Point> cgal_points;
+  for (const QPoint3& p : v) cgal_points.emplace_back(p.x, p.y, p.z);
+  Mesh mesh;
+  CGAL::convex_hull_3(cgal_points.begin(), cgal_points.end(), mesh);
+  Q six_volume = 0;
+  for (Mesh::Face_index f : mesh.faces()) {
+    std::vector<QPoint3> tri;
+    for (Mesh::Vertex_index u : mesh.vertices_around_face(mesh.halfedge(f))) {
+      const Point& p = mesh.point(u);
+      tri.push_back(sub({p.x(), p.y(), p.z()}, inner));
+    }
+    six_volume += abs(dot3(tri[0], cross(tri[1], tri[2])));
+  }
+  return six_volume / 6;
+}
+
+namespace {
+
+// Checks a closed triangle mesh (the cheap combinatorial checks here, exact in Q; the
+// self-intersection test in the Nef unit) and returns its exact vertices and volume.
+std::vector<QPoint3> validated_mesh(const Mesh3& mesh, const std::string& name, Q& volume) {
+  const int nv = static_cast<int>(mesh.vertices.size());
+  if (mesh.triangles.empty()) throw BadInputError(name + ": the mesh has no triangles");
+  std::vector<QPoint3> v;
+  v.reserve(mesh.vertices.size());
+  for (std::size_t k = 0; k < mesh.vertices.size(); ++k)
+    v.push_back(exact(mesh.vertices[k], name + ": mesh vertex " + std::to_string(k)));
+  // Directed edge (a, b) -> number of triangles using it in that direction.
+  std::map<std::pair<int, int>, int> directed;
+  Q six_volume = 0;
+  for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
+    const auto& tri = mesh.triangles[t];
+    const std::string what = name + ": mesh triangle " + std::to_string(t);
+    for (int i : tri)
+      if (i < 0 || i >= nv)
+        throw BadInputError(what + " has vertex index " + std::to_string(i) +
+                            " out of range (the mesh has " + std::to_string(nv) + " vertices)");
+    const QPoint3 n = cross(sub(v[tri[1]], v[tri[0]]), sub(v[tri[2]], v[tri[0]]));
+    if (is_zero(n)) throw BadInputError(what + " is degenerate (zero area)");
+    six_volume += dot3(v[tri[0]], cross(v[tri[1]], v[tri[2]]));
+    for (int e = 0; e < 3; ++e) ++directed[{tri[e], tri[(e + 1) % 3]}];
+  }
+  // Closed: every edge in exactly two triangles; consistently oriented: once each way.
+  for (const auto& [edge, count] : directed) {
+    const auto [a, b] = edge;
+    const auto back = directed.find({b, a});
+    const int reverse = back == directed.end() ? 0 : back->second;
+    const std::string e = "edge (" + std::to_string(a) + ", " + std::to_string(b) + ")";
+    if (count + reverse != 2)
+      throw BadInputError(name + ": the mesh is not closed: " + e +
+                          " is not shared by exactly two triangles (it is in " +
+                          std::to_string(count + reverse) + ")");
+    if (count != 1)
+      throw BadInputError(name + ": the mesh is not consistently oriented: " + e +
+                          " is used twice in the same direction");
+  }
+  if (sgn(six_volume) < 0)
+    throw BadInputError(name + ": the mesh has inward-facing normals (negative volume)");
+  if (sgn(six_volume) == 0) throw BadInputError(name + ": the mesh has zero volume");
+  if (mesh_self_intersects_3d(mesh, name))
+    throw BadInputError(name + ": the mesh intersects itself");
+  volume = six_volume / 6;
+  return v;
+}
+
+// Every vertex on or inside every triangle's plane (outward orientation, exact).
+bool is_convex(const Mesh3& mesh, const std::vector<QPoint3>& v) {
+  for (const auto& tri : mesh.triangles) {
+    const QPoint3 n = cross(sub(v[tri[1]], v[tri[0]]), sub(v[tri[2]], v[tri[0]]));
+    const Q c = dot3(n, v[tri[0]]);
+    for (const QPoint3& p : v)
+      if (cmp(dot3(n, p), c) > 0) return false;
+  }
+  return true;
+}
+
+std::vector<ConvexPolyhedron3> mesh_pieces(const Mesh3& mesh, const std::string& name) {
+  Q volume;
+  const std::vector<QPoint3> v = validated_mesh(mesh, name, volume);
+  std::vector<std::vector<QPoint3>> point_sets;
+  if (is_convex(mesh, v))
+    point_sets.push_back(v);
+  else
+    point_sets = convex_decomposition_3d(mesh, name);
+  std::vector<ConvexPolyhedron3> out;
+  Q total = 0;
+  for (const std::vector<QPoint3>& points : point_sets) {
+    std::optional<ConvexPolyhedron3> hull = convex_hull_3d(points);
+    if (!hull) throw InternalError(name + ": a convex piece of the mesh has no volume");
+    total += volume_3d(*hull);
+    out.push_back(std::move(*hull));
+  }
+  // The pieces tile the mesh: equal volumes is a cheap exact check of the decomposition.
+  if (total != volume)
+    throw InternalError(name + ": the convex pieces' volume " + to_string(total) +
+                        " differs from the mesh volume " + to_string(volume));
+  return out;
+}
+
+}  // namespace
+
 std::vector<ConvexPolyhedron3> convex_pieces_3d(const Part& part) {
   const std::string name = "part '" + part.name + "'";
   std::vector<ConvexPolyhedron3> out;
@@ -148,7 +257,8 @@ std::vector<ConvexPolyhedron3> convex_pieces_3d(const Part& part) {
   };
   switch (part.kind) {
     case GeometryKind::kMesh:
-      throw UnsupportedError(name + ": 3D meshes need the convex decomposition, not available yet");
+      out = mesh_pieces(part.mesh, name);
+      break;
     case GeometryKind::kBoxes:
       for (std::size_t b = 0; b < part.boxes3.size(); ++b) {
         const std::string what = "box " + std::to_string(b);

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "exact/rational.hpp"
@@ -27,10 +28,27 @@ struct ConvexPolyhedron3 {
 // when the points span no volume (all coplanar, fewer than 4 distinct points).
 std::optional<ConvexPolyhedron3> convex_hull_3d(const std::vector<QPoint3>& points);
 
+// The exact volume of a convex polyhedron (the sum of the tetrahedra from an interior point to
+// its hull triangles).
+Q volume_3d(const ConvexPolyhedron3& piece);
+
 // The part's set as convex polyhedra: one per box of `boxes3` (its 8 corners), one per entry of
-// `convex_pieces` (the hull of its vertices). Input doubles are taken exactly. BadInputError
+// `convex_pieces` (the hull of its vertices), and for a mesh: its hull when it is convex, else
+// the hulls of the volumes of CGAL's convex_decomposition_3 (their volumes must add up to the
+// mesh volume exactly, else InternalError). Input doubles are taken exactly. BadInputError
 // naming the part and the piece index when a piece has no volume (flat box, coplanar vertices)
-// or a coordinate is not finite; UnsupportedError for a mesh (needs a convex decomposition).
+// or a coordinate is not finite; for a mesh naming the part and the first defect: index out of
+// range, zero-area triangle, open edge, inconsistent orientation, inward-facing normals
+// (negative volume), self-intersection.
 std::vector<ConvexPolyhedron3> convex_pieces_3d(const Part& part);
+
+// Implemented in convex_decomposition_3d.cpp (the Nef unit), on a mesh that convex_pieces_3d
+// has validated; `what` prefixes error messages. UnsupportedError for a non-manifold vertex.
+// Whether two triangles meet other than in their shared vertices and edges (CGAL
+// Polygon_mesh_processing::does_self_intersect, exact predicates).
+bool mesh_self_intersects_3d(const Mesh3& mesh, const std::string& what);
+// The vertex set of every bounded volume of the convex decomposition (exact rationals).
+std::vector<std::vector<QPoint3>> convex_decomposition_3d(const Mesh3& mesh,
+                                                          const std::string& what);
 
 }  // namespace tsep::detail
