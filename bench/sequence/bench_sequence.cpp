@@ -7,8 +7,10 @@
 //
 // Usage: tsep_bench_sequence [--time-limit S] [--max-cells N] [--query sequence|expand]
 //                            [--only basic|improved|auto] [--order NAME|all]
-//                            [--visited hash|trie|both] [--isolate] [--simplex] [--out FILE]
-//                            FILE...
+//                            [--visited hash|trie|both] [--decouple on|off|both] [--isolate]
+//                            [--simplex] [--out FILE] FILE...
+// --decouple: independent subproblems searched apart (on, the library's default), or one search
+// over all parts (off; the variant's name gets "-1"), or both.
 // --max-cells: stop after N D-nodes (equal work for comparing stores on searches that a time
 // limit would cut at different points). --only auto: the library's default reduction
 // (DnodeReduction::kAuto) instead of basic and improved. --order: depth_first (default), h, h0,
@@ -70,12 +72,14 @@ struct Run {
   tsep::DnodeReduction reduction;
   tsep::SearchOrder order;
   tsep::VisitedStore store;
+  bool decouple;
 };
 
 const char* usage =
     "usage: tsep_bench_sequence [--time-limit S] [--max-cells N] [--query sequence|expand] "
     "[--only basic|improved|auto] [--order depth_first|h|h0|counters|active|all] "
-    "[--visited hash|trie|both] [--isolate] [--simplex] [--out FILE] FILE...\n";
+    "[--visited hash|trie|both] [--decouple on|off|both] [--isolate] [--simplex] [--out FILE] "
+    "FILE...\n";
 
 }  // namespace
 
@@ -88,6 +92,7 @@ int main(int argc, char** argv) {
   bool isolate = false;
   std::vector<tsep::SearchOrder> orders{tsep::SearchOrder::kDepthFirst};
   std::vector<tsep::VisitedStore> stores{tsep::QueryOptions{}.visited};
+  std::vector<bool> decouples{true};  // --decouple: independent subproblems (3.5.3)
   std::vector<std::string> files;
   for (int a = 1; a < argc; ++a) {
     const std::string arg = argv[a];
@@ -114,6 +119,16 @@ int main(int argc, char** argv) {
                   tsep::SearchOrder::kActiveParts};
       } else if (auto parsed = tsep::search_order_from_string(o)) {
         orders = {*parsed};
+      } else {
+        std::cerr << usage;
+        return 64;
+      }
+    } else if (arg == "--decouple" && a + 1 < argc) {
+      const std::string d = argv[++a];
+      if (d == "both") {
+        decouples = {true, false};
+      } else if (d == "on" || d == "off") {
+        decouples = {d == "on"};
       } else {
         std::cerr << usage;
         return 64;
@@ -145,7 +160,9 @@ int main(int argc, char** argv) {
   std::vector<Run> runs;
   for (const auto& [name, reduction] : variants) {
     for (tsep::SearchOrder o : orders) {
-      for (tsep::VisitedStore s : stores) runs.push_back({name, reduction, o, s});
+      for (tsep::VisitedStore s : stores) {
+        for (bool d : decouples) runs.push_back({d ? name : name + "-1", reduction, o, s, d});
+      }
     }
   }
   std::ofstream file_out;
@@ -191,6 +208,7 @@ int main(int argc, char** argv) {
       opt.dnode_reduction = run.reduction;
       opt.order = run.order;
       opt.visited = run.store;
+      opt.decouple = run.decouple;
       tsep::detail::time_visited_store(true);
       tsep::detail::take_visited_store_report();
       const auto t0 = std::chrono::steady_clock::now();
@@ -218,7 +236,9 @@ int main(int argc, char** argv) {
           << ", \"query\": \"" << tsep::to_string(query) << "\", \"variant\": \"" << run.variant
           << "\", \"order\": \"" << tsep::to_string(run.order) << "\", \"visited\": \""
           << tsep::to_string(run.store) << "\", \"engine\": \"" << (simplex ? "simplex" : "auto")
-          << "\", \"verdict\": \"" << tsep::to_string(r.verdict) << "\", \"reason\": \"" << r.reason
+          << "\", \"decouple\": " << (run.decouple ? "true" : "false")
+          << ", \"subproblems\": " << r.stats.subproblems << ", \"verdict\": \""
+          << tsep::to_string(r.verdict) << "\", \"reason\": \"" << r.reason
           << "\", \"steps\": " << r.plan.steps.size() << ", \"T\": " << r.stats.cells
           << ", \"D\": " << r.stats.door_tests << ", \"V\": " << r.stats.visited
           << ", \"unboundedness_tests\": " << r.stats.unboundedness_tests
