@@ -1,3 +1,3 @@
 add_executable(tsep_bench_sequence bench_sequence.cpp)
-target_link_libraries(tsep_bench_sequence PRIVATE tsep_core)
+target_link_libraries(tsep_bench_sequence PRIVATE tsep_core_internal)
 tsep_set_warnings(tsep_bench_sequence)

@@ -31,22 +31,10 @@
 #include <string>
 #include <vector>
 
+#include "sequence/dgraph_search.hpp"  // the visited store's report (internal)
 #include "tsep/assembly.hpp"
 #include "tsep/error.hpp"
 #include "tsep/query.hpp"
-
-namespace tsep::detail {
-// Declared in core/src/sequence/dgraph_search.hpp (internal), defined in dgraph_search.cpp: the
-// bytes held by the largest visited store since the previous take, and with timing on the
-// seconds spent in its lookups and insertions.
-struct VisitedStoreReport {
-  std::size_t bytes = 0;
-  double seconds = 0.0;
-  long operations = 0;
-};
-void time_visited_store(bool on);
-VisitedStoreReport take_visited_store_report();
-}  // namespace tsep::detail
 
 namespace {
 

@@ -19,6 +19,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "cspace/segment_clip.hpp"
 #include "tsep/error.hpp"
 
 namespace tsep::detail {
@@ -580,29 +581,14 @@ bool segment_avoids_obstacle(const std::vector<ObstaclePiece2>& obstacle, const 
     // {t in [0,1] : a_k.(s + t d) < c'_k for all k} is empty iff the open interval (lo, hi)
     // cut out by the strict constraints misses [0, 1]; stop at the first constraint that
     // empties it (usually the first edge facing away from a distant piece).
-    bool empty = false, has_lo = false, has_hi = false;
-    Q lo, hi;
-    for (std::size_t k = 0; k < piece.normals.size() && !empty; ++k) {
+    StrictClip clip;
+    for (std::size_t k = 0; k < piece.normals.size(); ++k) {
       const QPoint2& a = piece.normals[k];
       const Q rhs =
           relaxed_offset(piece, static_cast<int>(k), tol) - (a.x * start.x + a.y * start.y);
-      const Q slope = a.x * d.x + a.y * d.y;
-      const int s = sgn(slope);
-      if (s == 0) {
-        empty = sgn(rhs) <= 0;  // 0 < rhs needed for every t
-        continue;
-      }
-      Q bound = rhs / slope;
-      if (s > 0) {
-        if (!has_hi || bound < hi) hi = std::move(bound);
-        has_hi = true;
-      } else {
-        if (!has_lo || bound > lo) lo = std::move(bound);
-        has_lo = true;
-      }
-      empty = (has_lo && lo >= 1) || (has_hi && hi <= 0) || (has_lo && has_hi && lo >= hi);
+      if (!clip.add(rhs, a.x * d.x + a.y * d.y)) break;
     }
-    if (empty) continue;
+    if (clip.empty()) continue;
     return false;  // a t in [0,1] strictly inside every constraint
   }
   return true;

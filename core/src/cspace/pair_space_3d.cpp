@@ -6,12 +6,15 @@
 // includes no CGAL. As in 2D, the forbidden placements are the union of the open pieces.
 #include "cspace/pair_space_3d.hpp"
 
+#include "cspace/segment_clip.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <optional>
 #include <utility>
 
+#include "cspace/segment_clip.hpp"
 #include "tsep/error.hpp"
 
 namespace tsep::detail {
@@ -68,28 +71,12 @@ bool segment_avoids_obstacle_3d(const std::vector<ObstaclePiece3>& obstacle, con
   for (const ObstaclePiece3& piece : obstacle) {
     // {t in [0,1] : a_k.(s + t d) < c_k for all k} is empty iff the open interval (lo, hi) cut
     // out by the strict constraints misses [0, 1]; stop at the first constraint that empties it.
-    bool empty = false, has_lo = false, has_hi = false;
-    Q lo, hi;
-    for (std::size_t k = 0; k < piece.normals.size() && !empty; ++k) {
+    StrictClip clip;
+    for (std::size_t k = 0; k < piece.normals.size(); ++k) {
       const QPoint3& a = piece.normals[k];
-      const Q rhs = piece.offsets[k] - dot3(a, start);
-      const Q slope = dot3(a, d);
-      const int s = sgn(slope);
-      if (s == 0) {
-        empty = sgn(rhs) <= 0;  // 0 < rhs needed for every t
-        continue;
-      }
-      Q bound = rhs / slope;
-      if (s > 0) {
-        if (!has_hi || bound < hi) hi = std::move(bound);
-        has_hi = true;
-      } else {
-        if (!has_lo || bound > lo) lo = std::move(bound);
-        has_lo = true;
-      }
-      empty = (has_lo && lo >= 1) || (has_hi && hi <= 0) || (has_lo && has_hi && lo >= hi);
+      if (!clip.add(piece.offsets[k] - dot3(a, start), dot3(a, d))) break;
     }
-    if (empty) continue;
+    if (clip.empty()) continue;
     return false;  // a t in [0,1] strictly inside every constraint
   }
   return true;

@@ -77,10 +77,10 @@ struct DgraphResult {
 DgraphResult search_dgraph(const DgraphProblem& problem, const QueryOptions& options,
                            std::chrono::steady_clock::time_point start);
 
-// For bench/sequence (which declares these itself: the internal headers are not on its include
-// path). The visited stores of the searches on this thread since the previous take: the largest
-// number of bytes held at the end of a search, and, when timing is on (off by default: two clock
-// reads per operation), the seconds spent in lookups and insertions and their number.
+// For bench/sequence: the visited stores of the searches on this thread since the previous
+// take: the largest number of bytes held at the end of a search, and, when timing is on (off by
+// default: two clock reads per operation), the seconds spent in lookups and insertions and
+// their number.
 struct VisitedStoreReport {
   std::size_t bytes = 0;
   double seconds = 0.0;
