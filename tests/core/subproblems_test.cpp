@@ -85,14 +85,17 @@ TEST(Subproblems, ClosedPocketsAreProvenStuckOnePocketAtATime) {
 }
 
 TEST(Subproblems, BoxesThatMoveInClosedSlotsNeedFewerCellsDecoupled) {
-  // Each box can rise into its own pocket above the slot... here the chamber is shared, so the
-  // boxes interact: the verdict must be the same either way.
+  // The boxes can rise into a shared closed chamber and meet there, but each initial cell is its
+  // own slot, so the frame splits the graph: each box alone with the frame is stuck, which
+  // proves the whole stuck without combining the boxes' placements.
   for (int k : {2, 3}) {
     const Assembly a = slots(k, 2.0, false);
     const QueryResult split = run(a, Query::kSequence, true);
     const QueryResult whole = run(a, Query::kSequence, false);
     EXPECT_EQ(split.verdict, Verdict::kNotSeparable) << k;
     EXPECT_EQ(whole.verdict, Verdict::kNotSeparable) << k;
+    EXPECT_EQ(split.stats.subproblems, k) << k;
+    EXPECT_LT(split.stats.cells, whole.stats.cells) << k;
   }
 }
 
