@@ -4,6 +4,7 @@
 
 #include <stdexcept>
 
+#include "cspace/pair_space_3d.hpp"
 #include "oneshot/scene_2d.hpp"
 #include "tsep/error.hpp"
 
@@ -13,7 +14,12 @@ QueryResult check_assembly(const Assembly& input, const QueryOptions& options) {
   Assembly a = input;
   normalize_assembly(a);
   if (a.dimension != 2) {
-    throw UnsupportedError("3D assemblies are not supported yet (only dimension 2)");
+    // A bad 3D file is reported as such (bad geometry, an overlapping placement) before the
+    // answer that its queries are still to come.
+    detail::check_assembly_3d(a);
+    throw UnsupportedError(
+        "queries on 3D assemblies are not available yet (only dimension 2); the 3D geometry and "
+        "its initial placement are valid");
   }
   if (options.target >= static_cast<int>(a.parts.size())) {
     throw std::invalid_argument("target part out of range");

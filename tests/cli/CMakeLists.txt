@@ -310,6 +310,13 @@ add_test(NAME cli.check.usage.query_overlap
           --query overlap --json)
 add_test(NAME cli.check.usage.three_d
   COMMAND ${_driver} error ${_tsep} 64 "3D" check "${_data}/assembly_3d.json" --query single)
+# A bad 3D file is bad input (exit 65) before the answer that 3D queries are still to come.
+add_test(NAME cli.bad_input.assembly_3d_overlap
+  COMMAND ${_driver} error ${_tsep} 65 "\"table\" and \"sunken_block\" by 0.5" check
+          "${_data}/assembly_3d_overlap.json")
+add_test(NAME cli.bad_input.assembly_3d_open_mesh
+  COMMAND ${_driver} error ${_tsep} 65 "part \"lid\": the mesh is not closed: edge (" check
+          "${_data}/assembly_3d_open_mesh.json")
 add_test(NAME cli.check.usage.unknown_query
   COMMAND ${_driver} error ${_tsep} 64 "--query" check "${_table}" --query fastest)
 add_test(NAME cli.check.usage.unknown_fixed

@@ -114,7 +114,7 @@ TEST(ConvexPieces3, FlatPiecesAreBadInputNamingThePart) {
     convex_pieces_3d(box_part({box(0, 0, 0, 1, 1, 1), box(0, 0, 0, 1, 1, 0)}, "lid"));
     FAIL() << "flat box accepted";
   } catch (const BadInputError& e) {
-    EXPECT_NE(std::string(e.what()).find("'lid'"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("\"lid\""), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("box 1"), std::string::npos) << e.what();
   }
   const ConvexPiece3 square{{{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0.5, 0.5, 0}}};
@@ -122,7 +122,7 @@ TEST(ConvexPieces3, FlatPiecesAreBadInputNamingThePart) {
     convex_pieces_3d(pieces_part({kTetra, kTetra, square}, "plate"));
     FAIL() << "coplanar piece accepted";
   } catch (const BadInputError& e) {
-    EXPECT_NE(std::string(e.what()).find("'plate'"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("\"plate\""), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("convex piece 2"), std::string::npos) << e.what();
   }
   const ConvexPiece3 collinear{{{0, 0, 0}, {1, 1, 1}, {2, 2, 2}, {3, 3, 3}}};
@@ -229,7 +229,7 @@ void expect_bad_mesh(const Part& p, const std::string& text) {
     convex_pieces_3d(p);
     ADD_FAILURE() << "accepted, expected: " << text;
   } catch (const BadInputError& e) {
-    EXPECT_NE(std::string(e.what()).find("part '" + p.name + "'"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("part \"" + p.name + "\""), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find(text), std::string::npos) << e.what();
   }
 }

@@ -6,12 +6,11 @@
 // includes no CGAL. As in 2D, the forbidden placements are the union of the open pieces.
 #include "cspace/pair_space_3d.hpp"
 
-#include "cspace/segment_clip.hpp"
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <optional>
+#include <sstream>
 #include <utility>
 
 #include "cspace/segment_clip.hpp"
@@ -80,6 +79,31 @@ bool segment_avoids_obstacle_3d(const std::vector<ObstaclePiece3>& obstacle, con
     return false;  // a t in [0,1] strictly inside every constraint
   }
   return true;
+}
+
+void check_assembly_3d(const Assembly& a) {
+  std::vector<std::vector<ConvexPolyhedron3>> pieces;
+  for (const Part& p : a.parts) pieces.push_back(convex_pieces_3d(p));
+  std::ostringstream overlaps;
+  int n_overlap = 0;
+  const int k = static_cast<int>(a.parts.size());
+  for (int i = 0; i < k; ++i) {
+    for (int j = i + 1; j < k; ++j) {
+      const PairSpace3 pr = build_pair_space_3d(i, j, pieces[i], pieces[j]);
+      if (!pr.overlapping || pr.overlap_depth <= a.tolerance) continue;
+      if (n_overlap++ < 10) {
+        overlaps << (n_overlap > 1 ? "; " : "") << '"' << a.parts[i].name << "\" and \""
+                 << a.parts[j].name << "\" by " << pr.overlap_depth << ' ' << a.units;
+      }
+    }
+  }
+  if (n_overlap > 0) {
+    std::ostringstream msg;
+    msg << "initial placement overlaps beyond the tolerance " << a.tolerance << ": "
+        << overlaps.str();
+    if (n_overlap > 10) msg << " (and " << n_overlap - 10 << " more pairs)";
+    throw BadInputError(msg.str());
+  }
 }
 
 }  // namespace tsep::detail

@@ -6,6 +6,7 @@
 
 #include "exact/rational.hpp"
 #include "geometry/convex_pieces_3d.hpp"
+#include "tsep/assembly.hpp"
 
 namespace tsep::detail {
 
@@ -46,5 +47,10 @@ PairSpace3 build_pair_space_3d(int i, int j, const std::vector<ConvexPolyhedron3
 // only the pieces' H-representation.
 bool segment_avoids_obstacle_3d(const std::vector<ObstaclePiece3>& obstacle, const QPoint3& start,
                                 const QPoint3& end);
+
+// The checks every 3D query starts with: each part's geometry (convex_pieces_3d: meshes
+// validated and decomposed), then the initial placement: BadInputError naming every pair that
+// overlaps by more than the assembly's tolerance (depths in its units, at most 10 listed).
+void check_assembly_3d(const Assembly& assembly);
 
 }  // namespace tsep::detail

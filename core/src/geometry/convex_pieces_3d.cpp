@@ -247,7 +247,7 @@ std::vector<ConvexPolyhedron3> mesh_pieces(const Mesh3& mesh, const std::string&
 }  // namespace
 
 std::vector<ConvexPolyhedron3> convex_pieces_3d(const Part& part) {
-  const std::string name = "part '" + part.name + "'";
+  const std::string name = "part \"" + part.name + "\"";
   std::vector<ConvexPolyhedron3> out;
   auto add = [&](const std::vector<QPoint3>& points, const std::string& what) {
     std::optional<ConvexPolyhedron3> hull = convex_hull_3d(points);
