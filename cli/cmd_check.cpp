@@ -31,6 +31,9 @@ constexpr std::array<std::pair<const char*, int32_t>, 6> kQueries = {{
     {"overlap", TSEP_QUERY_OVERLAP},
 }};
 
+// The --order names, at the index of their TSEP_ORDER_* code.
+const std::vector<std::string> kOrders{"depth_first", "h", "h0", "counters", "active"};
+
 // The parser admits only the names above, so the lookup always succeeds.
 int32_t query_code(const std::string& name) {
   for (const auto& [n, code] : kQueries) {
@@ -493,7 +496,7 @@ CLI::App* setup_check(CLI::App& app, CheckCommandOptions& options) {
   cmd->add_option("--order", options.order,
                   "Sequence search: expansion order (depth_first, h, h0, counters, active); "
                   "never changes the verdict")
-      ->check(CLI::IsMember({"depth_first", "h", "h0", "counters", "active"}))
+      ->check(CLI::IsMember(kOrders))
       ->type_name("ORDER")
       ->capture_default_str();
   cmd->add_option("--dnode-reduction", options.dnode_reduction,
@@ -523,10 +526,9 @@ int run_check(const CheckCommandOptions& options) {
     query.max_cells = options.max_cells;
     query.min_hands = options.min_hands ? 1 : 0;
     query.reduction = options.no_reduction ? 0 : 1;
-    // The parser admits only these names.
-    const std::vector<std::string> orders{"depth_first", "h", "h0", "counters", "active"};
-    query.order = static_cast<int32_t>(std::find(orders.begin(), orders.end(), options.order) -
-                                       orders.begin());
+    // The parser admits only the names of kOrders.
+    query.order = static_cast<int32_t>(std::find(kOrders.begin(), kOrders.end(), options.order) -
+                                       kOrders.begin());
     query.dnode_reduction = options.dnode_reduction == "none"      ? TSEP_DNODE_REDUCTION_NONE
                             : options.dnode_reduction == "triples" ? TSEP_DNODE_REDUCTION_TRIPLES
                                                                    : TSEP_DNODE_REDUCTION_AUTO;

@@ -236,8 +236,19 @@ TEST(Subproblems, TheExamplesKeepTheirVerdicts) {
   for (const Case& c : cases) {
     const Assembly a =
         read_assembly_file(std::string(TSEP_EXAMPLES_DIR) + "/2d/" + c.file + ".json");
-    EXPECT_EQ(run(a, Query::kSequence, true).verdict, c.verdict) << c.file;
-    EXPECT_EQ(run(a, Query::kSequence, false).verdict, c.verdict) << c.file;
+    for (const bool decouple : {true, false}) {
+      const QueryResult r = run(a, Query::kSequence, decouple);
+      EXPECT_EQ(r.verdict, c.verdict) << c.file << (decouple ? " decoupled" : " whole");
+      // A separable answer carries a plan that passed the library's independent exact check
+      // (check_assembly throws otherwise), and the test's own check between the parts made of
+      // boxes (polygon parts are skipped by it).
+      EXPECT_EQ(r.verified, c.verdict == Verdict::kSeparable) << c.file;
+      EXPECT_EQ(r.plan.steps.empty(), c.verdict != Verdict::kSeparable) << c.file;
+      if (c.verdict == Verdict::kSeparable) {
+        std::vector<std::array<mpq_class, 2>> pos(a.parts.size(), {mpq_class(0), mpq_class(0)});
+        EXPECT_EQ(test::box_plan_problem(a, r.plan, pos), "") << c.file;
+      }
+    }
   }
 }
 

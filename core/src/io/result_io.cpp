@@ -38,6 +38,39 @@ const char* to_string(Verdict v) {
   return "unknown";
 }
 
+const char* to_string(SearchOrder o) {
+  switch (o) {
+    case SearchOrder::kDepthFirst:
+      return "depth_first";
+    case SearchOrder::kNearCurrent:
+      return "h";
+    case SearchOrder::kNearInitial:
+      return "h0";
+    case SearchOrder::kCounters:
+      return "counters";
+    case SearchOrder::kActiveParts:
+      return "active";
+  }
+  return "depth_first";
+}
+
+const char* to_string(VisitedStore v) { return v == VisitedStore::kTrie ? "trie" : "hash"; }
+
+std::optional<SearchOrder> search_order_from_string(const std::string& name) {
+  for (SearchOrder o :
+       {SearchOrder::kDepthFirst, SearchOrder::kNearCurrent, SearchOrder::kNearInitial,
+        SearchOrder::kCounters, SearchOrder::kActiveParts}) {
+    if (name == to_string(o)) return o;
+  }
+  return std::nullopt;
+}
+
+std::optional<VisitedStore> visited_store_from_string(const std::string& name) {
+  if (name == "hash") return VisitedStore::kHash;
+  if (name == "trie") return VisitedStore::kTrie;
+  return std::nullopt;
+}
+
 namespace {
 
 using ojson = nlohmann::ordered_json;

@@ -17,43 +17,6 @@
 #include "tsep/error.hpp"
 #include "unbounded/double_direction.hpp"
 
-namespace tsep {
-
-const char* to_string(SearchOrder o) {
-  switch (o) {
-    case SearchOrder::kDepthFirst:
-      return "depth_first";
-    case SearchOrder::kNearCurrent:
-      return "h";
-    case SearchOrder::kNearInitial:
-      return "h0";
-    case SearchOrder::kCounters:
-      return "counters";
-    case SearchOrder::kActiveParts:
-      return "active";
-  }
-  return "depth_first";
-}
-
-const char* to_string(VisitedStore v) { return v == VisitedStore::kTrie ? "trie" : "hash"; }
-
-std::optional<SearchOrder> search_order_from_string(const std::string& name) {
-  for (SearchOrder o :
-       {SearchOrder::kDepthFirst, SearchOrder::kNearCurrent, SearchOrder::kNearInitial,
-        SearchOrder::kCounters, SearchOrder::kActiveParts}) {
-    if (name == to_string(o)) return o;
-  }
-  return std::nullopt;
-}
-
-std::optional<VisitedStore> visited_store_from_string(const std::string& name) {
-  if (name == "hash") return VisitedStore::kHash;
-  if (name == "trie") return VisitedStore::kTrie;
-  return std::nullopt;
-}
-
-}  // namespace tsep
-
 namespace tsep::detail {
 
 namespace {

@@ -3,7 +3,7 @@
 #include "sequence/subproblems.hpp"
 
 #include <algorithm>
-#include <deque>
+#include <utility>
 
 #include "tsep/error.hpp"
 
@@ -44,13 +44,13 @@ class Decoupler {
   // The search on the parts S (sorted): decoupled when its reduced initial D-node has an
   // articulation part, else as one. Result over all parts of p_ (zero outside S).
   DgraphResult decide(const std::vector<int>& s, int anchor) {
+    DgraphProblem sub = restrict_problem(p_, s, anchor < 0 ? s.front() : anchor);
     if (s.size() >= 3) {
-      const DgraphProblem sub = restrict_problem(p_, s, anchor < 0 ? s.front() : anchor);
       std::vector<std::vector<int>> sides;
       const int v = split(sub, sides);
       if (v >= 0) return combine(s, s[v], sides);
     }
-    return search(s, anchor);
+    return search(s, std::move(sub));
   }
 
   // The articulation part of the graph of sub's reduced initial D-node whose largest side is
@@ -114,7 +114,10 @@ class Decoupler {
       if (r.status == DgraphResult::Status::kLimit) return r;
       if (r.status == DgraphResult::Status::kSeparable) {
         if (holds_on(s, r)) return r;
-        return search(s, -1);  // the side's way out collides with the rest: search S as one
+        return search(
+            s,
+            restrict_problem(
+                p_, s, s.front()));  // the side's way out collides with the rest: search S as one
       }
     }
     DgraphResult stuck;
@@ -132,15 +135,13 @@ class Decoupler {
     return geo_.ray_free(r.waypoints.back(), r.direction, among);
   }
 
-  // One D-graph search on the parts S (the remaining limits; progress with the sums so far).
-  DgraphResult search(const std::vector<int>& s, int anchor) {
-    DgraphProblem sub = restrict_problem(p_, s, anchor < 0 ? s.front() : anchor);
-    std::vector<int> local(p_.parts, -1);
-    for (std::size_t a = 0; a < s.size(); ++a) local[s[a]] = static_cast<int>(a);
+  // One D-graph search on the parts S, restricted to them in `sub` (the remaining limits;
+  // progress with the sums so far).
+  DgraphResult search(const std::vector<int>& s, DgraphProblem sub) {
     if (p_.segment_free) {
-      sub.segment_free = [this, &s](const QVector& from, const QVector& to) {
-        std::vector<char> among(p_.parts, 0);
-        for (int q : s) among[q] = 1;
+      std::vector<char> among(p_.parts, 0);
+      for (int q : s) among[q] = 1;
+      sub.segment_free = [this, &s, among](const QVector& from, const QVector& to) {
         return geo_.segment_free(embed(s, from), embed(s, to), among);
       };
     }
