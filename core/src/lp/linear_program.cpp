@@ -547,4 +547,19 @@ std::optional<FarkasCertificate> LinearProgram::exact_farkas() {
   return f;
 }
 
+bool decide_feasible(LinearProgram& lp, long& solves, std::optional<QVector>* witness) {
+  ++solves;
+  std::optional<QVector> w;
+  const LpStatus st = lp.confirm_feasible(lp.solve(), w);
+  if (st == LpStatus::kOptimal) {
+    if (witness != nullptr) *witness = std::move(w);
+    return true;
+  }
+  if (st == LpStatus::kInfeasible && lp.exact_farkas()) return false;
+  ++solves;
+  if (lp.solve_exact() != LpStatus::kOptimal) return false;
+  if (witness != nullptr) *witness = lp.exact_witness();
+  return true;
+}
+
 }  // namespace tsep::detail

@@ -117,4 +117,10 @@ class LinearProgram {
   std::unique_ptr<Impl> impl_;
 };
 
+// The exact feasibility verdict of lp's rows: the float simplex, its answer confirmed (an exact
+// witness, or an exact Farkas certificate), else the exact simplex as the arbiter. `solves`
+// counts the simplex calls; `witness` (optional) receives an exact point when feasible (when
+// one could be derived).
+bool decide_feasible(LinearProgram& lp, long& solves, std::optional<QVector>* witness = nullptr);
+
 }  // namespace tsep::detail

@@ -58,21 +58,11 @@ std::vector<double> doubles(const QVector& x) {
 // The exact verdict behind a float solve: feasible (a rational witness), infeasible (an exact
 // Farkas certificate), else the exact simplex decides. `point` (if given) gets the witness of a
 // feasible answer in doubles, for the search orders (never for a decision).
-bool decide_feasible(LinearProgram& lp, long& lp_solves, std::vector<double>* point = nullptr) {
-  ++lp_solves;
+bool decide_feasible(LinearProgram& lp, long& lp_solves, std::vector<double>* point) {
   std::optional<QVector> witness;
-  const LpStatus st = lp.confirm_feasible(lp.solve(), witness);
-  if (st == LpStatus::kOptimal) {
-    if (point != nullptr && witness) *point = doubles(*witness);
-    return true;
-  }
-  if (st == LpStatus::kInfeasible && lp.exact_farkas()) return false;
-  ++lp_solves;
-  if (lp.solve_exact() != LpStatus::kOptimal) return false;
-  if (point != nullptr) {
-    if (auto w = lp.exact_witness()) *point = doubles(*w);
-  }
-  return true;
+  const bool feasible = decide_feasible(lp, lp_solves, point != nullptr ? &witness : nullptr);
+  if (feasible && point != nullptr && witness) *point = doubles(*witness);
+  return feasible;
 }
 
 // The rows of a D-node with door cells added and removed on top (checkpoint / rollback): the
