@@ -11,5 +11,8 @@ target_sources(tsep_core PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/src/sequence/subproblems.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/sequence/sequence_2d.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/sequence/disassemble_2d.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/sequence/scene_3d.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/sequence/sequence_3d.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/plan/verify_2d.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/plan/verify_3d.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/plan/svg_2d.cpp)

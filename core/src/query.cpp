@@ -6,20 +6,53 @@
 
 #include "cspace/pair_space_3d.hpp"
 #include "oneshot/scene_2d.hpp"
+#include "sequence/scene_3d.hpp"
 #include "tsep/error.hpp"
 
 namespace tsep {
 
+namespace {
+
+QueryResult check_3d(const Assembly& a, const QueryOptions& options) {
+  // The geometry and the placement are validated first, whatever is asked.
+  const detail::Scene3 scene = detail::build_scene_3d(a, options);
+  QueryResult r;
+  switch (options.query) {
+    case Query::kSequence:
+    case Query::kExpand:
+      r = detail::sequence_3d(a, scene, options);
+      break;
+    case Query::kDisassemble:
+      if (options.target >= 0) {
+        QueryOptions sequence = options;
+        sequence.query = Query::kSequence;
+        r = detail::sequence_3d(a, scene, sequence);
+      } else {
+        r = detail::disassemble_3d(a, scene, options);
+      }
+      break;
+    default:
+      throw UnsupportedError(std::string("query '") + to_string(options.query) +
+                             "' is not available for 3D assemblies yet (available: sequence, "
+                             "disassemble, expand)");
+  }
+  if (!r.plan.steps.empty()) {
+    const std::string problem = detail::verify_plan_3d(scene, r);
+    if (!problem.empty()) {
+      throw InternalError("the plan failed its independent verification: " + problem);
+    }
+    r.verified = true;
+  }
+  return r;
+}
+
+}  // namespace
+
 QueryResult check_assembly(const Assembly& input, const QueryOptions& options) {
   Assembly a = input;
   normalize_assembly(a);
-  if (a.dimension != 2) {
-    // A bad 3D file is reported as such (bad geometry, an overlapping placement) before the
-    // answer that its queries are still to come.
-    detail::check_assembly_3d(a);
-    throw UnsupportedError(
-        "queries on 3D assemblies are not available yet (only dimension 2); the 3D geometry and "
-        "its initial placement are valid");
+  if (a.dimension != 2 && a.dimension != 3) {
+    throw std::invalid_argument("assembly dimension must be 2 or 3");
   }
   if (options.target >= static_cast<int>(a.parts.size())) {
     throw std::invalid_argument("target part out of range");
@@ -32,13 +65,15 @@ QueryResult check_assembly(const Assembly& input, const QueryOptions& options) {
     if (first == then) throw std::invalid_argument("precedence constraint of a part on itself");
   }
   QueryResult r;
+  // A lone 3D part's geometry is still validated (a bad mesh is bad input whatever is asked).
+  if (a.dimension == 3 && a.parts.size() < 2) detail::check_assembly_3d(a);
   if (a.parts.size() < 2 && options.query != Query::kOverlap) {
     // Nothing to separate: one part (or none) is trivially apart from the rest.
     r.query = options.query;
     r.verdict = Verdict::kSeparable;
     for (int i = 0; i < static_cast<int>(a.parts.size()); ++i) r.groups.push_back({i});
     if (options.query == Query::kSingle || options.query == Query::kOneshot) {
-      r.velocities.assign(a.parts.size(), std::vector<double>(2, 0.0));
+      r.velocities.assign(a.parts.size(), std::vector<double>(a.dimension, 0.0));
       r.hands = 0;
     }
     if (options.query == Query::kDisassemble) {
@@ -51,6 +86,7 @@ QueryResult check_assembly(const Assembly& input, const QueryOptions& options) {
     r.verified = true;
     return r;
   }
+  if (a.dimension == 3) return check_3d(a, options);
   // The placement is validated first, so that a bad file is reported as such whatever is asked.
   detail::Scene2 scene = detail::build_scene_2d(a, options);
   if (options.query == Query::kOverlap) {

@@ -81,29 +81,36 @@ bool segment_avoids_obstacle_3d(const std::vector<ObstaclePiece3>& obstacle, con
   return true;
 }
 
-void check_assembly_3d(const Assembly& a) {
-  std::vector<std::vector<ConvexPolyhedron3>> pieces;
-  for (const Part& p : a.parts) pieces.push_back(convex_pieces_3d(p));
+void throw_if_overlapping_3d(const Assembly& a, const std::vector<PairSpace3>& pairs,
+                             double tolerance) {
   std::ostringstream overlaps;
   int n_overlap = 0;
-  const int k = static_cast<int>(a.parts.size());
-  for (int i = 0; i < k; ++i) {
-    for (int j = i + 1; j < k; ++j) {
-      const PairSpace3 pr = build_pair_space_3d(i, j, pieces[i], pieces[j]);
-      if (!pr.overlapping || pr.overlap_depth <= a.tolerance) continue;
-      if (n_overlap++ < 10) {
-        overlaps << (n_overlap > 1 ? "; " : "") << '"' << a.parts[i].name << "\" and \""
-                 << a.parts[j].name << "\" by " << pr.overlap_depth << ' ' << a.units;
-      }
+  for (const PairSpace3& pr : pairs) {
+    if (!pr.overlapping || pr.overlap_depth <= tolerance) continue;
+    if (n_overlap++ < 10) {
+      overlaps << (n_overlap > 1 ? "; " : "") << '"' << a.parts[pr.i].name << "\" and \""
+               << a.parts[pr.j].name << "\" by " << pr.overlap_depth << ' ' << a.units;
     }
   }
   if (n_overlap > 0) {
     std::ostringstream msg;
-    msg << "initial placement overlaps beyond the tolerance " << a.tolerance << ": "
+    msg << "initial placement overlaps beyond the tolerance " << tolerance << ": "
         << overlaps.str();
     if (n_overlap > 10) msg << " (and " << n_overlap - 10 << " more pairs)";
     throw BadInputError(msg.str());
   }
+}
+
+void check_assembly_3d(const Assembly& a) {
+  std::vector<std::vector<ConvexPolyhedron3>> pieces;
+  for (const Part& p : a.parts) pieces.push_back(convex_pieces_3d(p));
+  std::vector<PairSpace3> pairs;
+  const int k = static_cast<int>(a.parts.size());
+  for (int i = 0; i < k; ++i) {
+    for (int j = i + 1; j < k; ++j)
+      pairs.push_back(build_pair_space_3d(i, j, pieces[i], pieces[j]));
+  }
+  throw_if_overlapping_3d(a, pairs, a.tolerance);
 }
 
 }  // namespace tsep::detail

@@ -53,4 +53,9 @@ bool segment_avoids_obstacle_3d(const std::vector<ObstaclePiece3>& obstacle, con
 // overlaps by more than the assembly's tolerance (depths in its units, at most 10 listed).
 void check_assembly_3d(const Assembly& assembly);
 
+// BadInputError naming every pair (at most 10 listed) whose initial overlap depth exceeds the
+// tolerance, in the assembly's units.
+void throw_if_overlapping_3d(const Assembly& assembly, const std::vector<PairSpace3>& pairs,
+                             double tolerance);
+
 }  // namespace tsep::detail

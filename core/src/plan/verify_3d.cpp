@@ -1,0 +1,88 @@
+// Independent verification of 3D plans: shares nothing with the search but the obstacle pieces
+// of the pairs (their H-representation) and the exact arithmetic.
+#include <cmath>
+#include <sstream>
+
+#include "sequence/scene_3d.hpp"
+
+namespace tsep::detail {
+
+std::string verify_plan_3d(const Scene3& sc, const QueryResult& r) {
+  std::ostringstream err;
+  const QPoint3 zero{Q(0), Q(0), Q(0)};
+  std::vector<QPoint3> pos(sc.k, zero);
+  std::vector<QPoint3> last(sc.k, zero);
+  if (r.plan.steps.empty()) return "the plan has no step";
+  for (std::size_t s = 0; s < r.plan.steps.size(); ++s) {
+    std::vector<QPoint3> next = pos;
+    std::vector<QPoint3> disp(sc.k, zero);
+    for (const Move& m : r.plan.steps[s].moves) {
+      if (m.part < 0 || m.part >= sc.k || m.translation.size() != 3) {
+        err << "step " << s << ": malformed move";
+        return err.str();
+      }
+      for (double t : m.translation) {
+        if (!std::isfinite(t)) {
+          err << "step " << s << ": translation not finite";
+          return err.str();
+        }
+      }
+      if (sc.fixed[m.part]) {
+        err << "step " << s << ": fixed part " << m.part << " moves";
+        return err.str();
+      }
+      disp[m.part] = {to_rational(m.translation[0]), to_rational(m.translation[1]),
+                      to_rational(m.translation[2])};
+      const QPoint3& p = pos[m.part];
+      next[m.part] = {p.x + disp[m.part].x, p.y + disp[m.part].y, p.z + disp[m.part].z};
+    }
+    for (const PairSpace3& pr : sc.pairs) {
+      const QPoint3 a{pos[pr.i].x - pos[pr.j].x, pos[pr.i].y - pos[pr.j].y,
+                      pos[pr.i].z - pos[pr.j].z};
+      const QPoint3 b{next[pr.i].x - next[pr.j].x, next[pr.i].y - next[pr.j].y,
+                      next[pr.i].z - next[pr.j].z};
+      if (!segment_avoids_obstacle_3d(pr.obstacle, a, b)) {
+        err << "step " << s << ": parts " << pr.i << " and " << pr.j << " collide";
+        return err.str();
+      }
+    }
+    pos = std::move(next);
+    last = std::move(disp);
+  }
+  // Apart: parts of different groups have a non-zero relative displacement w in the last step
+  // and lie beyond their obstacle along w (w.x > w.v for every obstacle vertex v).
+  std::vector<int> group(sc.k, -1);
+  for (std::size_t g = 0; g < r.groups.size(); ++g) {
+    for (int i : r.groups[g]) {
+      if (i < 0 || i >= sc.k || group[i] >= 0) return "groups are not a partition of the parts";
+      group[i] = static_cast<int>(g);
+    }
+  }
+  for (int i = 0; i < sc.k; ++i) {
+    if (group[i] < 0) return "a part belongs to no group";
+  }
+  for (const PairSpace3& pr : sc.pairs) {
+    if (group[pr.i] == group[pr.j]) continue;
+    const QPoint3 w{last[pr.i].x - last[pr.j].x, last[pr.i].y - last[pr.j].y,
+                    last[pr.i].z - last[pr.j].z};
+    const QPoint3 x{pos[pr.i].x - pos[pr.j].x, pos[pr.i].y - pos[pr.j].y,
+                    pos[pr.i].z - pos[pr.j].z};
+    if (sgn(w.x) == 0 && sgn(w.y) == 0 && sgn(w.z) == 0) {
+      err << "parts " << pr.i << " and " << pr.j << " are in different groups but did not move "
+          << "apart in the last step";
+      return err.str();
+    }
+    const Q wx = w.x * x.x + w.y * x.y + w.z * x.z;
+    for (const ObstaclePiece3& piece : pr.obstacle) {
+      for (const QPoint3& v : piece.vertices) {
+        if (w.x * v.x + w.y * v.y + w.z * v.z >= wx) {
+          err << "parts " << pr.i << " and " << pr.j << " are not apart after the last step";
+          return err.str();
+        }
+      }
+    }
+  }
+  return {};
+}
+
+}  // namespace tsep::detail

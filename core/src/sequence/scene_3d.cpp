@@ -1,0 +1,107 @@
+// The 3D scene: pieces, pair spaces, composite rows, and the helpers of 3D plans.
+#include "sequence/scene_3d.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+
+#include "tsep/error.hpp"
+
+namespace tsep::detail {
+
+namespace {
+
+Q dot3(const QPoint3& a, const QPoint3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+QPoint3 sub3(const QPoint3& a, const QPoint3& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
+bool is_zero3(const QPoint3& a) { return sgn(a.x) == 0 && sgn(a.y) == 0 && sgn(a.z) == 0; }
+bool same3(const QPoint3& a, const QPoint3& b) { return a.x == b.x && a.y == b.y && a.z == b.z; }
+
+}  // namespace
+
+ExactCellRow pair_row_3d(int i, int j, const QPoint3& n, const Q& b, RowType t) {
+  ExactCellRow r;
+  r.type = t;
+  r.b = b;
+  const Q* c[3] = {&n.x, &n.y, &n.z};
+  for (int a = 0; a < 3; ++a) {
+    if (sgn(*c[a]) == 0) continue;
+    r.entries.emplace_back(3 * i + a, *c[a]);
+    r.entries.emplace_back(3 * j + a, -*c[a]);
+  }
+  return r;
+}
+
+double apart_scale_3d(const Scene3& sc, const std::vector<QPoint3>& start,
+                      const std::vector<QPoint3>& vel) {
+  Q need = 1;
+  for (const PairSpace3& pr : sc.pairs) {
+    const QPoint3 w = sub3(vel[pr.i], vel[pr.j]);
+    if (is_zero3(w) || pr.obstacle.empty()) continue;
+    Q extent = dot3(w, pr.obstacle.front().vertices.front());
+    for (const ObstaclePiece3& piece : pr.obstacle) {
+      for (const QPoint3& v : piece.vertices) extent = std::max(extent, Q(dot3(w, v)));
+    }
+    const Q t = (extent - dot3(w, sub3(start[pr.i], start[pr.j]))) / dot3(w, w);
+    if (t >= need) need = t;
+  }
+  double scale = 1.0;
+  while (Q(scale) <= need) scale *= 2.0;
+  return scale;
+}
+
+std::vector<std::vector<int>> groups_by_velocity_3d(const std::vector<QPoint3>& vel) {
+  const int k = static_cast<int>(vel.size());
+  std::vector<std::vector<int>> groups;
+  std::vector<char> done(k, 0);
+  for (int i = 0; i < k; ++i) {
+    if (done[i]) continue;
+    std::vector<int> g;
+    for (int j = i; j < k; ++j) {
+      if (!done[j] && same3(vel[i], vel[j])) {
+        g.push_back(j);
+        done[j] = 1;
+      }
+    }
+    groups.push_back(std::move(g));
+  }
+  std::stable_partition(groups.begin(), groups.end(),
+                        [&](const std::vector<int>& g) { return is_zero3(vel[g[0]]); });
+  return groups;
+}
+
+void add_pair_spaces_3d(Scene3& sc) {
+  sc.pairs.clear();
+  if (std::none_of(sc.fixed.begin(), sc.fixed.end(), [](char f) { return f != 0; }) && sc.k > 0) {
+    sc.fixed[0] = 1;
+  }
+  for (int i = 0; i < sc.k; ++i) {
+    for (int j = i + 1; j < sc.k; ++j) {
+      sc.pairs.push_back(build_pair_space_3d(i, j, sc.pieces[i], sc.pieces[j]));
+    }
+  }
+}
+
+Scene3 build_scene_3d(const Assembly& a, const QueryOptions& opt) {
+  const double tol = opt.tolerance >= 0.0 ? opt.tolerance : a.tolerance;
+  Scene3 sc;
+  sc.k = static_cast<int>(a.parts.size());
+  sc.fixed.assign(sc.k, 0);
+  for (int i = 0; i < sc.k; ++i) sc.fixed[i] = a.parts[i].fixed;
+  for (int i : opt.extra_fixed) {
+    if (i < 0 || i >= sc.k) throw std::invalid_argument("fixed part out of range");
+    sc.fixed[i] = 1;
+  }
+  for (const Part& p : a.parts) sc.pieces.push_back(convex_pieces_3d(p));
+  add_pair_spaces_3d(sc);
+  // Overlaps beyond the tolerance are bad input whatever is asked; within it, the queries
+  // cannot run yet.
+  throw_if_overlapping_3d(a, sc.pairs, tol);
+  if (tol > 0.0) {
+    throw UnsupportedError(
+        "a contact tolerance is not available with 3D assemblies yet (the file or --tolerance "
+        "gives " +
+        std::to_string(tol) + "); 3D parts may touch exactly without one");
+  }
+  return sc;
+}
+
+}  // namespace tsep::detail

@@ -1,0 +1,62 @@
+// The pairwise data of a 3D assembly that the 3D queries share: convex pieces of the parts and
+// the configuration obstacle of every pair (2.2.7), the counterpart of oneshot/scene_2d.hpp.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "cspace/pair_space_3d.hpp"
+#include "tsep/query.hpp"
+#include "unbounded/exact_cell.hpp"
+
+namespace tsep::detail {
+
+struct Scene3 {
+  int k = 0;                                           // parts
+  std::vector<std::vector<ConvexPolyhedron3>> pieces;  // per part
+  std::vector<PairSpace3> pairs;                       // (i, j), i < j, row by row
+  std::vector<char> fixed;                             // held still
+
+  int pair_index(int i, int j) const { return i * k - i * (i + 1) / 2 + (j - i - 1); }
+  const PairSpace3& pair(int i, int j) const { return pairs[pair_index(i, j)]; }
+};
+
+// The row n.(p_i - p_j) (sense t, right-hand side b) in the composite coordinates (p_q at 3q,
+// 3q + 1, 3q + 2).
+ExactCellRow pair_row_3d(int i, int j, const QPoint3& n, const Q& b, RowType t);
+
+// The smallest power of two T >= 1 such that, from `start`, moving every part on by T times its
+// velocity puts every pair with distinct velocities beyond its obstacle along their relative
+// velocity (so moving on never brings them back).
+double apart_scale_3d(const Scene3& scene, const std::vector<QPoint3>& start,
+                      const std::vector<QPoint3>& velocities);
+
+// Parts with equal velocities (exact), in part order; the resting group first.
+std::vector<std::vector<int>> groups_by_velocity_3d(const std::vector<QPoint3>& velocities);
+
+// The pair spaces of every pair of sc.pieces, replacing sc.pairs; when no part is fixed, the
+// first one is held still (only relative motion matters).
+void add_pair_spaces_3d(Scene3& sc);
+
+// Pieces and pair spaces of a normalized 3D assembly (its fixed parts and options.extra_fixed
+// held still). BadInputError for bad geometry (convex_pieces_3d) and for every pair whose
+// interiors overlap initially; UnsupportedError for a contact tolerance (not available in 3D
+// yet: it would change what "not separable" means).
+Scene3 build_scene_3d(const Assembly& assembly, const QueryOptions& options);
+
+// Separability by sequences of translations (Chapter 3) in 3D: the pairs' floorgraphs
+// (cspace/floorgraph_3d.hpp) and the D-graph search of the 2D query, unchanged.
+// options.query kExpand: the whole reachable component first.
+QueryResult sequence_3d(const Assembly& assembly, const Scene3& scene, const QueryOptions& options);
+
+// Complete disassembly in 3D (sequence/disassembler.hpp).
+QueryResult disassemble_3d(const Assembly& assembly, const Scene3& scene,
+                           const QueryOptions& options);
+
+// Independent exact check of a 3D plan (plan/verify_3d.cpp), as verify_plan_2d: along every
+// step the relative motion of every pair avoids the interior of its obstacle, and after the last
+// step parts of different groups are apart along the last step's relative directions. Empty
+// when valid, else what is wrong.
+std::string verify_plan_3d(const Scene3& scene, const QueryResult& result);
+
+}  // namespace tsep::detail

@@ -1,0 +1,217 @@
+// General separability of 3D assemblies by sequences of translations (Chapter 3 in space): the
+// pairs' 3D floorgraphs embedded in composite space, the D-graph search of the 2D query
+// unchanged, the plan threaded through the door cells and out along the last cell's unbounded
+// direction; and the complete disassembly on top of it.
+#include <chrono>
+#include <string>
+
+#include "cspace/floorgraph_3d.hpp"
+#include "sequence/dgraph_search.hpp"
+#include "sequence/disassembler.hpp"
+#include "sequence/scene_3d.hpp"
+#include "sequence/subproblems.hpp"
+#include "tsep/error.hpp"
+
+namespace tsep::detail {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+EmbeddedFloorgraph embed_floorgraph(const PairSpace3& pr, const Floorgraph3& fg) {
+  EmbeddedFloorgraph e;
+  e.i = pr.i;
+  e.j = pr.j;
+  for (const FloorCell3& cell : fg.cells) {
+    std::vector<ExactCellRow> rows;
+    for (const auto& r : cell.ge) {
+      rows.push_back(pair_row_3d(pr.i, pr.j, r.n, r.c, RowType::kGreaterEqual));
+    }
+    for (const auto& r : cell.eq)
+      rows.push_back(pair_row_3d(pr.i, pr.j, r.n, r.c, RowType::kEqual));
+    e.cells.push_back(std::move(rows));
+  }
+  e.neighbors = fg.neighbors;
+  // Piece {x : a_k . x <= c_k}: rows -a_k . x >= -c_k.
+  for (const ObstaclePiece3& piece : pr.obstacle) {
+    std::vector<ExactCellRow> rows;
+    for (std::size_t k = 0; k < piece.normals.size(); ++k) {
+      const QPoint3& a = piece.normals[k];
+      rows.push_back(
+          pair_row_3d(pr.i, pr.j, {-a.x, -a.y, -a.z}, -piece.offsets[k], RowType::kGreaterEqual));
+    }
+    e.obstacle.push_back(std::move(rows));
+  }
+  const std::vector<int> at_origin = cells_containing(fg, QPoint3{Q(0), Q(0), Q(0)});
+  if (at_origin.empty()) {
+    throw InternalError("floorgraph_3d: the initial placement of a valid pair lies in no cell");
+  }
+  e.initial = at_origin.front();
+  return e;
+}
+
+bool is_double(const Q& q) { return to_rational(to_double(q)) == q; }
+
+QPoint3 part_point(const QVector& x, int p) { return {x[3 * p], x[3 * p + 1], x[3 * p + 2]}; }
+
+QPoint3 relative(const QVector& x, int i, int j) {
+  return {x[3 * i] - x[3 * j], x[3 * i + 1] - x[3 * j + 1], x[3 * i + 2] - x[3 * j + 2]};
+}
+
+bool segment_free_among(const Scene3& sc, const QVector& from, const QVector& to,
+                        const std::vector<char>* among) {
+  for (const PairSpace3& pr : sc.pairs) {
+    if (among && (!(*among)[pr.i] || !(*among)[pr.j])) continue;
+    if (!segment_avoids_obstacle_3d(pr.obstacle, relative(from, pr.i, pr.j),
+                                    relative(to, pr.i, pr.j))) {
+      return false;
+    }
+  }
+  return true;
+}
+
+// The exact motion checks of the decoupling, on the pairs of the parts in `among`.
+SubproblemGeometry subproblem_geometry(const Scene3& sc) {
+  SubproblemGeometry g;
+  g.segment_free = [&sc](const QVector& from, const QVector& to, const std::vector<char>& among) {
+    return segment_free_among(sc, from, to, &among);
+  };
+  // Beyond T (apart_scale_3d) every pair with distinct velocities is past its obstacle; pairs
+  // with equal ones keep their relative position: the segment to T decides the whole ray.
+  g.ray_free = [&sc](const QVector& from, const QVector& dir, const std::vector<char>& among) {
+    std::vector<QPoint3> start(sc.k), vel(sc.k);
+    for (int p = 0; p < sc.k; ++p) {
+      start[p] = part_point(from, p);
+      vel[p] = part_point(dir, p);
+    }
+    const Q scale = to_rational(apart_scale_3d(sc, start, vel));
+    QVector to = from;
+    for (std::size_t c = 0; c < to.size(); ++c) to[c] += scale * dir[c];
+    return segment_free_among(sc, from, to, &among);
+  };
+  return g;
+}
+
+// The scene of a group of parts of `root`, each translated by pos[p].
+Scene3 group_scene_3d(const Scene3& root, const std::vector<char>& user_fixed,
+                      const std::vector<int>& parts, const std::vector<QVector>& pos) {
+  Scene3 sc;
+  sc.k = static_cast<int>(parts.size());
+  for (int p : parts) {
+    sc.fixed.push_back(user_fixed[p]);
+    std::vector<ConvexPolyhedron3> moved = root.pieces[p];
+    for (ConvexPolyhedron3& piece : moved) {
+      for (QPoint3& v : piece.vertices) v = {v.x + pos[p][0], v.y + pos[p][1], v.z + pos[p][2]};
+      for (std::size_t f = 0; f < piece.normals.size(); ++f) {
+        const QPoint3& n = piece.normals[f];
+        piece.offsets[f] += n.x * pos[p][0] + n.y * pos[p][1] + n.z * pos[p][2];
+      }
+    }
+    sc.pieces.push_back(std::move(moved));
+  }
+  add_pair_spaces_3d(sc);
+  for (const PairSpace3& pr : sc.pairs) {
+    if (pr.overlapping)
+      throw InternalError("disassemble: a verified plan left two parts overlapping");
+  }
+  return sc;
+}
+
+struct Geo3 {
+  static constexpr int kDim = 3;
+  using Scene = Scene3;
+  static Scene3 group_scene(const Scene3& root, const std::vector<char>& user_fixed,
+                            const std::vector<int>& parts, const std::vector<QVector>& pos) {
+    return group_scene_3d(root, user_fixed, parts, pos);
+  }
+  static QueryResult sequence(const Assembly& a, const Scene3& sc, const QueryOptions& o) {
+    return sequence_3d(a, sc, o);
+  }
+  static std::string verify(const Scene3& sc, const QueryResult& r) {
+    return verify_plan_3d(sc, r);
+  }
+};
+
+}  // namespace
+
+QueryResult sequence_3d(const Assembly& /*assembly*/, const Scene3& sc, const QueryOptions& opt) {
+  const auto t0 = Clock::now();
+  QueryResult res;
+  res.query = opt.query == Query::kExpand ? Query::kExpand : Query::kSequence;
+  DgraphProblem problem;
+  problem.parts = sc.k;
+  problem.dim = 3;
+  problem.fixed = sc.fixed;
+  for (const PairSpace3& pr : sc.pairs) {
+    problem.pairs.push_back(embed_floorgraph(pr, build_floorgraph_3d(pr)));
+  }
+  problem.reducible = true;
+  problem.segment_free = [&sc](const QVector& from, const QVector& to) {
+    return segment_free_among(sc, from, to, nullptr);
+  };
+  problem.target = opt.target;
+  problem.before = opt.before;
+  DgraphResult found;
+  if (opt.decouple && opt.query == Query::kSequence && opt.target < 0 && opt.before.empty() &&
+      sc.k >= 3) {
+    found = search_decoupled(problem, subproblem_geometry(sc), opt, t0);
+  } else {
+    found = search_dgraph(problem, opt, t0);
+  }
+  res.stats = found.stats;
+  if (found.status != DgraphResult::Status::kSeparable) {
+    res.verdict =
+        found.status == DgraphResult::Status::kLimit ? Verdict::kUndecided : Verdict::kNotSeparable;
+    res.reason = found.reason;
+    res.stats.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+    return res;
+  }
+  for (std::size_t a = 1; a < found.waypoints.size(); ++a) {
+    PlanStep step;
+    for (int p = 0; p < sc.k; ++p) {
+      const QPoint3 from = part_point(found.waypoints[a - 1], p);
+      const QPoint3 to = part_point(found.waypoints[a], p);
+      const Q d[3] = {to.x - from.x, to.y - from.y, to.z - from.z};
+      if (sgn(d[0]) == 0 && sgn(d[1]) == 0 && sgn(d[2]) == 0) continue;
+      for (const Q& c : d) {
+        if (!is_double(c)) {
+          throw InternalError("sequence: a waypoint step is not representable in doubles");
+        }
+      }
+      step.moves.push_back({p, {to_double(d[0]), to_double(d[1]), to_double(d[2])}});
+    }
+    if (!step.moves.empty()) res.plan.steps.push_back(std::move(step));
+  }
+  // The last step: along the unbounded direction u from the last waypoint, far enough that every
+  // pair with distinct velocities lies beyond its obstacle.
+  const QVector& last = found.waypoints.back();
+  const QVector& u = found.direction;
+  for (const Q& c : u) {
+    if (!is_double(c)) throw InternalError("sequence: the direction is not a double vector");
+  }
+  std::vector<QPoint3> start(sc.k), vel(sc.k);
+  for (int p = 0; p < sc.k; ++p) {
+    start[p] = part_point(last, p);
+    vel[p] = part_point(u, p);
+  }
+  const double scale = apart_scale_3d(sc, start, vel);
+  PlanStep out;
+  for (int p = 0; p < sc.k; ++p) {
+    if (sgn(vel[p].x) == 0 && sgn(vel[p].y) == 0 && sgn(vel[p].z) == 0) continue;
+    out.moves.push_back(
+        {p,
+         {to_double(vel[p].x) * scale, to_double(vel[p].y) * scale, to_double(vel[p].z) * scale}});
+  }
+  res.plan.steps.push_back(std::move(out));
+  res.groups = groups_by_velocity_3d(vel);
+  res.verdict = Verdict::kSeparable;
+  res.stats.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+  return res;
+}
+
+QueryResult disassemble_3d(const Assembly& assembly, const Scene3& scene,
+                           const QueryOptions& options) {
+  return disassemble<Geo3>(assembly, scene, options);
+}
+
+}  // namespace tsep::detail
