@@ -27,6 +27,7 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(GLPK 5.0 REQUIRED)
 find_package(GMP REQUIRED)
 find_package(nlohmann_json 3.11 REQUIRED)
+find_package(ZLIB REQUIRED)  # BurrTools .xmpuzzle files are gzip-compressed (core/src/io/puzzle_io.cpp)
 # CGAL 5.5 is header-only here (Boost headers suffice); it adds GMP/MPFR and -frounding-math.
 # Only the geometry .cpp files include it.
 find_package(CGAL 5.5 REQUIRED)

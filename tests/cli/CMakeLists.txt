@@ -290,6 +290,15 @@ endforeach()
 add_test(NAME cli.check.step_not_yet
   COMMAND ${_driver} error ${_tsep} 64 "STEP input is not available yet" check
           "${_data}/step_header.stp" --query single)
+# Voxel puzzles are recognised by content too (docs/puzzles.md); reading errors come before any
+# query: a BurrTools file without a stored solution is bad input, a non-cube grid not available.
+set(_puzzles "${PROJECT_SOURCE_DIR}/tests/data/puzzles")
+add_test(NAME cli.check.bad_input.puzzle_without_solution
+  COMMAND ${_driver} error ${_tsep} 65 "has no stored assembled solution for problem 0" check
+          "${_puzzles}/DemoMirrorParadox.xmpuzzle" --json)
+add_test(NAME cli.check.puzzle_grid_unsupported
+  COMMAND ${_driver} error ${_tsep} 64 "BurrTools grid \"spheres\" (gridType 2) is not supported"
+          check "${_puzzles}/BallRoom.xmpuzzle" --json)
 add_test(NAME cli.check.bad_input.cell_file
   COMMAND ${_driver} error ${_tsep} 65 "tsep-assembly" check "${_ok_cell}" --query single)
 add_test(NAME cli.check.missing_file

@@ -158,10 +158,12 @@ TSEP_API int32_t tsep_cell_result_json(size_t* length, char* buffer, size_t capa
  * are indexed 0..part_count-1 in the order they were added or appear in the file. */
 typedef struct tsep_assembly tsep_assembly;
 
-/* Assembly read from a tsep-assembly JSON file. TSEP_ERROR_IO when the file cannot be read,
- * TSEP_ERROR_BAD_INPUT when it is malformed (the message names the part and the problem). Only
- * the form of the document is checked here; the geometry (simple rings, overlap-free placement)
- * is checked by tsep_assembly_check. */
+/* Assembly read from a tsep-assembly JSON file, or from a voxel puzzle recognised by its content
+ * (BurrTools .xmpuzzle: problem 0, stored solution 0; DESIA .puz; docs/puzzles.md).
+ * TSEP_ERROR_IO when the file cannot be read, TSEP_ERROR_BAD_INPUT when it is malformed (the
+ * message names the part and the problem), TSEP_ERROR_UNSUPPORTED for a format or BurrTools grid
+ * this version does not read. Only the form of the document is checked here; the geometry
+ * (simple rings, overlap-free placement) is checked by tsep_assembly_check. */
 TSEP_API int32_t tsep_assembly_load_file(tsep_assembly** out, tsep_context* context,
                                          const char* path);
 /* The same from a JSON text (NUL-terminated). */

@@ -63,8 +63,21 @@ struct Assembly {
 // BadInputError with a one-line message naming the part and the problem.
 Assembly parse_assembly_json(const std::string& text);
 
-// Reads and parses a file; IoError when it cannot be read.
+// Which stored configuration a puzzle file gives (BurrTools .xmpuzzle: the problem and, within
+// it, the stored solution whose assembled placement is read; both count from 0). Other formats
+// have one configuration and ignore it.
+struct ReadOptions {
+  int problem = 0;
+  int solution = 0;
+};
+
+// Reads and parses a file; IoError when it cannot be read. The reader is chosen by content
+// (docs/puzzles.md): gzip data or XML are a BurrTools puzzle, a text starting with three integers
+// a DESIA .puz voxel grid, otherwise a tsep-assembly JSON document. Voxel puzzles become 3D
+// assemblies of unit boxes (units "unit"). BadInputError names the file and the problem;
+// UnsupportedError for formats or BurrTools grids this version does not read.
 Assembly read_assembly_file(const std::string& path);
+Assembly read_assembly_file(const std::string& path, const ReadOptions& options);
 
 // Checks the geometry and brings it to normal form, in place: 2D rings with at least 3
 // vertices, finite coordinates, no repeated consecutive vertices (removed), simple (no self

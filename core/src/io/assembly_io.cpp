@@ -14,6 +14,7 @@
 
 #include "io/io_util.hpp"
 #include "io/json_util.hpp"
+#include "io/puzzle_io.hpp"
 #include "tsep/assembly.hpp"
 #include "tsep/error.hpp"
 
@@ -489,10 +490,6 @@ const char* recognised_other_format(const std::string& text) {
   while (i < text.size() && std::isspace(static_cast<unsigned char>(text[i]))) ++i;
   const std::string_view head = std::string_view(text).substr(i, 64);
   if (head.starts_with("ISO-10303-21")) return "STEP";
-  if (text.size() >= 2 && static_cast<unsigned char>(text[0]) == 0x1f &&
-      static_cast<unsigned char>(text[1]) == 0x8b) {
-    return "gzip-compressed (BurrTools .xmpuzzle)";
-  }
   if (head.starts_with("DBRep_DrawableShape") || head.starts_with("CASCADE Topology")) {
     return "BREP";
   }
@@ -503,7 +500,23 @@ const char* recognised_other_format(const std::string& text) {
 }  // namespace
 
 Assembly read_assembly_file(const std::string& path) {
+  return read_assembly_file(path, ReadOptions{});
+}
+
+Assembly read_assembly_file(const std::string& path, const ReadOptions& options) {
   const std::string text = detail::read_text_file(path);
+  // Voxel puzzles (io/puzzle_io.cpp), recognised by content.
+  const detail::PuzzleFormat puzzle = detail::sniff_puzzle_format(text);
+  if (puzzle != detail::PuzzleFormat::kNone) {
+    try {
+      if (puzzle == detail::PuzzleFormat::kDesia) return detail::parse_desia_puz(text);
+      return detail::parse_burrtools(text, options);
+    } catch (const BadInputError& e) {
+      throw BadInputError(path + ": " + e.what());
+    } catch (const UnsupportedError& e) {
+      throw UnsupportedError(path + ": " + e.what());
+    }
+  }
   if (const char* other = recognised_other_format(text)) {
     throw UnsupportedError(path + ": " + other +
                            " input is not available yet (tsep-assembly JSON is)");
