@@ -9,6 +9,10 @@ find_package(Python3 REQUIRED COMPONENTS Interpreter)
 # -B: no __pycache__ in the source tree.
 add_test(NAME tools.plan_check_unit
   COMMAND "${Python3_EXECUTABLE}" -B "${CMAKE_CURRENT_LIST_DIR}/plan_check_2d_test.py")
+# The 3D checker (plan_check_3d.py): its unit tests, which also check the hand-written plans
+# of examples/3d/plans/ against their assemblies.
+add_test(NAME tools.plan_check_3d_unit
+  COMMAND "${Python3_EXECUTABLE}" -B "${CMAKE_CURRENT_LIST_DIR}/plan_check_3d_test.py")
 # The files of failing cases are copied to invariance-repro/ in the build folder, and each
 # failure prints the command that reproduces it.
 add_test(NAME tools.invariance
