@@ -6,6 +6,7 @@
 #include <string>
 
 #include "geometry/convex_pieces_3d.hpp"
+#include "sequence/scene_3d.hpp"
 
 namespace tsep::detail {
 namespace {
@@ -138,6 +139,39 @@ TEST(Floorgraph3, SlantedPiecesAreCoveredExactly) {
     const Floorgraph3 g = build_floorgraph_3d(pr, o);
     SCOPED_TRACE(grow ? "grown" : "partition");
     expect_exact_cover(pr, g, -4, 4, 2);
+  }
+}
+
+TEST(Floorgraph3, TranslatedGroupsReuseTheRootFloorgraphExactly) {
+  // A disassembly group sees the root's floorgraph translated by the parts' offsets: it must
+  // cover exactly the free set of the translated pair (first use at the root, then moved; and
+  // first use in the moved group, then at the root).
+  Assembly a;
+  a.dimension = 3;
+  a.parts = {box_part({box(0, 0, 0, 1, 1, 1), box(0, 0, 2, 1, 1, 3), box(1, 0, 0, 2, 1, 3)}, "u"),
+             box_part({box(0, 0, 1, 1, 1, 2)}, "v")};
+  for (bool root_first : {true, false}) {
+    const Scene3 root = build_scene_3d(a, QueryOptions{});
+    Scene3 moved = root;
+    moved.offset = {QPoint3{Q(1, 2), Q(0), Q(-3)}, QPoint3{Q(-2), Q(1, 4), Q(5)}};
+    for (int p = 0; p < 2; ++p) {
+      for (ConvexPolyhedron3& piece : moved.pieces[p]) {
+        for (QPoint3& v : piece.vertices) {
+          v = {v.x + moved.offset[p].x, v.y + moved.offset[p].y, v.z + moved.offset[p].z};
+        }
+        for (std::size_t f = 0; f < piece.normals.size(); ++f) {
+          piece.offsets[f] += dot3(piece.normals[f], moved.offset[p]);
+        }
+      }
+    }
+    add_pair_spaces_3d(moved);
+    if (root_first) (void)scene_floorgraph_3d(root, 0, 1);
+    const Floorgraph3 g = scene_floorgraph_3d(moved, 0, 1);
+    const Floorgraph3 at_root = scene_floorgraph_3d(root, 0, 1);
+    SCOPED_TRACE(root_first ? "root first" : "group first");
+    // The moved pair's relative placement x = X - d (d the offsets' difference).
+    expect_exact_cover(moved.pairs[0], g, -4, 4, 2);
+    expect_exact_cover(root.pairs[0], at_root, -4, 4, 2);
   }
 }
 

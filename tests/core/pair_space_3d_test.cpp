@@ -502,3 +502,34 @@ TEST(PairSpace3, SegmentsTouchingFacesEdgesAndVerticesAvoid) {
 
 }  // namespace
 }  // namespace tsep::detail
+
+namespace tsep::detail {
+namespace {
+
+TEST(PairSpace3Boxes, BoxDifferenceEqualsTheHullOfTheVertexDifferences) {
+  // The box fast path of obstacle_piece_3d gives exactly what the hull gives.
+  const auto a = convex_pieces_3d(box_part({box(0, 1, 2, 3, 5, 4.5)}));
+  const auto b = convex_pieces_3d(box_part({box(-1, 0.25, 7, 2, 1, 9)}));
+  const ObstaclePiece3 fast = obstacle_piece_3d(a.front(), b.front());
+  std::vector<QPoint3> diffs;
+  for (const QPoint3& p : a.front().vertices)
+    for (const QPoint3& q : b.front().vertices) diffs.push_back({p.x - q.x, p.y - q.y, p.z - q.z});
+  const auto hull = convex_hull_3d(diffs);
+  ASSERT_TRUE(hull.has_value());
+  ASSERT_EQ(fast.vertices.size(), hull->vertices.size());
+  for (std::size_t k = 0; k < fast.vertices.size(); ++k) {
+    EXPECT_EQ(fast.vertices[k].x, hull->vertices[k].x);
+    EXPECT_EQ(fast.vertices[k].y, hull->vertices[k].y);
+    EXPECT_EQ(fast.vertices[k].z, hull->vertices[k].z);
+  }
+  ASSERT_EQ(fast.normals.size(), hull->normals.size());
+  for (std::size_t k = 0; k < fast.normals.size(); ++k) {
+    EXPECT_EQ(fast.normals[k].x, hull->normals[k].x);
+    EXPECT_EQ(fast.normals[k].y, hull->normals[k].y);
+    EXPECT_EQ(fast.normals[k].z, hull->normals[k].z);
+    EXPECT_EQ(fast.offsets[k], hull->offsets[k]);
+  }
+}
+
+}  // namespace
+}  // namespace tsep::detail

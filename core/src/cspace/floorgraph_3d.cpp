@@ -1,10 +1,12 @@
 // Floorgraphs of 3D pairs: a binary space partition of R^3 by the facet planes of the obstacle
 // pieces, its free leaves grown while they stay free, cells contained in others pruned, and the
-// adjacency of the cells. Axis-parallel rows are decided by intervals, others by LPs of 3 or 4
-// variables (float simplex, every answer confirmed exactly: decide_feasible).
+// adjacency of the cells. Pairs of axis-parallel pieces (boxes: voxel puzzles, furniture) are
+// decided by intervals throughout; other rows by LPs of 3 or 4 variables (float simplex, every
+// answer confirmed exactly: decide_feasible).
 #include "cspace/floorgraph_3d.hpp"
 
 #include <algorithm>
+#include <array>
 #include <map>
 #include <optional>
 #include <tuple>
@@ -20,16 +22,16 @@ namespace {
 Q dot3(const QPoint3& a, const QPoint3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
 
 // A row over the pair's distinct facet normals N (first non-zero coordinate positive):
-// sign * N[nid] . x >= c, or = c in a region's eq rows.
+// N[nid] . x >= v (sign > 0) or <= v (sign < 0); in a region's eq rows N[nid] . x = v (sign 1).
 struct HRow {
   int nid = 0;
   int sign = 1;
-  Q c;
-  bool operator==(const HRow& o) const { return nid == o.nid && sign == o.sign && c == o.c; }
+  Q v;
+  bool operator==(const HRow& o) const { return nid == o.nid && sign == o.sign && v == o.v; }
   bool operator<(const HRow& o) const {
-    return std::tie(nid, sign) != std::tie(o.nid, o.sign)
-               ? std::tie(nid, sign) < std::tie(o.nid, o.sign)
-               : c < o.c;
+    if (nid != o.nid) return nid < o.nid;
+    if (sign != o.sign) return sign < o.sign;
+    return v < o.v;
   }
 };
 
@@ -37,11 +39,27 @@ struct Region {
   std::vector<HRow> ge, eq;
 };
 
-// The open half-space s . x < d of a piece's interior.
-struct StrictRow {
-  QPoint3 s;
-  Q d;
+// A facet plane of a piece, N[nid] . x = v, with the piece's interior on the side N . x < v
+// (below) or N . x > v.
+struct Facet {
+  int nid = 0;
+  bool below = true;
+  Q v;
 };
+
+// A closed interval with optional ends (pointers into rows or supports: no copies).
+struct Interval {
+  const Q* lo = nullptr;
+  const Q* hi = nullptr;
+  void at_least(const Q& x) {
+    if (lo == nullptr || x > *lo) lo = &x;
+  }
+  void at_most(const Q& x) {
+    if (hi == nullptr || x < *hi) hi = &x;
+  }
+  bool empty() const { return lo != nullptr && hi != nullptr && *lo > *hi; }
+};
+using Box = std::array<Interval, 3>;
 
 class Builder {
  public:
@@ -55,9 +73,30 @@ class Builder {
     for (std::size_t p = 0; p < pieces_.size(); ++p) {
       const ObstaclePiece3& piece = *pieces_[p];
       for (std::size_t k = 0; k < piece.normals.size(); ++k) {
+        // a . x <= c with a = sign N: N . x <= c (sign > 0) or N . x >= -c.
         const auto [nid, sign] = normal_id(piece.normals[k]);
-        facets_[p].push_back({nid, sign, piece.offsets[k]});  // sign N . x <= c inside
+        facets_[p].push_back({nid, sign > 0, sign > 0 ? piece.offsets[k] : Q(-piece.offsets[k])});
       }
+    }
+    const std::size_t nn = normals_.size();
+    support_.resize(pieces_.size() * nn);
+    for (std::size_t p = 0; p < pieces_.size(); ++p) {
+      for (std::size_t nid = 0; nid < nn; ++nid) {
+        auto& [lo, hi] = support_[p * nn + nid];
+        bool first = true;
+        for (const QPoint3& v : pieces_[p]->vertices) {
+          const Q t = dot3(normals_[nid], v);
+          if (first || t < lo) lo = t;
+          if (first || t > hi) hi = t;
+          first = false;
+        }
+      }
+    }
+    boxes_ =
+        !pieces_.empty() && std::all_of(axis_.begin(), axis_.end(), [](int a) { return a >= 0; });
+    if (boxes_) {
+      for (std::size_t nid = 0; nid < nn; ++nid) axis_nid_[axis_[nid]] = static_cast<int>(nid);
+      boxes_ = std::all_of(axis_nid_.begin(), axis_nid_.end(), [](int n) { return n >= 0; });
     }
   }
 
@@ -65,11 +104,22 @@ class Builder {
     Floorgraph3 out;
     std::vector<int> all(pieces_.size());
     for (std::size_t p = 0; p < all.size(); ++p) all[p] = static_cast<int>(p);
+    // The leaves of the partition that cuts alone gives (full-dimensional; grown), then the
+    // lower-dimensional free sets on the boundaries of the pieces that they do not cover.
     split(Region{}, all);
     std::vector<Region> cells = std::move(leaves_);
+    leaves_.clear();
     if (options_.grow) {
       for (Region& r : cells) grow(r);
     }
+    const std::vector<Region> full = cells;
+    full_ = &full;
+    for (const Deferred& d : deferred_) faces(d.region, d.blockers);
+    for (Region& r : leaves_) {
+      if (options_.grow) grow(r);
+      cells.push_back(std::move(r));
+    }
+    full_ = nullptr;
     for (Region& r : cells) {
       std::sort(r.ge.begin(), r.ge.end());
       r.ge.erase(std::unique(r.ge.begin(), r.ge.end()), r.ge.end());
@@ -77,34 +127,59 @@ class Builder {
       r.eq.erase(std::unique(r.eq.begin(), r.eq.end()), r.eq.end());
     }
     if (options_.prune) cells = prune(std::move(cells));
-    std::vector<QVector> witness;
-    for (const Region& r : cells) {
-      std::optional<QVector> w = point_in(r);
-      if (!w) throw InternalError("floorgraph_3d: an empty cell");
-      witness.push_back(std::move(*w));
-    }
     const std::size_t n = cells.size();
     out.neighbors.assign(n, {});
-    for (std::size_t a = 0; a < n; ++a) {
-      for (std::size_t b = a + 1; b < n; ++b) {
-        bool meet = contains_point(cells[b], witness[a]) || contains_point(cells[a], witness[b]);
-        if (!meet) {
-          Region both = cells[a];
-          both.ge.insert(both.ge.end(), cells[b].ge.begin(), cells[b].ge.end());
-          both.eq.insert(both.eq.end(), cells[b].eq.begin(), cells[b].eq.end());
-          meet = point_in(both).has_value();
+    auto edge = [&](std::size_t a, std::size_t b) {
+      out.neighbors[a].push_back(static_cast<int>(b));
+      out.neighbors[b].push_back(static_cast<int>(a));
+    };
+    if (boxes_) {
+      // Closed boxes meet iff their intervals meet on every axis.
+      std::vector<Box> box(n);
+      for (std::size_t a = 0; a < n; ++a) as_box(cells[a], box[a]);
+      for (std::size_t a = 0; a < n; ++a) {
+        for (std::size_t b = a + 1; b < n; ++b) {
+          bool meet = true;
+          for (int c = 0; c < 3 && meet; ++c) {
+            const Interval& x = box[a][c];
+            const Interval& y = box[b][c];
+            if (x.lo != nullptr && y.hi != nullptr && *x.lo > *y.hi) meet = false;
+            if (y.lo != nullptr && x.hi != nullptr && *y.lo > *x.hi) meet = false;
+          }
+          if (meet) edge(a, b);
         }
-        if (meet) {
-          out.neighbors[a].push_back(static_cast<int>(b));
-          out.neighbors[b].push_back(static_cast<int>(a));
+      }
+    } else {
+      std::vector<QVector> witness;
+      for (const Region& r : cells) {
+        std::optional<QVector> w = point_in(r);
+        if (!w) throw InternalError("floorgraph_3d: an empty cell");
+        witness.push_back(std::move(*w));
+      }
+      for (std::size_t a = 0; a < n; ++a) {
+        for (std::size_t b = a + 1; b < n; ++b) {
+          bool meet = contains_point(cells[b], witness[a]) || contains_point(cells[a], witness[b]);
+          if (!meet) {
+            Region both = cells[a];
+            both.ge.insert(both.ge.end(), cells[b].ge.begin(), cells[b].ge.end());
+            both.eq.insert(both.eq.end(), cells[b].eq.begin(), cells[b].eq.end());
+            meet = point_in(both).has_value();
+          }
+          if (meet) edge(a, b);
         }
       }
     }
-    for (auto& nb : out.neighbors) std::sort(nb.begin(), nb.end());
     for (const Region& r : cells) {
       FloorCell3 cell;
-      for (const HRow& h : r.ge) cell.ge.push_back({oriented(h), h.c});
-      for (const HRow& h : r.eq) cell.eq.push_back({oriented(h), h.c});
+      for (const HRow& h : r.ge) {
+        const QPoint3& m = normals_[h.nid];
+        if (h.sign > 0) {
+          cell.ge.push_back({m, h.v});
+        } else {
+          cell.ge.push_back({{-m.x, -m.y, -m.z}, -h.v});
+        }
+      }
+      for (const HRow& h : r.eq) cell.eq.push_back({normals_[h.nid], h.v});
       cell.bounded = bounded(r);
       out.cells.push_back(std::move(cell));
     }
@@ -123,6 +198,18 @@ class Builder {
     }
   };
 
+  // The axis of a unit normal e_a, or -1.
+  static int axis_of(const QPoint3& n) {
+    const Q* c[3] = {&n.x, &n.y, &n.z};
+    int axis = -1;
+    for (int a = 0; a < 3; ++a) {
+      if (sgn(*c[a]) == 0) continue;
+      if (axis >= 0 || *c[a] != 1) return -1;
+      axis = a;
+    }
+    return axis;
+  }
+
   std::pair<int, int> normal_id(const QPoint3& a) {
     int sign = 1;
     QPoint3 n = a;
@@ -136,125 +223,94 @@ class Builder {
         return {static_cast<int>(k), sign};
     }
     normals_.push_back(n);
-    const auto [axis, unit] = axis_of(n);
-    axis_.push_back(unit > 0 ? axis : -1);
+    axis_.push_back(axis_of(n));
     return {static_cast<int>(normals_.size()) - 1, sign};
   }
 
-  QPoint3 oriented(const HRow& h) const {
-    const QPoint3& n = normals_[h.nid];
-    return h.sign > 0 ? n : QPoint3{-n.x, -n.y, -n.z};
+  const std::pair<Q, Q>& support(int p, int nid) const {
+    return support_[static_cast<std::size_t>(p) * normals_.size() + nid];
   }
 
-  // min and max of N[nid] . v over the vertices of piece p (cached).
-  const std::pair<Q, Q>& support(int p, int nid) {
-    auto key = std::make_pair(p, nid);
-    auto it = support_.find(key);
-    if (it != support_.end()) return it->second;
-    const QPoint3& n = normals_[nid];
-    Q lo, hi;
-    bool first = true;
-    for (const QPoint3& v : pieces_[p]->vertices) {
-      const Q t = dot3(n, v);
-      if (first || t < lo) lo = t;
-      if (first || t > hi) hi = t;
-      first = false;
-    }
-    return support_.emplace(key, std::make_pair(lo, hi)).first->second;
-  }
-
-  // A region row that the whole piece lies (weakly) outside of: then the piece's interior
-  // misses the region (the interior lies strictly inside the piece's extent along any normal).
-  bool far(const Region& r, int p) {
-    for (const HRow& h : r.ge) {
-      const auto& [lo, hi] = support(p, h.nid);
-      const Q max_signed = h.sign > 0 ? hi : -lo;
-      if (max_signed <= h.c) return true;
-    }
-    for (const HRow& h : r.eq) {
-      const auto& [lo, hi] = support(p, h.nid);
-      const Q value = h.sign > 0 ? h.c : -h.c;  // N . x = value
-      if (hi <= value || lo >= value) return true;
-    }
-    return false;
-  }
-
-  // offset_var < 0: r's rows over x (3 variables); else homogenised over (y, sigma) with sigma
-  // the variable offset_var: a . y - c sigma >= 0 (or = 0).
-  void add_rows(const Region& r, int offset_var, LinearProgram& lp) const {
-    auto emit = [&](const HRow& h, LpSense sense) {
-      const QPoint3 n = oriented(h);
-      std::vector<std::pair<int, Q>> e{{0, n.x}, {1, n.y}, {2, n.z}};
-      if (offset_var < 0) {
-        lp.add_row_q(e, sense, h.c);
-      } else {
-        e.emplace_back(offset_var, -h.c);
-        lp.add_row_q(e, sense, Q(0));
-      }
-    };
-    for (const HRow& h : r.ge) emit(h, LpSense::kGreaterEqual);
-    for (const HRow& h : r.eq) emit(h, LpSense::kEqual);
-  }
-
-  // Axis-parallel rows (boxes: voxel puzzles, furniture) are decided by intervals, exactly; any
-  // other row by an LP, float first and confirmed exactly (decide_feasible).
-  struct Interval {
-    bool has_lo = false, has_hi = false;
-    Q lo, hi;
-    void at_least(const Q& v) {
-      if (!has_lo || v > lo) lo = v;
-      has_lo = true;
-    }
-    void at_most(const Q& v) {
-      if (!has_hi || v < hi) hi = v;
-      has_hi = true;
-    }
-  };
-
-  // The axis of a unit normal +-e_a as (a, sign), or (-1, 0).
-  static std::pair<int, int> axis_of(const QPoint3& n) {
-    const Q* c[3] = {&n.x, &n.y, &n.z};
-    int axis = -1;
-    for (int a = 0; a < 3; ++a) {
-      if (sgn(*c[a]) == 0) continue;
-      if (axis >= 0) return {-1, 0};
-      axis = a;
-    }
-    if (axis < 0) return {-1, 0};
-    const Q& v = *c[axis];
-    if (v == 1) return {axis, 1};
-    if (v == -1) return {axis, -1};
-    return {-1, 0};
-  }
-
-  // The region as three closed intervals, when every row is axis-parallel.
-  bool as_box(const Region& r, Interval (&box)[3]) const {
-    for (const HRow& h : r.ge) {
+  // The region as three closed intervals, when every row is axis-parallel; the ge row skip_ge
+  // and the eq row skip_eq (indices, -1 for none) left out.
+  bool as_box(const Region& r, Box& box, int skip_ge = -1, int skip_eq = -1) const {
+    for (std::size_t k = 0; k < r.ge.size(); ++k) {
+      const HRow& h = r.ge[k];
       const int a = axis_[h.nid];
       if (a < 0) return false;
+      if (static_cast<int>(k) == skip_ge) continue;
       if (h.sign > 0) {
-        box[a].at_least(h.c);  // x_a >= c
+        box[a].at_least(h.v);
       } else {
-        box[a].at_most(-h.c);  // -x_a >= c
+        box[a].at_most(h.v);
       }
     }
-    for (const HRow& h : r.eq) {
+    for (std::size_t k = 0; k < r.eq.size(); ++k) {
+      const HRow& h = r.eq[k];
       const int a = axis_[h.nid];
       if (a < 0) return false;
-      const Q v = h.sign > 0 ? h.c : Q(-h.c);
-      box[a].at_least(v);
-      box[a].at_most(v);
+      if (static_cast<int>(k) == skip_eq) continue;
+      box[a].at_least(h.v);
+      box[a].at_most(h.v);
     }
     return true;
   }
 
+  bool free_box(const Box& box) const {
+    for (std::size_t p = 0; p < pieces_.size(); ++p) {
+      if (box_meets(box, static_cast<int>(p))) return false;
+    }
+    return true;
+  }
+
+  // Whether the open box of piece p meets the closed box b (box pairs only).
+  bool box_meets(const Box& b, int p) const {
+    for (int a = 0; a < 3; ++a) {
+      const auto& [lo, hi] = support(p, axis_nid_[a]);
+      if (b[a].lo != nullptr && !(*b[a].lo < hi)) return false;
+      if (b[a].hi != nullptr && !(lo < *b[a].hi)) return false;
+    }
+    return true;
+  }
+
+  // A region row that the whole piece lies (weakly) outside of: then the piece's interior
+  // misses the region (the interior lies strictly inside the piece's extent along any normal).
+  bool far(const Region& r, int p) const {
+    for (const HRow& h : r.ge) {
+      const auto& [lo, hi] = support(p, h.nid);
+      if (h.sign > 0 ? hi <= h.v : lo >= h.v) return true;
+    }
+    for (const HRow& h : r.eq) {
+      const auto& [lo, hi] = support(p, h.nid);
+      if (hi <= h.v || lo >= h.v) return true;
+    }
+    return false;
+  }
+
+  // r's rows into an LP: over x (offset_var < 0; 3 variables), or homogenised over (y, sigma)
+  // with sigma the variable offset_var: N . y - v sigma >= 0 (<= 0, = 0).
+  void add_rows(const Region& r, int offset_var, LinearProgram& lp) const {
+    auto emit = [&](const HRow& h, LpSense sense) {
+      const QPoint3& n = normals_[h.nid];
+      std::vector<std::pair<int, Q>> e{{0, n.x}, {1, n.y}, {2, n.z}};
+      if (offset_var < 0) {
+        lp.add_row_q(e, sense, h.v);
+      } else {
+        e.emplace_back(offset_var, -h.v);
+        lp.add_row_q(e, sense, Q(0));
+      }
+    };
+    for (const HRow& h : r.ge) emit(h, h.sign > 0 ? LpSense::kGreaterEqual : LpSense::kLessEqual);
+    for (const HRow& h : r.eq) emit(h, LpSense::kEqual);
+  }
+
   std::optional<QVector> point_in(const Region& r) const {
-    Interval box[3];
+    Box box;
     if (as_box(r, box)) {
       QVector x(3);
       for (int a = 0; a < 3; ++a) {
-        if (box[a].has_lo && box[a].has_hi && box[a].lo > box[a].hi) return std::nullopt;
-        x[a] = box[a].has_lo ? box[a].lo : (box[a].has_hi ? box[a].hi : Q(0));
+        if (box[a].empty()) return std::nullopt;
+        x[a] = box[a].lo != nullptr ? *box[a].lo : (box[a].hi != nullptr ? *box[a].hi : Q(0));
       }
       return x;
     }
@@ -266,78 +322,146 @@ class Builder {
     return w;
   }
 
-  // Whether the non-empty region r has a point satisfying every strict row. Homogenised:
-  // (y, sigma) with r's rows times sigma, s . y - d sigma <= -1 and sigma >= 0. sigma > 0 gives
-  // the point y / sigma; sigma = 0 a recession direction of r along which every strict row
-  // decreases without bound, so that far enough out from any point of r they all hold; and a
-  // strict point x with slack delta gives (x / delta, 1 / delta).
-  bool strictly_meets(const Region& r, const std::vector<StrictRow>& strict) const {
-    Interval box[3];
-    if (as_box(r, box)) {
-      Interval open[3];  // strict bounds
-      bool axis_parallel = true;
-      for (const StrictRow& s : strict) {
-        const auto [a, sign] = axis_of(s.s);
-        if (a < 0) {
-          axis_parallel = false;
-          break;
-        }
-        if (sign > 0) {
-          open[a].at_most(s.d);  // x_a < d
+  // Whether the non-empty region r has a point strictly on the open side of every facet given.
+  // Homogenised: (y, sigma) with r's rows times sigma, the strict rows as N . y - v sigma <= -1
+  // (or >= 1) and sigma >= 0. sigma > 0 gives the point y / sigma; sigma = 0 a recession
+  // direction of r along which every strict row gains without bound, so that far enough out from
+  // any point of r they all hold; and a strict point x with slack delta gives (x / delta,
+  // 1 / delta).
+  bool strictly_meets(const Region& r, const std::vector<Facet>& strict) const {
+    Box box;
+    if (as_box(r, box) && std::all_of(strict.begin(), strict.end(),
+                                      [&](const Facet& f) { return axis_[f.nid] >= 0; })) {
+      Box open;
+      for (const Facet& f : strict) {
+        if (f.below) {
+          open[axis_[f.nid]].at_most(f.v);
         } else {
-          open[a].at_least(-s.d);  // -x_a < d
+          open[axis_[f.nid]].at_least(f.v);
         }
       }
-      if (axis_parallel) {
-        for (int a = 0; a < 3; ++a) {
-          const Interval& c = box[a];
-          const Interval& o = open[a];
-          if (c.has_lo && c.has_hi && c.lo > c.hi) return false;
-          if (o.has_lo && o.has_hi && o.lo >= o.hi) return false;
-          if (c.has_lo && o.has_hi && c.lo >= o.hi) return false;
-          if (o.has_lo && c.has_hi && o.lo >= c.hi) return false;
-        }
-        return true;
+      for (int a = 0; a < 3; ++a) {
+        const Interval& c = box[a];
+        const Interval& o = open[a];
+        if (c.empty()) return false;
+        if (o.lo != nullptr && o.hi != nullptr && *o.lo >= *o.hi) return false;
+        if (c.lo != nullptr && o.hi != nullptr && *c.lo >= *o.hi) return false;
+        if (o.lo != nullptr && c.hi != nullptr && *o.lo >= *c.hi) return false;
       }
+      return true;
     }
     LinearProgram lp(4);
     add_rows(r, 3, lp);
-    for (const StrictRow& s : strict) {
-      const std::vector<std::pair<int, Q>> e{{0, s.s.x}, {1, s.s.y}, {2, s.s.z}, {3, -s.d}};
-      lp.add_row_q(e, LpSense::kLessEqual, Q(-1));
+    for (const Facet& f : strict) {
+      const QPoint3& n = normals_[f.nid];
+      const std::vector<std::pair<int, Q>> e{{0, n.x}, {1, n.y}, {2, n.z}, {3, -f.v}};
+      if (f.below) {
+        lp.add_row_q(e, LpSense::kLessEqual, Q(-1));
+      } else {
+        lp.add_row_q(e, LpSense::kGreaterEqual, Q(1));
+      }
     }
     lp.add_row_q(std::vector<std::pair<int, Q>>{{3, Q(1)}}, LpSense::kGreaterEqual, Q(0));
     return decide_feasible(lp, solves_);
   }
 
-  bool interior_meets(const Region& r, int p) {
-    if (far(r, p)) return false;
-    std::vector<StrictRow> strict;
-    for (const HRow& f : facets_[p]) strict.push_back({oriented(f), f.c});
-    return strictly_meets(r, strict);
-  }
-
-  std::vector<int> blockers_of(const Region& r, const std::vector<int>& candidates) {
+  // The pieces of `candidates` whose interior meets the non-empty region r.
+  std::vector<int> blockers_of(const Region& r, const std::vector<int>& candidates) const {
     std::vector<int> out;
+    Box box;
+    if (boxes_ && as_box(r, box)) {
+      for (int p : candidates) {
+        if (box_meets(box, p)) out.push_back(p);
+      }
+      return out;
+    }
     for (int p : candidates) {
-      if (interior_meets(r, p)) out.push_back(p);
+      if (!far(r, p) && strictly_meets(r, facets_[p])) out.push_back(p);
     }
     return out;
   }
 
-  // Whether the plane N[nid] . x = value has points of r strictly on both sides.
-  bool cuts(const Region& r, int nid, const Q& value) const {
+  bool free(const Region& r) const {
+    Box box;
+    if (boxes_ && as_box(r, box)) return free_box(box);
+    for (std::size_t p = 0; p < pieces_.size(); ++p) {
+      if (!far(r, static_cast<int>(p)) && strictly_meets(r, facets_[p])) return false;
+    }
+    return true;
+  }
+
+  // Whether the plane N[nid] . x = v has points of r strictly on both sides.
+  bool cuts(const Region& r, int nid, const Q& v) const {
     for (const HRow& h : r.eq) {
       if (h.nid == nid) return false;
     }
     for (const HRow& h : r.ge) {
       if (h.nid != nid) continue;
-      // sign > 0: N . x >= c, no point below value <= c; sign < 0: N . x <= -c.
-      if (h.sign > 0 && value <= h.c) return false;
-      if (h.sign < 0 && value >= -h.c) return false;
+      if (h.sign > 0 ? v <= h.v : v >= h.v) return false;
     }
-    const QPoint3& n = normals_[nid];
-    return strictly_meets(r, {{n, value}}) && strictly_meets(r, {{{-n.x, -n.y, -n.z}, -value}});
+    Box box;
+    if (axis_[nid] >= 0 && as_box(r, box)) {
+      const Interval& c = box[axis_[nid]];
+      return (c.lo == nullptr || *c.lo < v) && (c.hi == nullptr || v < *c.hi);
+    }
+    return strictly_meets(r, {{nid, true, v}}) && strictly_meets(r, {{nid, false, v}});
+  }
+
+  // The distinct facet planes (nid, v) of the blockers, by the number of blockers straddling
+  // them (lo < v < hi along the normal), fewest first, ties in the order of the blockers' facets.
+  std::vector<std::pair<int, const Q*>> candidate_planes(const std::vector<int>& blockers) const {
+    struct Candidate {
+      int count;
+      int nid;
+      const Q* v;
+    };
+    std::vector<Candidate> all;
+    if (boxes_) {
+      // Per axis: straddling(v) = #{lo < v} - #{hi <= v} (every piece with hi <= v has lo < v),
+      // by binary search in the sorted ends.
+      for (int a = 0; a < 3; ++a) {
+        const int nid = axis_nid_[a];
+        std::vector<const Q*> lo, hi;
+        for (int b : blockers) {
+          const auto& [l, h] = support(b, nid);
+          lo.push_back(&l);
+          hi.push_back(&h);
+        }
+        auto less = [](const Q* x, const Q* y) { return *x < *y; };
+        std::vector<const Q*> ends = lo;
+        ends.insert(ends.end(), hi.begin(), hi.end());
+        std::sort(lo.begin(), lo.end(), less);
+        std::sort(hi.begin(), hi.end(), less);
+        std::sort(ends.begin(), ends.end(), less);
+        ends.erase(
+            std::unique(ends.begin(), ends.end(), [](const Q* x, const Q* y) { return *x == *y; }),
+            ends.end());
+        for (const Q* v : ends) {
+          const auto below = std::lower_bound(lo.begin(), lo.end(), v, less) - lo.begin();
+          const auto done = std::upper_bound(hi.begin(), hi.end(), v, less) - hi.begin();
+          all.push_back({static_cast<int>(below - done), nid, v});
+        }
+      }
+    } else {
+      std::map<std::pair<int, Q>, int> seen;
+      for (int b : blockers) {
+        for (const Facet& f : facets_[b]) {
+          if (!seen.emplace(std::make_pair(f.nid, f.v), 0).second) continue;
+          int count = 0;
+          for (int q : blockers) {
+            const auto& [lo, hi] = support(q, f.nid);
+            count += lo < f.v && f.v < hi;
+          }
+          all.push_back({count, f.nid, &f.v});
+        }
+      }
+    }
+    std::stable_sort(all.begin(), all.end(),
+                     [](const Candidate& x, const Candidate& y) { return x.count < y.count; });
+    std::vector<std::pair<int, const Q*>> out;
+    out.reserve(all.size());
+    for (const Candidate& c : all) out.emplace_back(c.nid, c.v);
+    return out;
   }
 
   void split(const Region& r, const std::vector<int>& blockers) {
@@ -346,56 +470,66 @@ class Builder {
       return;
     }
     // Candidate planes: the blockers' facet planes, fewest blockers straddling first.
-    std::map<std::pair<int, Q>, int> straddle;
-    std::vector<std::pair<int, Q>> order;
-    for (int b : blockers) {
-      for (const HRow& f : facets_[b]) {
-        const Q value = f.sign > 0 ? f.c : -f.c;  // the plane N . x = value
-        auto key = std::make_pair(f.nid, value);
-        if (straddle.count(key)) continue;
-        int count = 0;
-        for (int q : blockers) {
-          const auto& [lo, hi] = support(q, f.nid);
-          count += lo < value && value < hi;
-        }
-        straddle.emplace(key, count);
-        order.push_back(key);
-      }
-    }
-    std::stable_sort(order.begin(), order.end(),
-                     [&](const auto& a, const auto& b) { return straddle[a] < straddle[b]; });
-    for (const auto& [nid, value] : order) {
-      if (!cuts(r, nid, value)) continue;
+    for (const auto& [nid, v] : candidate_planes(blockers)) {
+      if (!cuts(r, nid, *v)) continue;
       Region above = r, below = r;
-      above.ge.push_back({nid, 1, value});
-      below.ge.push_back({nid, -1, -value});
+      tighten(above, {nid, 1, *v});
+      tighten(below, {nid, -1, *v});
       split(above, blockers_of(above, blockers));
       split(below, blockers_of(below, blockers));
       return;
     }
     // No facet plane of a blocker cuts r: r lies in every blocker, its free points on their
-    // boundaries; those of the first blocker's facet planes that meet r.
+    // boundaries. Their turn comes once the full-dimensional cells are known (faces()).
+    if (!full_) {
+      deferred_.push_back({r, blockers});
+      return;
+    }
+    faces(r, blockers);
+  }
+
+  // Adds the row to r, keeping one row per normal and side (the tighter): the partition's
+  // regions would otherwise collect every cut on their way down.
+  static void tighten(Region& r, HRow row) {
+    for (HRow& h : r.ge) {
+      if (h.nid != row.nid || h.sign != row.sign) continue;
+      if (row.sign > 0 ? row.v > h.v : row.v < h.v) h.v = std::move(row.v);
+      return;
+    }
+    r.ge.push_back(std::move(row));
+  }
+
+  // r lies in every blocker: its free points lie in r's intersections with the facet planes of
+  // the first blocker; those not covered by a full-dimensional cell already are split on.
+  void faces(const Region& r, const std::vector<int>& blockers) {
     const int b = blockers.front();
-    for (const HRow& f : facets_[b]) {
+    std::vector<int> rest;
+    for (int q : blockers) {
+      if (q != b) rest.push_back(q);
+    }
+    for (const Facet& f : facets_[b]) {
       Region face = r;
-      face.eq.push_back(f);
-      if (!point_in(face)) continue;
-      std::vector<int> rest;
-      for (int q : blockers) {
-        if (q != b) rest.push_back(q);
-      }
+      face.eq.push_back({f.nid, 1, f.v});
+      const std::optional<QVector> w = point_in(face);
+      if (!w) continue;
+      if (covered(face, *w)) continue;
       split(face, blockers_of(face, rest));
     }
   }
 
-  bool free(const Region& r) {
-    for (std::size_t p = 0; p < pieces_.size(); ++p) {
-      if (interior_meets(r, static_cast<int>(p))) return false;
+  // Whether region r (a point w of it) lies in one of the full-dimensional cells.
+  bool covered(const Region& r, const QVector& w) const {
+    for (const Region& c : *full_) {
+      if (inside(r, w, c)) return true;
     }
-    return true;
+    return false;
   }
 
-  void grow(Region& r) {
+  void grow(Region& r) const {
+    if (boxes_) {
+      grow_box(r);
+      return;
+    }
     // Equations first: each may open to one side.
     for (std::size_t k = 0; k < r.eq.size();) {
       const HRow h = r.eq[k];
@@ -403,7 +537,7 @@ class Builder {
       for (int side : {1, -1}) {
         Region t = r;
         t.eq.erase(t.eq.begin() + static_cast<std::ptrdiff_t>(k));
-        t.ge.push_back({h.nid, h.sign * side, side * h.c});
+        t.ge.push_back({h.nid, side, h.v});
         if (free(t)) {
           r = std::move(t);
           opened = true;
@@ -420,32 +554,71 @@ class Builder {
     }
   }
 
+  // grow on intervals, without copying the region for each attempt.
+  void grow_box(Region& r) const {
+    for (std::size_t k = 0; k < r.eq.size();) {
+      const int a = axis_[r.eq[k].nid];
+      bool opened = false;
+      for (int side : {1, -1}) {
+        Box box;
+        as_box(r, box, -1, static_cast<int>(k));
+        if (side > 0) {
+          box[a].at_least(r.eq[k].v);
+        } else {
+          box[a].at_most(r.eq[k].v);
+        }
+        if (free_box(box)) {
+          HRow opened_row{r.eq[k].nid, side, r.eq[k].v};
+          r.eq.erase(r.eq.begin() + static_cast<std::ptrdiff_t>(k));
+          r.ge.push_back(std::move(opened_row));
+          opened = true;
+          break;
+        }
+      }
+      if (!opened) ++k;
+    }
+    for (std::size_t k = r.ge.size(); k-- > 0;) {
+      Box box;
+      as_box(r, box, static_cast<int>(k));
+      if (free_box(box)) r.ge.erase(r.ge.begin() + static_cast<std::ptrdiff_t>(k));
+    }
+  }
+
   bool contains_point(const Region& r, const QVector& x) const {
     const QPoint3 p{x[0], x[1], x[2]};
     for (const HRow& h : r.ge) {
-      if (dot3(oriented(h), p) < h.c) return false;
+      const Q t = dot3(normals_[h.nid], p);
+      if (h.sign > 0 ? t < h.v : t > h.v) return false;
     }
     for (const HRow& h : r.eq) {
-      if (dot3(oriented(h), p) != h.c) return false;
+      if (dot3(normals_[h.nid], p) != h.v) return false;
     }
     return true;
   }
 
   // Whether region a lies in region b (a non-empty; witness: a point of a).
   bool inside(const Region& a, const QVector& witness, const Region& b) const {
+    Box ba, bb;
+    if (as_box(a, ba) && as_box(b, bb)) {
+      for (int c = 0; c < 3; ++c) {
+        if (bb[c].lo != nullptr && (ba[c].lo == nullptr || *ba[c].lo < *bb[c].lo)) return false;
+        if (bb[c].hi != nullptr && (ba[c].hi == nullptr || *ba[c].hi > *bb[c].hi)) return false;
+      }
+      return true;
+    }
     if (!contains_point(b, witness)) return false;
     for (const HRow& h : b.ge) {
-      if (strictly_meets(a, {{oriented(h), h.c}})) return false;  // a point with row < c
+      // A point of a on the wrong side of the row.
+      if (strictly_meets(a, {{h.nid, h.sign > 0, h.v}})) return false;
     }
     for (const HRow& h : b.eq) {
-      const QPoint3 n = oriented(h);
-      if (strictly_meets(a, {{n, h.c}})) return false;
-      if (strictly_meets(a, {{{-n.x, -n.y, -n.z}, -h.c}})) return false;
+      if (strictly_meets(a, {{h.nid, true, h.v}})) return false;
+      if (strictly_meets(a, {{h.nid, false, h.v}})) return false;
     }
     return true;
   }
 
-  std::vector<Region> prune(std::vector<Region> cells) {
+  std::vector<Region> prune(std::vector<Region> cells) const {
     // Duplicates first, then cells inside another one: lower-dimensional and smaller ones are
     // the candidates first (more equations, then more inequalities).
     std::sort(cells.begin(), cells.end(), [](const Region& a, const Region& b) {
@@ -459,15 +632,36 @@ class Builder {
       if (a.eq.size() != b.eq.size()) return a.eq.size() > b.eq.size();
       return a.ge.size() > b.ge.size();
     });
-    std::vector<QVector> witness;
-    for (const Region& r : cells) witness.push_back(*point_in(r));
     std::vector<char> alive(cells.size(), 1);
-    for (std::size_t a = 0; a < cells.size(); ++a) {
-      for (std::size_t b = 0; b < cells.size(); ++b) {
-        if (b == a || !alive[b]) continue;
-        if (inside(cells[a], witness[a], cells[b])) {
-          alive[a] = 0;
-          break;
+    if (boxes_) {
+      // Boxes: containment interval by interval.
+      std::vector<Box> box(cells.size());
+      for (std::size_t a = 0; a < cells.size(); ++a) as_box(cells[a], box[a]);
+      auto within = [](const Box& x, const Box& y) {
+        for (int c = 0; c < 3; ++c) {
+          if (y[c].lo != nullptr && (x[c].lo == nullptr || *x[c].lo < *y[c].lo)) return false;
+          if (y[c].hi != nullptr && (x[c].hi == nullptr || *x[c].hi > *y[c].hi)) return false;
+        }
+        return true;
+      };
+      for (std::size_t a = 0; a < cells.size(); ++a) {
+        for (std::size_t b = 0; b < cells.size(); ++b) {
+          if (b != a && alive[b] && within(box[a], box[b])) {
+            alive[a] = 0;
+            break;
+          }
+        }
+      }
+    } else {
+      std::vector<QVector> witness;
+      for (const Region& r : cells) witness.push_back(*point_in(r));
+      for (std::size_t a = 0; a < cells.size(); ++a) {
+        for (std::size_t b = 0; b < cells.size(); ++b) {
+          if (b == a || !alive[b]) continue;
+          if (inside(cells[a], witness[a], cells[b])) {
+            alive[a] = 0;
+            break;
+          }
         }
       }
     }
@@ -481,16 +675,14 @@ class Builder {
   // Whether the recession cone of r is {0}: no non-zero y with every row homogeneous, looked
   // for in each of the 8 orthants (s_i y_i >= 0, sum s_i y_i >= 1).
   bool bounded(const Region& r) const {
-    Interval box[3];
+    Box box;
     if (as_box(r, box)) {
-      for (const Interval& c : box) {
-        if (!c.has_lo || !c.has_hi) return false;
-      }
-      return true;
+      return std::all_of(box.begin(), box.end(),
+                         [](const Interval& c) { return c.lo != nullptr && c.hi != nullptr; });
     }
     Region cone = r;
-    for (HRow& h : cone.ge) h.c = 0;
-    for (HRow& h : cone.eq) h.c = 0;
+    for (HRow& h : cone.ge) h.v = 0;
+    for (HRow& h : cone.eq) h.v = 0;
     for (int mask = 0; mask < 8; ++mask) {
       LinearProgram lp(3);
       add_rows(cone, -1, lp);
@@ -509,10 +701,18 @@ class Builder {
   Floorgraph3Options options_;
   std::vector<const ObstaclePiece3*> pieces_;
   std::vector<QPoint3> normals_;
-  std::vector<std::vector<HRow>> facets_;  // per piece: sign N . x <= c inside
-  std::map<std::pair<int, int>, std::pair<Q, Q>> support_;
+  std::vector<int> axis_;                    // per normal: its axis when it is e_a, else -1
+  std::array<int, 3> axis_nid_{-1, -1, -1};  // the normal of each axis (box pairs)
+  bool boxes_ = false;                       // every piece a box (every normal an axis)
+  std::vector<std::vector<Facet>> facets_;   // per piece
+  std::vector<std::pair<Q, Q>> support_;     // [piece * normals + nid]: min, max of N . vertices
   std::vector<Region> leaves_;
-  std::vector<int> axis_;  // per normal: its axis when it is a unit vector e_a, else -1
+  struct Deferred {
+    Region region;
+    std::vector<int> blockers;
+  };
+  std::vector<Deferred> deferred_;             // regions inside every blocker, for faces()
+  const std::vector<Region>* full_ = nullptr;  // the full-dimensional cells, while faces() runs
   mutable long solves_ = 0;
 };
 

@@ -23,7 +23,60 @@ Q dot3(const QPoint3& a, const QPoint3& b) { return a.x * b.x + a.y * b.y + a.z 
 
 }  // namespace
 
+namespace {
+
+// The corners of an axis-parallel box piece (6 facets with normals +-e_a), or nullopt.
+std::optional<std::pair<QPoint3, QPoint3>> box_of(const ConvexPolyhedron3& p) {
+  if (p.normals.size() != 6 || p.vertices.size() != 8) return std::nullopt;
+  Q lo[3], hi[3];
+  bool seen_lo[3] = {false, false, false}, seen_hi[3] = {false, false, false};
+  for (std::size_t k = 0; k < 6; ++k) {
+    const QPoint3& n = p.normals[k];
+    const Q* c[3] = {&n.x, &n.y, &n.z};
+    int axis = -1;
+    for (int a = 0; a < 3; ++a) {
+      if (sgn(*c[a]) == 0) continue;
+      if (axis >= 0) return std::nullopt;
+      axis = a;
+    }
+    if (axis < 0) return std::nullopt;
+    if (*c[axis] == 1) {
+      hi[axis] = p.offsets[k];
+      seen_hi[axis] = true;
+    } else if (*c[axis] == -1) {
+      lo[axis] = -p.offsets[k];
+      seen_lo[axis] = true;
+    } else {
+      return std::nullopt;
+    }
+  }
+  for (int a = 0; a < 3; ++a) {
+    if (!seen_lo[a] || !seen_hi[a]) return std::nullopt;
+  }
+  return std::make_pair(QPoint3{lo[0], lo[1], lo[2]}, QPoint3{hi[0], hi[1], hi[2]});
+}
+
+}  // namespace
+
 ObstaclePiece3 obstacle_piece_3d(const ConvexPolyhedron3& a, const ConvexPolyhedron3& b) {
+  // Two boxes: their Minkowski difference is the box [a.lo - b.hi, a.hi - b.lo], in the order
+  // and form the hull would give (vertices sorted, facets sorted by normal).
+  const auto ba = box_of(a), bb = box_of(b);
+  if (ba && bb) {
+    const QPoint3 lo{ba->first.x - bb->second.x, ba->first.y - bb->second.y,
+                     ba->first.z - bb->second.z};
+    const QPoint3 hi{ba->second.x - bb->first.x, ba->second.y - bb->first.y,
+                     ba->second.z - bb->first.z};
+    ObstaclePiece3 out;
+    for (const Q& x : {lo.x, hi.x})
+      for (const Q& y : {lo.y, hi.y})
+        for (const Q& z : {lo.z, hi.z}) out.vertices.push_back({x, y, z});
+    // Normals sorted as the hull sorts them (lexicographically): -x, -y, -z, +z, +y, +x.
+    out.normals = {{Q(-1), Q(0), Q(0)}, {Q(0), Q(-1), Q(0)}, {Q(0), Q(0), Q(-1)},
+                   {Q(0), Q(0), Q(1)},  {Q(0), Q(1), Q(0)},  {Q(1), Q(0), Q(0)}};
+    out.offsets = {-lo.x, -lo.y, -lo.z, hi.z, hi.y, hi.x};
+    return out;
+  }
   std::vector<QPoint3> diffs;
   diffs.reserve(a.vertices.size() * b.vertices.size());
   for (const QPoint3& p : a.vertices)

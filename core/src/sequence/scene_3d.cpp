@@ -92,6 +92,13 @@ Scene3 build_scene_3d(const Assembly& a, const QueryOptions& opt) {
   }
   for (const Part& p : a.parts) sc.pieces.push_back(convex_pieces_3d(p));
   add_pair_spaces_3d(sc);
+  for (int p = 0; p < sc.k; ++p) {
+    sc.root.push_back(p);
+    sc.offset.push_back({Q(0), Q(0), Q(0)});
+  }
+  sc.cache = std::make_shared<FloorgraphCache>();
+  sc.cache->k = sc.k;
+  sc.cache->pairs.resize(sc.pairs.size());
   // Overlaps beyond the tolerance are bad input whatever is asked; within it, the queries
   // cannot run yet.
   throw_if_overlapping_3d(a, sc.pairs, tol);
@@ -102,6 +109,34 @@ Scene3 build_scene_3d(const Assembly& a, const QueryOptions& opt) {
         std::to_string(tol) + "); 3D parts may touch exactly without one");
   }
   return sc;
+}
+
+Floorgraph3 scene_floorgraph_3d(const Scene3& sc, int i, int j) {
+  const int ri = sc.root[i], rj = sc.root[j];
+  if (ri >= rj) throw InternalError("scene_floorgraph_3d: group parts out of root order");
+  const int rk = sc.cache->k;
+  const int index = ri * rk - ri * (ri + 1) / 2 + (rj - ri - 1);
+  std::optional<Floorgraph3>& cached = sc.cache->pairs[index];
+  const QPoint3 d = sub3(sc.offset[i], sc.offset[j]);
+  if (!cached) {
+    // Built from this scene's pair, moved back to the root's placement.
+    PairSpace3 at_root = sc.pair(i, j);
+    for (ObstaclePiece3& piece : at_root.obstacle) {
+      for (QPoint3& v : piece.vertices) v = {v.x + d.x, v.y + d.y, v.z + d.z};
+      for (std::size_t f = 0; f < piece.normals.size(); ++f) {
+        piece.offsets[f] += dot3(piece.normals[f], d);
+      }
+    }
+    cached = build_floorgraph_3d(at_root);
+  }
+  if (is_zero3(d)) return *cached;
+  // Root relative position X = x + d: a row n . X >= c is n . x >= c - n . d.
+  Floorgraph3 g = *cached;
+  for (FloorCell3& cell : g.cells) {
+    for (auto& r : cell.ge) r.c -= dot3(r.n, d);
+    for (auto& r : cell.eq) r.c -= dot3(r.n, d);
+  }
+  return g;
 }
 
 }  // namespace tsep::detail

@@ -2,20 +2,35 @@
 // the configuration obstacle of every pair (2.2.7), the counterpart of oneshot/scene_2d.hpp.
 #pragma once
 
+#include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "cspace/floorgraph_3d.hpp"
 #include "cspace/pair_space_3d.hpp"
 #include "tsep/query.hpp"
 #include "unbounded/exact_cell.hpp"
 
 namespace tsep::detail {
 
+// The floorgraphs of the pairs of a root assembly, built when a query first needs them and
+// shared by the scenes of its groups (a disassembly tree), which see them translated.
+struct FloorgraphCache {
+  int k = 0;  // parts of the root
+  std::vector<std::optional<Floorgraph3>> pairs;
+};
+
 struct Scene3 {
   int k = 0;                                           // parts
   std::vector<std::vector<ConvexPolyhedron3>> pieces;  // per part
   std::vector<PairSpace3> pairs;                       // (i, j), i < j, row by row
   std::vector<char> fixed;                             // held still
+  // Part p is part root[p] of the root assembly translated by offset[p]; its pairs' floorgraphs
+  // are the root's, translated (cache).
+  std::vector<int> root;
+  std::vector<QPoint3> offset;
+  std::shared_ptr<FloorgraphCache> cache;
 
   int pair_index(int i, int j) const { return i * k - i * (i + 1) / 2 + (j - i - 1); }
   const PairSpace3& pair(int i, int j) const { return pairs[pair_index(i, j)]; }
@@ -43,6 +58,10 @@ void add_pair_spaces_3d(Scene3& sc);
 // interiors overlap initially; UnsupportedError for a contact tolerance (not available in 3D
 // yet: it would change what "not separable" means).
 Scene3 build_scene_3d(const Assembly& assembly, const QueryOptions& options);
+
+// The floorgraph of pair (i, j) of the scene: the root pair's (built on first use) translated
+// by the parts' offsets. Exactly what build_floorgraph_3d would give for the translated pair.
+Floorgraph3 scene_floorgraph_3d(const Scene3& scene, int i, int j);
 
 // Separability by sequences of translations (Chapter 3) in 3D: the pairs' floorgraphs
 // (cspace/floorgraph_3d.hpp) and the D-graph search of the 2D query, unchanged.

@@ -97,8 +97,12 @@ Scene3 group_scene_3d(const Scene3& root, const std::vector<char>& user_fixed,
                       const std::vector<int>& parts, const std::vector<QVector>& pos) {
   Scene3 sc;
   sc.k = static_cast<int>(parts.size());
+  sc.cache = root.cache;
   for (int p : parts) {
     sc.fixed.push_back(user_fixed[p]);
+    sc.root.push_back(root.root[p]);
+    sc.offset.push_back(
+        {root.offset[p].x + pos[p][0], root.offset[p].y + pos[p][1], root.offset[p].z + pos[p][2]});
     std::vector<ConvexPolyhedron3> moved = root.pieces[p];
     for (ConvexPolyhedron3& piece : moved) {
       for (QPoint3& v : piece.vertices) v = {v.x + pos[p][0], v.y + pos[p][1], v.z + pos[p][2]};
@@ -142,8 +146,24 @@ QueryResult sequence_3d(const Assembly& /*assembly*/, const Scene3& sc, const Qu
   problem.parts = sc.k;
   problem.dim = 3;
   problem.fixed = sc.fixed;
+  // The floorgraphs, within the limits: a time limit or a cancel during their construction
+  // ends the query undecided.
   for (const PairSpace3& pr : sc.pairs) {
-    problem.pairs.push_back(embed_floorgraph(pr, build_floorgraph_3d(pr)));
+    const double used = std::chrono::duration<double>(Clock::now() - t0).count();
+    std::string stop;
+    if (opt.time_limit > 0.0 && used >= opt.time_limit) stop = "time_limit";
+    if (stop.empty() && opt.progress) {
+      QueryStats s;
+      s.seconds = used;
+      if (!opt.progress(s)) stop = "cancelled";
+    }
+    if (!stop.empty()) {
+      res.verdict = Verdict::kUndecided;
+      res.reason = stop;
+      res.stats.seconds = used;
+      return res;
+    }
+    problem.pairs.push_back(embed_floorgraph(pr, scene_floorgraph_3d(sc, pr.i, pr.j)));
   }
   problem.reducible = true;
   problem.segment_free = [&sc](const QVector& from, const QVector& to) {
