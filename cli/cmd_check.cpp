@@ -8,6 +8,7 @@
 #include <charconv>
 #include <cmath>
 #include <csignal>
+#include <cstdint>
 #include <cstdio>
 #include <string>
 #include <system_error>
@@ -57,6 +58,23 @@ const CLI::Validator kFiniteNonNegative(
       return std::string();
     },
     "");  // the option's type name says it (SECONDS, T): no second label in --help
+
+// --problem, --solution: a whole number >= 0 that fits the C ABI's int32_t.
+const CLI::Validator kIndex(
+    [](std::string& text) -> std::string {
+      const char* begin = text.data() + (!text.empty() && text[0] == '+' ? 1 : 0);
+      const char* end = text.data() + text.size();
+      int32_t v = 0;
+      const auto res = std::from_chars(begin, end, v);
+      if (res.ec == std::errc::result_out_of_range && res.ptr == end && text[0] != '-') {
+        return "must be at most " + std::to_string(INT32_MAX) + " (got " + text + ")";
+      }
+      if (begin == end || res.ec != std::errc() || res.ptr != end || v < 0) {
+        return "must be a whole number >= 0 (got " + text + ")";
+      }
+      return std::string();
+    },
+    "");
 
 // A failure that is the user's: exit 64, with a message naming the option.
 struct UsageError {
@@ -184,6 +202,83 @@ std::string stats_line(const tsep_result* result) {
                                 : "");
 }
 
+// The moves of one step in BurrTools' counting: BurrTools moves a group of pieces along one axis
+// at a time, so a step counts one move per axis along which some group slides, for each distinct
+// non-zero translation vector among the step's moving parts (parts with the same vector move as
+// one group). Steps that move nothing are not counted.
+struct MoveCount {
+  int64_t steps = 0;
+  int64_t axis_moves = 0;
+
+  void add_step(const std::vector<std::vector<double>>& translations) {
+    std::vector<std::vector<double>> distinct;
+    for (const std::vector<double>& t : translations) {
+      const bool moves = std::any_of(t.begin(), t.end(), [](double x) { return x != 0.0; });
+      if (moves && std::find(distinct.begin(), distinct.end(), t) == distinct.end()) {
+        distinct.push_back(t);
+      }
+    }
+    if (distinct.empty()) return;
+    ++steps;
+    for (const std::vector<double>& t : distinct) {
+      axis_moves += std::count_if(t.begin(), t.end(), [](double x) { return x != 0.0; });
+    }
+  }
+};
+
+std::string count_text(int64_t n, const char* what) {
+  return std::to_string(n) + " " + what + (n == 1 ? "" : "s");
+}
+
+// "moves: ..." for 3D plans (the issue: compare with BurrTools' move counts); for disassemble
+// summed over every plan of the tree. Empty for 2D and when no plan moves anything.
+std::string moves_line(const tsep_result* result) {
+  int32_t dimension = 0;
+  check(tsep_result_dimension(&dimension, result));
+  if (dimension != 3) return "";
+  MoveCount count;
+  auto step_translations = [&](int32_t moves, auto&& get) {
+    std::vector<std::vector<double>> translations;
+    for (int32_t m = 0; m < moves; ++m) {
+      std::vector<double> t(static_cast<size_t>(dimension));
+      int32_t part = -1;
+      check(get(&part, t.data(), m));
+      translations.push_back(std::move(t));
+    }
+    count.add_step(translations);
+  };
+  int32_t nodes = 0;
+  check(tsep_result_node_count(&nodes, result));
+  if (nodes > 0) {
+    for (int32_t node = 0; node < nodes; ++node) {
+      tsep_node_info info{};
+      info.struct_size = sizeof info;
+      check(tsep_result_node_info(&info, result, node));
+      for (int32_t s = 0; s < info.step_count; ++s) {
+        int32_t moves = 0;
+        check(tsep_result_node_step_move_count(&moves, result, node, s));
+        step_translations(moves, [&](int32_t* part, double* t, int32_t m) {
+          return tsep_result_node_step_move(part, t, dimension, result, node, s, m);
+        });
+      }
+    }
+  } else {
+    int32_t steps = 0;
+    check(tsep_result_step_count(&steps, result));
+    for (int32_t s = 0; s < steps; ++s) {
+      int32_t moves = 0;
+      check(tsep_result_step_move_count(&moves, result, s));
+      step_translations(moves, [&](int32_t* part, double* t, int32_t m) {
+        return tsep_result_step_move(part, t, dimension, result, s, m);
+      });
+    }
+  }
+  if (count.steps == 0) return "";
+  return "moves: " + count_text(count.steps, "step") + "; " +
+         count_text(count.axis_moves, "axis move") +
+         " (BurrTools counting: a group sliding along one axis)\n";
+}
+
 // One node of the disassembly tree and, indented below it, its plan and its children (preorder).
 void node_report(const tsep_result* result, int32_t node, const std::vector<std::string>& names,
                  int depth, std::string& out, std::vector<std::string>& stuck) {
@@ -254,6 +349,7 @@ std::string disassembly_report(const tsep_result* result, const std::vector<std:
   int32_t verified = 0;
   check(tsep_result_verified(&verified, result));
   if (verified) out += "plans verified exactly\n";
+  out += moves_line(result);
   out += stats_line(result);
   if (verdict == TSEP_VERDICT_SEPARABLE) {
     out += "separable: the assembly comes apart into single parts (query disassemble)\n";
@@ -333,6 +429,7 @@ std::string human_report(const tsep_result* result, const std::vector<std::strin
   int32_t verified = 0;
   check(tsep_result_verified(&verified, result));
   if (steps > 0) out += verified ? "plan verified exactly\n" : "plan NOT verified\n";
+  if (verdict == TSEP_VERDICT_SEPARABLE) out += moves_line(result);
 
   tsep_result_stats stats{};
   stats.struct_size = sizeof stats;
@@ -414,17 +511,17 @@ int32_t on_progress(const tsep_progress* progress, void* user_data) {
 
 // Writes the whole document or reports why not; a half-written plan is removed so that no
 // script mistakes it for an answer.
-bool write_file(const std::string& path, const std::string& text) {
+bool write_file(const char* option, const std::string& path, const std::string& text) {
   std::FILE* f = std::fopen(path.c_str(), "wb");
   if (f == nullptr) {
-    print_error("--plan-out: cannot create " + path);
+    print_error(std::string(option) + ": cannot create " + path);
     return false;
   }
   bool ok = std::fwrite(text.data(), 1, text.size(), f) == text.size();
   ok = std::fclose(f) == 0 && ok;
   if (!ok) {
     std::remove(path.c_str());
-    print_error("--plan-out: cannot write " + path);
+    print_error(std::string(option) + ": cannot write " + path);
   }
   return ok;
 }
@@ -433,9 +530,14 @@ bool write_file(const std::string& path, const std::string& text) {
 
 CLI::App* setup_check(CLI::App& app, CheckCommandOptions& options) {
   CLI::App* cmd = app.add_subcommand(
-      "check", "Decide whether the parts of an assembly (tsep-assembly JSON) can be separated");
+      "check",
+      "Decide whether the parts of an assembly (tsep-assembly JSON or a voxel puzzle) can be "
+      "separated");
   // No ExistingFile check: a missing file is exit 66 (no input), not a usage error.
-  cmd->add_option("FILE", options.file, "tsep-assembly JSON file")->required()->type_name("FILE");
+  cmd->add_option("FILE", options.file,
+                  "tsep-assembly JSON file, BurrTools .xmpuzzle or DESIA .puz voxel puzzle")
+      ->required()
+      ->type_name("FILE");
   std::vector<std::string> names;
   for (const auto& entry : kQueries) names.emplace_back(entry.first);
   cmd->add_option("--query", options.query,
@@ -485,9 +587,9 @@ CLI::App* setup_check(CLI::App& app, CheckCommandOptions& options) {
   cmd->add_option("--plan-out", options.plan_out,
                   "Also write the tsep-result JSON document to PLAN.json")
       ->type_name("PLAN.json");
-  cmd->add_option(
-         "--svg", options.svg,
-         "Draw the assembly, the velocities and the parts along the plan into OUT.svg (2D)")
+  cmd->add_option("--svg", options.svg,
+                  "Draw the assembly, the velocities and the parts along the plan into OUT.svg (2D "
+                  "assemblies only)")
       ->type_name("OUT.svg");
   cmd->add_flag("--min-hands", options.min_hands,
                 "oneshot: the motion with the fewest distinct velocities, with the proof");
@@ -504,6 +606,25 @@ CLI::App* setup_check(CLI::App& app, CheckCommandOptions& options) {
       ->check(CLI::IsMember({"auto", "none", "triples"}))
       ->type_name("MODE")
       ->capture_default_str();
+  cmd->add_option_function<int32_t>(
+         "--problem",
+         [&options](int32_t n) {
+           options.problem = n;
+           options.has_problem = true;
+         },
+         "BurrTools puzzle: read problem N, counting from 0 (default 0)")
+      ->check(kIndex)
+      ->type_name("N");
+  cmd->add_option_function<int32_t>(
+         "--solution",
+         [&options](int32_t n) {
+           options.solution = n;
+           options.has_solution = true;
+         },
+         "BurrTools puzzle: the assembled placement of its stored solution N, counting from 0 "
+         "(default 0)")
+      ->check(kIndex)
+      ->type_name("N");
   cmd->add_flag("--no-decouple", options.no_decouple,
                 "Sequence search: one search over all parts, no independent subproblems (for "
                 "comparison)");
@@ -514,9 +635,32 @@ int run_check(const CheckCommandOptions& options) {
   try {
     ContextPtr context = make_context();
 
+    tsep_load_options load;
+    check(tsep_load_options_init(&load, sizeof load));
+    load.problem = options.problem;
+    load.solution = options.solution;
     tsep_assembly* raw_assembly = nullptr;
-    check(tsep_assembly_load_file(&raw_assembly, context.get(), options.file.c_str()));
+    check(tsep_assembly_load_file_v2(&raw_assembly, context.get(), options.file.c_str(), &load));
     AssemblyPtr assembly(raw_assembly);
+    // Only BurrTools files hold several configurations; the library ignores the selection for
+    // the others, and a user who gave one would not learn that it meant nothing.
+    if (options.has_problem || options.has_solution) {
+      int32_t format = TSEP_FILE_FORMAT_NONE;
+      check(tsep_assembly_file_format(&format, assembly.get()));
+      if (format != TSEP_FILE_FORMAT_BURRTOOLS) {
+        throw UsageError{"--problem/--solution apply to BurrTools puzzle files only; " +
+                         options.file +
+                         (format == TSEP_FILE_FORMAT_DESIA ? " is a DESIA .puz grid"
+                                                           : " is a tsep-assembly document")};
+      }
+    }
+    // Refused before the query runs, which may take long.
+    int32_t dimension = 0;
+    check(tsep_assembly_dimension(&dimension, assembly.get()));
+    if (!options.svg.empty() && dimension != 2) {
+      throw UsageError{"--svg: drawings are 2D only; " + options.file + " is a " +
+                       std::to_string(dimension) + "D assembly (use --json or --plan-out)"};
+    }
 
     tsep_query_options query;
     check(tsep_query_options_init(&query, sizeof query));
@@ -593,12 +737,14 @@ int run_check(const CheckCommandOptions& options) {
             ? disassembly_report(result.get(), part_names(assembly.get()))
             : human_report(result.get(), part_names(assembly.get()), asked, options);
     // The files first: when one fails, stdout is still empty, as after any other error.
-    if (!options.plan_out.empty() && !write_file(options.plan_out, document)) return kNoInput;
+    if (!options.plan_out.empty() && !write_file("--plan-out", options.plan_out, document)) {
+      return kNoInput;
+    }
     if (!options.svg.empty()) {
       const std::string svg = fetch_text([&](size_t* length, char* buffer, size_t capacity) {
         return tsep_result_svg(length, buffer, capacity, result.get());
       });
-      if (!write_file(options.svg, svg)) return kNoInput;
+      if (!write_file("--svg", options.svg, svg)) return kNoInput;
     }
     if (!write_stdout(out)) return kInternal;
     switch (verdict) {

@@ -1,6 +1,8 @@
 // tsep_assembly: a tsep::Assembly read from a tsep-assembly document or built part by part
 // (CONTRACT.md section 1).
+#include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <memory>
 #include <string>
@@ -12,18 +14,41 @@
 
 namespace {
 
+using tsep::capi::fail;
 using tsep::capi::guard;
 using tsep::capi::require;
 
 // Parts are indexed by int32_t (tsep_assembly_part_count, tsep_assembly_find_part).
 constexpr size_t kMaxParts = static_cast<size_t>(std::numeric_limits<int32_t>::max());
 
-int32_t adopt(tsep_assembly** out, tsep_context* context, tsep::Assembly assembly) {
+int32_t adopt(tsep_assembly** out, tsep_context* context, tsep::Assembly assembly,
+              int32_t file_format) {
   auto handle = std::make_unique<tsep_assembly>();
   handle->context = context;
   handle->assembly = std::move(assembly);
+  handle->file_format = file_format;
   *out = handle.release();
   return TSEP_OK;
+}
+
+int32_t file_format_code(tsep::FileFormat format) {
+  switch (format) {
+    case tsep::FileFormat::kBurrTools:
+      return TSEP_FILE_FORMAT_BURRTOOLS;
+    case tsep::FileFormat::kDesia:
+      return TSEP_FILE_FORMAT_DESIA;
+    case tsep::FileFormat::kTsepAssembly:
+      break;
+  }
+  return TSEP_FILE_FORMAT_TSEP_ASSEMBLY;
+}
+
+// Shared by tsep_assembly_load_file and _v2, so that both name the function that was called.
+int32_t load_file(tsep_assembly** out, tsep_context* context, const char* path,
+                  const tsep::ReadOptions& options) {
+  tsep::FileFormat format = tsep::FileFormat::kTsepAssembly;
+  tsep::Assembly assembly = tsep::read_assembly_file(path, options, &format);
+  return adopt(out, context, std::move(assembly), file_format_code(format));
 }
 
 bool fixed_flag(int32_t fixed, const char* function) {
@@ -64,7 +89,52 @@ int32_t tsep_assembly_load_file(tsep_assembly** out, tsep_context* context, cons
     *out = nullptr;
     require(context != nullptr, kFn, "context is NULL");
     require(path != nullptr, kFn, "path is NULL");
-    return adopt(out, context, tsep::read_assembly_file(path));
+    return load_file(out, context, path, tsep::ReadOptions{});
+  });
+}
+
+int32_t tsep_load_options_init(tsep_load_options* options, size_t struct_size) {
+  return guard([&] {
+    require(options != nullptr, "tsep_load_options_init", "options is NULL");
+    if (struct_size < TSEP_FIELD_END(tsep_load_options, struct_size)) {
+      return fail(TSEP_ERROR_STRUCT_SIZE, "tsep_load_options_init: struct_size is " +
+                                              std::to_string(struct_size) +
+                                              "; pass sizeof(tsep_load_options)");
+    }
+    // Defaults built in full, then copied only as far as the caller's struct reaches.
+    tsep_load_options defaults{};
+    defaults.struct_size = struct_size;
+    defaults.problem = 0;
+    defaults.solution = 0;
+    std::memcpy(options, &defaults, std::min(struct_size, sizeof(tsep_load_options)));
+    return TSEP_OK;
+  });
+}
+
+int32_t tsep_assembly_load_file_v2(tsep_assembly** out, tsep_context* context, const char* path,
+                                   const tsep_load_options* options) {
+  return guard([&] {
+    constexpr const char* kFn = "tsep_assembly_load_file_v2";
+    require(out != nullptr, kFn, "out is NULL");
+    *out = nullptr;
+    require(context != nullptr, kFn, "context is NULL");
+    require(path != nullptr, kFn, "path is NULL");
+    tsep::ReadOptions read;
+    if (options != nullptr) {
+      // Every field of the first version is read, so the struct must reach the last of them.
+      if (options->struct_size < TSEP_FIELD_END(tsep_load_options, solution)) {
+        return fail(TSEP_ERROR_STRUCT_SIZE, std::string(kFn) + ": options->struct_size is " +
+                                                std::to_string(options->struct_size) +
+                                                "; call tsep_load_options_init first");
+      }
+      // A negative index is a misuse of the call; an index beyond what the file holds depends
+      // on the file and is bad input, from the reader (it says how many there are).
+      require(options->problem >= 0, kFn, "options->problem is negative");
+      require(options->solution >= 0, kFn, "options->solution is negative");
+      read.problem = options->problem;
+      read.solution = options->solution;
+    }
+    return load_file(out, context, path, read);
   });
 }
 
@@ -75,7 +145,7 @@ int32_t tsep_assembly_load_json(tsep_assembly** out, tsep_context* context, cons
     *out = nullptr;
     require(context != nullptr, kFn, "context is NULL");
     require(json != nullptr, kFn, "json is NULL");
-    return adopt(out, context, tsep::parse_assembly_json(json));
+    return adopt(out, context, tsep::parse_assembly_json(json), TSEP_FILE_FORMAT_TSEP_ASSEMBLY);
   });
 }
 
@@ -88,7 +158,7 @@ int32_t tsep_assembly_create(tsep_assembly** out, tsep_context* context, int32_t
     require(dimension == 2 || dimension == 3, kFn, "dimension must be 2 or 3");
     tsep::Assembly assembly;
     assembly.dimension = dimension;
-    return adopt(out, context, std::move(assembly));
+    return adopt(out, context, std::move(assembly), TSEP_FILE_FORMAT_NONE);
   });
 }
 
@@ -194,6 +264,16 @@ int32_t tsep_assembly_dimension(int32_t* out, const tsep_assembly* assembly) {
     require(out != nullptr, kFn, "out is NULL");
     require(assembly != nullptr, kFn, "assembly is NULL");
     *out = assembly->assembly.dimension;
+    return TSEP_OK;
+  });
+}
+
+int32_t tsep_assembly_file_format(int32_t* out, const tsep_assembly* assembly) {
+  return guard([&] {
+    constexpr const char* kFn = "tsep_assembly_file_format";
+    require(out != nullptr, kFn, "out is NULL");
+    require(assembly != nullptr, kFn, "assembly is NULL");
+    *out = assembly->file_format;
     return TSEP_OK;
   });
 }

@@ -38,6 +38,7 @@ struct tsep_cell_result {
 struct tsep_assembly {
   tsep_context* context = nullptr;
   tsep::Assembly assembly;
+  int32_t file_format = TSEP_FILE_FORMAT_NONE;  // what it was read from (TSEP_FILE_FORMAT_*)
 };
 
 struct tsep_result {

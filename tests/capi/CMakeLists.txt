@@ -4,7 +4,8 @@ find_package(Threads REQUIRED)
 add_executable(tsep_capi_tests capi_test.cpp)
 target_link_libraries(tsep_capi_tests PRIVATE tsep::tsep GTest::gtest_main Threads::Threads)
 target_compile_definitions(tsep_capi_tests PRIVATE
-  TSEP_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
+  TSEP_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples"
+  TSEP_PUZZLES_DIR="${PROJECT_SOURCE_DIR}/tests/data/puzzles")
 tsep_set_warnings(tsep_capi_tests)
 gtest_discover_tests(tsep_capi_tests TEST_PREFIX "capi." DISCOVERY_TIMEOUT 60)
 

@@ -2222,4 +2222,192 @@ TEST(AssemblySearchOptions, BeforeConstrainsTheOrder) {
   EXPECT_EQ(r, nullptr);
 }
 
+// ---- Load options: problem and solution of a BurrTools puzzle (added in 0.2) -----------------
+
+const std::string kPuzzles = TSEP_PUZZLES_DIR;
+const std::string kSixBurrs = kPuzzles + "/SolidSixPieceBurrs.xmpuzzle";
+
+std::vector<std::string> part_names_of(const tsep_assembly* a) {
+  std::vector<std::string> names;
+  for (int32_t i = 0; i < part_count_of(a); ++i) names.push_back(part_name_of(a, i));
+  return names;
+}
+
+int32_t file_format_of(const tsep_assembly* a) {
+  int32_t f = -12345;
+  EXPECT_EQ(tsep_assembly_file_format(&f, a), TSEP_OK) << tsep_last_error_message();
+  return f;
+}
+
+tsep_load_options load_options(int32_t problem, int32_t solution) {
+  tsep_load_options o;
+  EXPECT_EQ(tsep_load_options_init(&o, sizeof o), TSEP_OK);
+  o.problem = problem;
+  o.solution = solution;
+  return o;
+}
+
+AssemblyPtr load_v2(tsep_context* context, const std::string& path,
+                    const tsep_load_options* options) {
+  tsep_assembly* raw = nullptr;
+  EXPECT_EQ(tsep_assembly_load_file_v2(&raw, context, path.c_str(), options), TSEP_OK)
+      << tsep_last_error_message();
+  return AssemblyPtr(raw);
+}
+
+TEST(AssemblyLoadOptions, InitSetsSizeAndDefaults) {
+  tsep_load_options options;
+  std::memset(&options, 0xab, sizeof options);
+  ASSERT_EQ(tsep_load_options_init(&options, sizeof options), TSEP_OK);
+  EXPECT_EQ(options.struct_size, sizeof(tsep_load_options));
+  EXPECT_EQ(options.problem, 0);
+  EXPECT_EQ(options.solution, 0);
+
+  // An older client's struct that ends after struct_size: nothing past it is written.
+  struct {
+    size_t struct_size;
+    unsigned char guard[sizeof(tsep_load_options)];
+  } old_client;
+  std::memset(&old_client, 0xab, sizeof old_client);
+  auto* as_options = reinterpret_cast<tsep_load_options*>(&old_client);
+  ASSERT_EQ(tsep_load_options_init(as_options, sizeof(size_t)), TSEP_OK);
+  EXPECT_EQ(old_client.struct_size, sizeof(size_t));
+  for (unsigned char b : old_client.guard) ASSERT_EQ(b, 0xab);
+  EXPECT_EQ(tsep_load_options_init(&options, 1), TSEP_ERROR_STRUCT_SIZE);
+  EXPECT_NE(std::string(tsep_last_error_message()).find("tsep_load_options_init"),
+            std::string::npos);
+  EXPECT_INVALID(tsep_load_options_init(nullptr, sizeof(tsep_load_options)));
+}
+
+TEST(AssemblyLoadOptions, ArgumentsAreChecked) {
+  ContextPtr context = make_context();
+  tsep_load_options options = load_options(0, 0);
+  tsep_assembly* out = reinterpret_cast<tsep_assembly*>(&context);  // must become NULL
+  const char* path = kSixBurrs.c_str();
+
+  EXPECT_INVALID(tsep_assembly_load_file_v2(nullptr, context.get(), path, &options));
+  EXPECT_INVALID(tsep_assembly_load_file_v2(&out, nullptr, path, &options));
+  EXPECT_EQ(out, nullptr);  // outputs are cleared on failure
+  EXPECT_INVALID(tsep_assembly_load_file_v2(&out, context.get(), nullptr, &options));
+  int32_t format = -1;
+  EXPECT_INVALID(tsep_assembly_file_format(nullptr, nullptr));
+  EXPECT_INVALID(tsep_assembly_file_format(&format, nullptr));
+  EXPECT_EQ(format, -1);
+
+  // Negative indices are a misuse of the call, whatever the file holds; the message names the
+  // field.
+  for (const tsep_load_options& bad :
+       {load_options(-1, 0), load_options(0, -1), load_options(INT32_MIN, INT32_MIN)}) {
+    out = reinterpret_cast<tsep_assembly*>(&context);
+    EXPECT_INVALID(tsep_assembly_load_file_v2(&out, context.get(), path, &bad));
+    EXPECT_EQ(out, nullptr);
+    EXPECT_NE(std::string(tsep_last_error_message()).find(bad.problem < 0 ? "problem" : "solution"),
+              std::string::npos)
+        << tsep_last_error_message();
+  }
+
+  // struct_size: 0 (not initialised) and a struct that ends before solution are refused; a
+  // newer client's larger struct is accepted.
+  options.struct_size = 0;
+  EXPECT_EQ(tsep_assembly_load_file_v2(&out, context.get(), path, &options),
+            TSEP_ERROR_STRUCT_SIZE);
+  EXPECT_EQ(out, nullptr);
+  EXPECT_NE(std::string(tsep_last_error_message()).find("tsep_load_options_init"),
+            std::string::npos);
+  options.struct_size = offsetof(tsep_load_options, solution);
+  EXPECT_EQ(tsep_assembly_load_file_v2(&out, context.get(), path, &options),
+            TSEP_ERROR_STRUCT_SIZE);
+  options = load_options(0, 7);
+  options.struct_size = sizeof options + 64;
+  AssemblyPtr larger = load_v2(context.get(), kSixBurrs, &options);
+  const tsep_load_options seven = load_options(0, 7);
+  EXPECT_EQ(part_names_of(larger.get()),
+            part_names_of(load_v2(context.get(), kSixBurrs, &seven).get()));
+}
+
+// SolidSixPieceBurrs has one problem with 314 stored solutions; its piece ranges make solutions
+// use different shapes, so the part names tell the solutions apart (tests/core/puzzle_io_test.cpp
+// checks the voxels).
+TEST(AssemblyLoadOptions, ProblemAndSolutionOfABurrToolsPuzzle) {
+  ContextPtr context = make_context();
+  const std::vector<std::string> solution0{"S13", "S14", "S14#2", "S18", "S22", "S22#2"};
+  const std::vector<std::string> solution7{"S4", "S6", "S17", "S19", "S21", "S22"};
+
+  // NULL options and the defaults are problem 0, solution 0: what tsep_assembly_load_file reads.
+  AssemblyPtr by_null = load_v2(context.get(), kSixBurrs, nullptr);
+  const tsep_load_options first = load_options(0, 0);
+  AssemblyPtr by_default = load_v2(context.get(), kSixBurrs, &first);
+  tsep_assembly* raw = nullptr;
+  ASSERT_EQ(tsep_assembly_load_file(&raw, context.get(), kSixBurrs.c_str()), TSEP_OK);
+  AssemblyPtr by_v1(raw);
+  EXPECT_EQ(part_names_of(by_null.get()), solution0);
+  EXPECT_EQ(part_names_of(by_default.get()), solution0);
+  EXPECT_EQ(part_names_of(by_v1.get()), solution0);
+
+  const tsep_load_options seventh = load_options(0, 7);
+  AssemblyPtr s7 = load_v2(context.get(), kSixBurrs, &seventh);
+  int32_t d = 0;
+  ASSERT_EQ(tsep_assembly_dimension(&d, s7.get()), TSEP_OK);
+  EXPECT_EQ(d, 3);
+  EXPECT_EQ(part_names_of(s7.get()), solution7);
+  int32_t index = -1;
+  ASSERT_EQ(tsep_assembly_find_part(&index, s7.get(), "S17"), TSEP_OK);
+  EXPECT_EQ(index, 2);
+  ASSERT_EQ(tsep_assembly_find_part(&index, s7.get(), "S13"), TSEP_OK);
+  EXPECT_EQ(index, -1);  // solution 7 does not use shape 13
+  EXPECT_EQ(file_format_of(s7.get()), TSEP_FILE_FORMAT_BURRTOOLS);
+
+  // The last stored solution is there; one beyond is bad input whose message says how many
+  // there are (the reader's, naming the file).
+  const tsep_load_options last = load_options(0, 313);
+  EXPECT_EQ(part_count_of(load_v2(context.get(), kSixBurrs, &last).get()), 6);
+  struct Case {
+    tsep_load_options options;
+    const char* needle;
+  };
+  const Case out_of_range[] = {
+      {load_options(0, 314), "solution 314 does not exist: problem 0 has 314 stored solutions"},
+      {load_options(1, 0), "problem 1 does not exist"},
+      {load_options(0, INT32_MAX), "does not exist"},
+  };
+  for (const Case& c : out_of_range) {
+    SCOPED_TRACE(c.needle);
+    raw = reinterpret_cast<tsep_assembly*>(context.get());
+    EXPECT_EQ(tsep_assembly_load_file_v2(&raw, context.get(), kSixBurrs.c_str(), &c.options),
+              TSEP_ERROR_BAD_INPUT);
+    EXPECT_EQ(raw, nullptr);
+    const std::string m = tsep_last_error_message();
+    EXPECT_EQ(m.rfind(kSixBurrs + ": ", 0), 0u) << m;
+    EXPECT_NE(m.find(c.needle), std::string::npos) << m;
+  }
+  // A missing file is still an I/O error, with options too.
+  raw = nullptr;
+  EXPECT_EQ(
+      tsep_assembly_load_file_v2(&raw, context.get(), "/nonexistent/tsep/x.xmpuzzle", &seventh),
+      TSEP_ERROR_IO);
+  EXPECT_EQ(raw, nullptr);
+}
+
+// Formats with one configuration ignore the selection, as the C++ reader does; the format getter
+// tells a client (the tsep command) whether its selection meant anything.
+TEST(AssemblyLoadOptions, OtherFormatsHaveOneConfiguration) {
+  ContextPtr context = make_context();
+  const tsep_load_options seventh = load_options(2, 7);
+  const std::string json = std::string(TSEP_EXAMPLES_DIR) + "/2d/block_on_table.json";
+  AssemblyPtr a = load_v2(context.get(), json, &seventh);
+  EXPECT_EQ(part_names_of(a.get()), (std::vector<std::string>{"table", "block"}));
+  EXPECT_EQ(file_format_of(a.get()), TSEP_FILE_FORMAT_TSEP_ASSEMBLY);
+
+  AssemblyPtr desia = load_v2(context.get(), kPuzzles + "/result_puz__Cube_4x4x4_K9.puz", &seventh);
+  EXPECT_EQ(file_format_of(desia.get()), TSEP_FILE_FORMAT_DESIA);
+  EXPECT_EQ(part_count_of(desia.get()), 9);
+  EXPECT_EQ(part_name_of(desia.get(), 0).rfind("piece ", 0), 0u);
+
+  tsep_assembly* raw = nullptr;
+  ASSERT_EQ(tsep_assembly_load_json(&raw, context.get(), kContractExample), TSEP_OK);
+  AssemblyPtr text(raw);
+  EXPECT_EQ(file_format_of(text.get()), TSEP_FILE_FORMAT_TSEP_ASSEMBLY);
+  EXPECT_EQ(file_format_of(make_assembly(context.get(), 3).get()), TSEP_FILE_FORMAT_NONE);
+}
+
 }  // namespace

@@ -110,6 +110,30 @@ static int check_block_on_table(tsep_context* context) {
   return failed;
 }
 
+/* Load options in C (added in 0.2): defaults, a negative index, a missing file. */
+static int check_load_options(tsep_context* context) {
+  tsep_load_options options;
+  tsep_assembly* assembly = NULL;
+  int failed = 0;
+
+  if (tsep_load_options_init(&options, sizeof options) != TSEP_OK ||
+      options.struct_size != sizeof options || options.problem != 0 || options.solution != 0) {
+    return 1;
+  }
+  options.solution = -1;
+  if (tsep_assembly_load_file_v2(&assembly, context, "no_such.xmpuzzle", &options) !=
+      TSEP_ERROR_INVALID_ARGUMENT) {
+    failed = 1;
+  }
+  options.solution = 7;
+  if (tsep_assembly_load_file_v2(&assembly, context, "/nonexistent/tsep/no_such.xmpuzzle",
+                                 &options) != TSEP_ERROR_IO ||
+      assembly != NULL) {
+    failed = 1;
+  }
+  return failed;
+}
+
 int main(void) {
   tsep_context* context = NULL;
   tsep_cell* cell = NULL;
@@ -142,6 +166,7 @@ int main(void) {
   }
   if (tsep_cell_create(NULL, context, 2) != TSEP_ERROR_INVALID_ARGUMENT) failed = 1;
   if (check_block_on_table(context) != 0) failed = 1;
+  if (check_load_options(context) != 0) failed = 1;
   tsep_cell_result_destroy(result);
   tsep_cell_destroy(cell);
   tsep_context_destroy(context);

@@ -299,6 +299,34 @@ add_test(NAME cli.check.bad_input.puzzle_without_solution
 add_test(NAME cli.check.puzzle_grid_unsupported
   COMMAND ${_driver} error ${_tsep} 64 "BurrTools grid \"spheres\" (gridType 2) is not supported"
           check "${_puzzles}/BallRoom.xmpuzzle" --json)
+# --problem/--solution choose a BurrTools configuration: solution 7 of SolidSixPieceBurrs uses
+# other shapes than solution 0 (tests/core/puzzle_io_test.cpp); its plan is checked by the
+# independent 3D checker against the converter's voxels of the same solution.
+set(_burrs "${_puzzles}/SolidSixPieceBurrs.xmpuzzle")
+add_test(NAME cli.check.puzzle_solution_sequence
+  COMMAND ${_driver} check_puzzle ${_tsep} 0 "${_puzzles}/SolidSixPieceBurrs__p0_s7.json"
+          "S4|S6|S17|S19|S21|S22" "${_burrs}" --problem 0 --solution 7 --query sequence)
+add_test(NAME cli.check.puzzle_default_solution
+  COMMAND ${_driver} check_puzzle ${_tsep} 0 "${_puzzles}/SolidSixPieceBurrs__p0_s0.json"
+          "S13|S14|S14#2|S18|S22|S22#2" "${_burrs}" --query sequence)
+add_test(NAME cli.check.bad_input.puzzle_solution_out_of_range
+  COMMAND ${_driver} error ${_tsep} 65
+          "solution 314 does not exist: problem 0 has 314 stored solutions (0..313)" check
+          "${_burrs}" --solution 314 --json)
+add_test(NAME cli.check.bad_input.puzzle_problem_out_of_range
+  COMMAND ${_driver} error ${_tsep} 65 "problem 1 does not exist: the puzzle has 1 problem" check
+          "${_burrs}" --problem 1)
+add_test(NAME cli.check.usage.negative_solution
+  COMMAND ${_driver} error ${_tsep} 64 "--solution" check "${_burrs}" --solution -1)
+add_test(NAME cli.check.usage.fractional_problem
+  COMMAND ${_driver} error ${_tsep} 64 "--problem" check "${_burrs}" --problem 1.5)
+add_test(NAME cli.check.usage.solution_of_a_json_file
+  COMMAND ${_driver} error ${_tsep} 64
+          "--problem/--solution apply to BurrTools puzzle files only" check "${_2d}/block_on_table.json"
+          --solution 0 --json)
+add_test(NAME cli.check.usage.problem_of_a_desia_file
+  COMMAND ${_driver} error ${_tsep} 64 "is a DESIA .puz grid" check
+          "${_puzzles}/result_puz__Cube_4x4x4_K9.puz" --problem 0)
 add_test(NAME cli.check.bad_input.cell_file
   COMMAND ${_driver} error ${_tsep} 65 "tsep-assembly" check "${_ok_cell}" --query single)
 add_test(NAME cli.check.missing_file
@@ -342,6 +370,22 @@ add_test(NAME cli.check.svg
   COMMAND sh -c "rm -f two_hands.svg && \"$1\" check \"$2\" --query oneshot --svg two_hands.svg >/dev/null && grep -q '2 hands' two_hands.svg && test $(grep -c '<path d=' two_hands.svg) -eq 7"
           sh ${_tsep} "${_2d}/two_hands.json"
   WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
+# 3D: no SVG (refused before the query runs), translations with three components and the
+# BurrTools move count in the report (sequence: the plan; disassemble: the whole tree).
+set(_3d "${PROJECT_SOURCE_DIR}/examples/3d")
+add_test(NAME cli.check.usage.svg_of_3d
+  COMMAND ${_driver} error ${_tsep} 64 "--svg: drawings are 2D only" check
+          "${_3d}/lock_bolt_3d.json" --query sequence --svg "${CMAKE_CURRENT_BINARY_DIR}/3d.svg")
+add_test(NAME cli.check.moves_3d.sequence
+  COMMAND ${_driver} check_moves ${_tsep} 0 "${_3d}/lock_bolt_3d.json" --query sequence)
+add_test(NAME cli.check.moves_3d.disassemble
+  COMMAND ${_driver} check_moves ${_tsep} 1 "${_3d}/lock_bolt_3d.json")
+add_test(NAME cli.check.human.moves_3d
+  COMMAND ${_driver} check_human ${_tsep} 0
+          "  lock: translation (4, 0, 0)|moves: 3 steps; 3 axis moves (BurrTools counting: a group sliding along one axis)|plan verified exactly"
+          "${_3d}/lock_bolt_3d.json" --query sequence)
+add_test(NAME cli.check.moves_3d.puzzle_disassemble
+  COMMAND ${_driver} check_moves ${_tsep} 0 "${_burrs}" --solution 7)
 add_test(NAME cli.check.usage.fixed_takes_one_name
   COMMAND ${_driver} error ${_tsep} 64 "block" check "${_table}" --fixed table block)
 add_test(NAME cli.check.usage.negative_tolerance
@@ -355,4 +399,7 @@ add_test(NAME cli.check.usage.missing_file_argument
 add_test(NAME cli.check.help COMMAND ${_tsep} check --help)
 set_tests_properties(cli.check.help PROPERTIES PASS_REGULAR_EXPRESSION
   "--query.*--json.*--tolerance.*--time-limit.*--max-cells.*--target.*--fixed.*--before.*--plan-out.*--svg.*--min-hands")
+add_test(NAME cli.check.help_puzzle_options COMMAND ${_tsep} check --help)
+set_tests_properties(cli.check.help_puzzle_options PROPERTIES PASS_REGULAR_EXPRESSION
+  "--problem N.*BurrTools.*--solution N.*BurrTools")
 include(${PROJECT_SOURCE_DIR}/tests/tools/tools.cmake)

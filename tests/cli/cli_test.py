@@ -33,6 +33,17 @@
       `tsep check ASSEMBLY ARGS... --json` with stderr on a terminal (a pseudo-terminal): the
       progress line "\r  cells N, door tests D, T s" appears on stderr and is cleared at the end,
       stdout holds only the JSON document.
+  cli_test.py check_puzzle TSEP EXIT CONVERTED NAMES ARGS...
+      `tsep check ARGS... --json` on a voxel puzzle: exit code, one 3D document whose parts are
+      NAMES (separated by "|"), and a separable plan checked by the independent 3D plan checker
+      against CONVERTED (the converter's voxels of the same problem and solution,
+      tests/data/puzzles/*__p*_s*.json) as unit boxes.
+  cli_test.py check_moves TSEP EXIT ARGS...
+      `tsep check ARGS...` with and without --json on a 3D assembly: the report's line
+      "moves: S steps; A axis moves (BurrTools counting: ...)" holds the counts computed here
+      from the document (docs/cli.md: every step that moves something, and per step the
+      non-zero components of each distinct non-zero translation; disassemble: every plan of the
+      tree).
   cli_test.py interrupt TSEP EXIT WANT ASSEMBLY ARGS...
       `tsep check ASSEMBLY ARGS...`, SIGINT (Ctrl-C) after 1 s: it exits soon with EXIT, and
       WANT is the reason of the JSON document (with --json) or a line of the report.
@@ -54,6 +65,7 @@ import schema_check
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "tools"))
 import plan_check_2d  # noqa: E402  (tests/tools: the independent exact plan checker)
+import plan_check_3d  # noqa: E402
 
 
 class Failure(Exception):
@@ -607,6 +619,75 @@ def cmd_interrupt(tsep, exit_code, want, assembly, *args):
         expect(want in out.splitlines(), f"line {want!r} missing from:\n{out}")
 
 
+def voxel_assembly(converted_path, names):
+    """A 3D tsep-assembly document of unit boxes from a converted puzzle (its pieces' voxels in
+    order), with the part names tsep gave them; nothing fixed, as the reader makes it."""
+    with open(converted_path, encoding="utf-8") as f:
+        pieces = json.load(f)["pieces"]
+    expect(len(pieces) == len(names), f"{len(names)} parts, the converted file has {len(pieces)}")
+    parts = [{"name": n, "boxes": [[x, y, z, x + 1, y + 1, z + 1] for x, y, z in p["voxels"]]}
+             for n, p in zip(names, pieces)]
+    return {"format": "tsep-assembly", "version": 1, "dimension": 3, "units": "unit",
+            "tolerance": 0.0, "parts": parts}
+
+
+def cmd_check_puzzle(tsep, exit_code, converted, names, *args):
+    rc, out, err = run([tsep, "check", *args, "--json"])
+    doc = one_document(out, err, rc, exit_code)
+    expect(VERDICT_EXIT[doc["verdict"]] == rc, "exit code and verdict disagree")
+    expect(doc["dimension"] == 3, f"dimension {doc['dimension']}")
+    want = names.split("|")
+    expect(doc["parts"] == want, f"parts {doc['parts']}, expected {want}")
+    if doc["verdict"] != "separable":
+        return
+    expect(doc["verified"] is True, "a separable plan that is not verified")
+    if doc["query"] in ("sequence", "expand"):
+        check_sequence_plan(want, {want[0]}, doc)
+    problem = plan_check_3d.check_plan(voxel_assembly(converted, want), doc)
+    expect(problem is None, f"the independent 3D plan check fails: {problem}")
+
+
+def burrtools_moves(doc):
+    """(steps, axis moves) of every plan in the document (docs/cli.md)."""
+    plans = []
+
+    def visit(node):
+        if node["plan"] is not None:
+            plans.append(node["plan"])
+        for child in node["children"]:
+            visit(child)
+
+    if doc["disassembly"] is not None:
+        visit(doc["disassembly"])
+    elif doc["plan"] is not None:
+        plans.append(doc["plan"])
+    steps = axis = 0
+    for plan in plans:
+        for step in plan["steps"]:
+            vectors = {tuple(m["translation"]) for m in step["moves"]}
+            vectors = {v for v in vectors if any(x != 0 for x in v)}
+            if vectors:
+                steps += 1
+                axis += sum(sum(1 for x in v if x != 0) for v in vectors)
+    return steps, axis
+
+
+def cmd_check_moves(tsep, exit_code, *args):
+    rc, out, err = run([tsep, "check", *args, "--json"])
+    doc = one_document(out, err, rc, exit_code)
+    expect(doc["dimension"] == 3, "the moves line is for 3D plans")
+    steps, axis = burrtools_moves(doc)
+    expect(steps > 0, "no plan moves anything: take another assembly")
+    rc, out, err = run([tsep, "check", *args])
+    expect(rc == int(exit_code), f"exit code {rc} without --json; stderr: {err!r}")
+    plural = lambda n, what: f"{n} {what}" + ("" if n == 1 else "s")  # noqa: E731
+    want = (f"moves: {plural(steps, 'step')}; {plural(axis, 'axis move')} "
+            "(BurrTools counting: a group sliding along one axis)")
+    expect(want in out.splitlines(), f"line {want!r} missing from:\n{out}")
+    expect(re.search(r"^  .*: translation \([^,]+, [^,]+, [^,]+\)$|by \([^,]+, [^,]+, [^,]+\)",
+                     out, re.M), f"no translation with three components in:\n{out}")
+
+
 def cmd_result_schema(schema_path, *files):
     schema, docs = load_valid_documents(schema_path, files)
     separable = next(d for d in docs if d["verdict"] == "separable")
@@ -651,7 +732,8 @@ def main(argv):
                 "version": cmd_version, "full_stdout": cmd_full_stdout, "schema": cmd_schema,
                 "check_golden": cmd_check_golden, "check_run": cmd_check_run,
                 "check_human": cmd_check_human, "result_schema": cmd_result_schema,
-                "progress_pty": cmd_progress_pty, "interrupt": cmd_interrupt}
+                "progress_pty": cmd_progress_pty, "interrupt": cmd_interrupt,
+                "check_puzzle": cmd_check_puzzle, "check_moves": cmd_check_moves}
     if len(argv) < 2 or argv[1] not in commands:
         print(__doc__, file=sys.stderr)
         return 2

@@ -159,7 +159,8 @@ TSEP_API int32_t tsep_cell_result_json(size_t* length, char* buffer, size_t capa
 typedef struct tsep_assembly tsep_assembly;
 
 /* Assembly read from a tsep-assembly JSON file, or from a voxel puzzle recognised by its content
- * (BurrTools .xmpuzzle: problem 0, stored solution 0; DESIA .puz; docs/puzzles.md).
+ * (BurrTools .xmpuzzle: problem 0, stored solution 0, others with tsep_assembly_load_file_v2;
+ * DESIA .puz; docs/puzzles.md).
  * TSEP_ERROR_IO when the file cannot be read, TSEP_ERROR_BAD_INPUT when it is malformed (the
  * message names the part and the problem), TSEP_ERROR_UNSUPPORTED for a format or BurrTools grid
  * this version does not read. Only the form of the document is checked here; the geometry
@@ -169,6 +170,38 @@ TSEP_API int32_t tsep_assembly_load_file(tsep_assembly** out, tsep_context* cont
 /* The same from a JSON text (NUL-terminated). */
 TSEP_API int32_t tsep_assembly_load_json(tsep_assembly** out, tsep_context* context,
                                          const char* json);
+
+/* Which configuration of a file tsep_assembly_load_file_v2 reads (added in 0.2). A BurrTools
+ * puzzle stores problems and, per problem, assembled solutions; the selected solution of the
+ * selected problem gives the placement. Other formats have one configuration and ignore both. */
+typedef struct tsep_load_options {
+  size_t struct_size; /* the caller's sizeof(tsep_load_options), set by tsep_load_options_init */
+  int32_t problem;    /* BurrTools problem, from 0 in file order (default 0) */
+  int32_t solution;   /* stored solution of that problem, from 0 in file order (default 0) */
+} tsep_load_options;
+
+/* Fills *options with the defaults, as far as struct_size (the caller's sizeof) reaches; see
+ * tsep_cell_options_init. Added in 0.2. */
+TSEP_API int32_t tsep_load_options_init(tsep_load_options* options, size_t struct_size);
+
+/* tsep_assembly_load_file with a choice of problem and solution (added in 0.2); options may be
+ * NULL (problem 0, solution 0: the same as tsep_assembly_load_file). Errors as there, and:
+ * TSEP_ERROR_INVALID_ARGUMENT for a negative problem or solution, TSEP_ERROR_STRUCT_SIZE for
+ * options not initialised, TSEP_ERROR_BAD_INPUT for a problem or solution the BurrTools file does
+ * not have (the message says how many it has). */
+TSEP_API int32_t tsep_assembly_load_file_v2(tsep_assembly** out, tsep_context* context,
+                                            const char* path, const tsep_load_options* options);
+
+/* What an assembly was read from (tsep_assembly_file_format; added in 0.2). */
+#define TSEP_FILE_FORMAT_NONE 0          /* built with tsep_assembly_create */
+#define TSEP_FILE_FORMAT_TSEP_ASSEMBLY 1 /* a tsep-assembly JSON document (file or text) */
+#define TSEP_FILE_FORMAT_BURRTOOLS 2     /* a BurrTools puzzle (.xmpuzzle, gzip or plain XML) */
+#define TSEP_FILE_FORMAT_DESIA 3         /* a DESIA .puz voxel grid */
+
+/* The TSEP_FILE_FORMAT_* the assembly was read from (chosen by content, not by suffix). Added in
+ * 0.2. */
+TSEP_API int32_t tsep_assembly_file_format(int32_t* out, const tsep_assembly* assembly);
+
 /* New assembly without parts; dimension is 2 or 3 (else TSEP_ERROR_INVALID_ARGUMENT). Units are
  * "mm", the tolerance 0. */
 TSEP_API int32_t tsep_assembly_create(tsep_assembly** out, tsep_context* context,
@@ -293,7 +326,8 @@ typedef struct tsep_result tsep_result;
  * (NULL: the defaults). The verdict is in the result, never in the status.
  * TSEP_ERROR_BAD_INPUT: invalid geometry or an overlapping initial placement (the message
  * names every overlapping pair and by how much). TSEP_ERROR_UNSUPPORTED: a query or dimension
- * this version cannot answer yet (overlap, 3D; the message says which are available).
+ * this version cannot answer yet (overlap; single and oneshot on 3D assemblies; the message says
+ * which are available).
  * TSEP_ERROR_INVALID_ARGUMENT: an unknown query, a NaN or infinite tolerance or time limit, a
  * negative limit, a part index out of range, min_hands, reduction, decouple or
  * difference_constraints neither 0 nor 1, an unknown order or dnode_reduction, a precedence

@@ -79,6 +79,14 @@ struct ReadOptions {
 Assembly read_assembly_file(const std::string& path);
 Assembly read_assembly_file(const std::string& path, const ReadOptions& options);
 
+// The kind of file read_assembly_file found (by content): only a BurrTools puzzle has more than
+// one configuration to choose from with ReadOptions.
+enum class FileFormat { kTsepAssembly, kBurrTools, kDesia };
+
+// The same, and *format (when not null) receives the format the file was read as.
+Assembly read_assembly_file(const std::string& path, const ReadOptions& options,
+                            FileFormat* format);
+
 // Checks the geometry and brings it to normal form, in place: 2D rings with at least 3
 // vertices, finite coordinates, no repeated consecutive vertices (removed), simple (no self
 // intersection, exact predicates), non-zero area; holes strictly inside their outer ring and

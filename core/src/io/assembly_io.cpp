@@ -504,9 +504,19 @@ Assembly read_assembly_file(const std::string& path) {
 }
 
 Assembly read_assembly_file(const std::string& path, const ReadOptions& options) {
+  return read_assembly_file(path, options, nullptr);
+}
+
+Assembly read_assembly_file(const std::string& path, const ReadOptions& options,
+                            FileFormat* format) {
   const std::string text = detail::read_text_file(path);
   // Voxel puzzles (io/puzzle_io.cpp), recognised by content.
   const detail::PuzzleFormat puzzle = detail::sniff_puzzle_format(text);
+  if (format != nullptr) {
+    *format = puzzle == detail::PuzzleFormat::kNone    ? FileFormat::kTsepAssembly
+              : puzzle == detail::PuzzleFormat::kDesia ? FileFormat::kDesia
+                                                       : FileFormat::kBurrTools;
+  }
   if (puzzle != detail::PuzzleFormat::kNone) {
     try {
       if (puzzle == detail::PuzzleFormat::kDesia) return detail::parse_desia_puz(text);
