@@ -48,7 +48,12 @@ void expect_exact_cover(const PairSpace3& pr, const Floorgraph3& g, int lo, int 
   for (int a = lo * den; a <= hi * den; ++a) {
     for (int b = lo * den; b <= hi * den; ++b) {
       for (int c = lo * den; c <= hi * den; ++c) {
-        const QPoint3 x{Q(a, den), Q(b, den), Q(c, den)};
+        // Canonical rationals (mpq_class(a, den) is not reduced, and equality compares the
+        // representation).
+        QPoint3 x{Q(a, den), Q(b, den), Q(c, den)};
+        x.x.canonicalize();
+        x.y.canonicalize();
+        x.z.canonicalize();
         ASSERT_EQ(is_free(pr, x), !cells_containing(g, x).empty())
             << "at (" << a << ", " << b << ", " << c << ")/" << den;
       }

@@ -513,6 +513,8 @@ class Builder {
       const std::optional<QVector> w = point_in(face);
       if (!w) continue;
       if (covered(face, *w)) continue;
+      // The equation implies the region's rows along the same normal (the face is not empty).
+      std::erase_if(face.ge, [&](const HRow& h) { return h.nid == f.nid; });
       split(face, blockers_of(face, rest));
     }
   }

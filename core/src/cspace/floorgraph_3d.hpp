@@ -51,7 +51,7 @@ struct Floorgraph3Options {
 Floorgraph3 build_floorgraph_3d(const PairSpace3& pair,
                                 const Floorgraph3Options& options = Floorgraph3Options{});
 
-// Whether the cell contains x (exact).
+// Whether the cell contains x (exact; x canonical, as arithmetic results are).
 bool cell_contains(const FloorCell3& cell, const QPoint3& x);
 
 // The cells containing x, ascending (empty when x is not free).
