@@ -69,6 +69,13 @@ EXPECT = {
     # The box leaves the cage by one translation (e.g. straight up through the open top), so
     # every query is separable, and with two parts disassemble is complete.
     "box_in_cage": {"sequence": SEP, "disassemble": SEP, "expand": SEP},
+    # Slanted faces (the LP path of the 3D floorgraphs): the block fills a slot between two
+    # prisms of the fixed base whose faces lie on x + y = 4 and x + y = 5, under a loose roof; it
+    # slides out along (-1, 1, 0) or (1, -1, 0), and the roof lifts: complete.
+    "slanted_slot": {"sequence": SEP, "disassemble": SEP, "expand": SEP},
+    # The same with both ends of the slot capped and the roof part of the base: the block's
+    # placements are a bounded segment of the slot.
+    "slanted_slot_locked": {"sequence": NOT, "disassemble": NOT, "expand": NOT},
     # Everything slides out along +y (drawers out of their cabinet, then the cabinets out of
     # their bay): complete into 11 single parts.
     "desk1": {"sequence": SEP, "disassemble": SEP},
@@ -91,6 +98,7 @@ EXPECT = {
 STUCK = {
     "lock_bolt_3d": [{"housing", "lock"}],
     "lock_bolt_3d_locked": [{"housing", "lock", "bolt"}],
+    "slanted_slot_locked": [{"base", "block"}],
     "desk2": [{"frame", "cabinet_L", "cabinet_R"}],
 }
 
