@@ -35,7 +35,8 @@ struct Floorgraph3 {
 // grow: cells drop rows (equations become inequalities) while they stay free, so they overlap
 // (a covering, 3.3.1). prune: cells contained in another cell are dropped. With both off the
 // cells are the leaves of the partition (full-dimensional leaves have disjoint interiors; the
-// lower-dimensional ones lie on the boundaries of pieces).
+// lower-dimensional ones lie on the boundaries of pieces, only where no full-dimensional leaf
+// covers them).
 struct Floorgraph3Options {
   bool grow = true;
   bool prune = true;
@@ -45,9 +46,10 @@ struct Floorgraph3Options {
 // a region R with no piece whose interior meets R is a cell; otherwise R is split by the facet
 // plane of such a piece that cuts R and straddles the fewest of them, both closed halves in
 // turn; when no facet plane of those pieces cuts R, R lies inside each of them, and its free
-// points lie on their boundaries: the recursion goes on in R's intersections with the facet
-// planes of one of them (this is how the lower-dimensional cells of zero-clearance contacts
-// arise). Every test is exact: intervals for axis-parallel rows, else a confirmed LP.
+// points lie on their boundaries: once the full-dimensional cells are known (and grown), the
+// recursion goes on in R's intersections with the facet planes of one of them that those cells
+// do not cover (this is how the lower-dimensional cells of zero-clearance contacts arise). Every
+// test is exact: intervals for axis-parallel rows, else a confirmed LP.
 Floorgraph3 build_floorgraph_3d(const PairSpace3& pair,
                                 const Floorgraph3Options& options = Floorgraph3Options{});
 
