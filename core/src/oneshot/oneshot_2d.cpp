@@ -11,6 +11,7 @@
 
 #include "lp/linear_program.hpp"
 #include "oneshot/scene_2d.hpp"
+#include "plan/motion.hpp"
 #include "tsep/error.hpp"
 #include "unbounded/double_direction.hpp"
 #include "unbounded/exact_cell.hpp"
@@ -875,40 +876,11 @@ QueryResult oneshot_2d(const Assembly& assembly, const Scene2& sc, const QueryOp
 
 double apart_scale_2d(const Scene2& sc, const std::vector<QPoint2>& start,
                       const std::vector<QPoint2>& vel) {
-  Q need = 1;
-  for (const PairSpace2& pr : sc.pairs) {
-    const QPoint2 w = sub(vel[pr.i], vel[pr.j]);
-    if (is_zero(w) || pr.obstacle.empty()) continue;
-    Q extent = dotp(w, pr.obstacle.front().vertices.front());
-    for (const ObstaclePiece2& piece : pr.obstacle) {
-      for (const QPoint2& v : piece.vertices) extent = std::max(extent, Q(dotp(w, v)));
-    }
-    const Q t = (extent - dotp(w, sub(start[pr.i], start[pr.j]))) / dotp(w, w);
-    if (t >= need) need = t;
-  }
-  double scale = 1.0;
-  while (Q(scale) <= need) scale *= 2.0;
-  return scale;
+  return apart_scale(sc.pairs, start, vel);
 }
 
 std::vector<std::vector<int>> groups_by_velocity(const std::vector<QPoint2>& vel) {
-  const int k = static_cast<int>(vel.size());
-  std::vector<std::vector<int>> groups;
-  std::vector<char> done(k, 0);
-  for (int i = 0; i < k; ++i) {
-    if (done[i]) continue;
-    std::vector<int> g;
-    for (int j = i; j < k; ++j) {
-      if (!done[j] && same(vel[i], vel[j])) {
-        g.push_back(j);
-        done[j] = 1;
-      }
-    }
-    groups.push_back(std::move(g));
-  }
-  std::stable_partition(groups.begin(), groups.end(),
-                        [&](const std::vector<int>& g) { return is_zero(vel[g[0]]); });
-  return groups;
+  return groups_of_equal_velocity(vel);
 }
 
 ExactCellRow pair_row_2d(int i, int j, const QPoint2& n, const Q& b, RowType t) {

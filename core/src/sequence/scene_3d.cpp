@@ -1,6 +1,8 @@
 // The 3D scene: pieces, pair spaces, composite rows, and the helpers of 3D plans.
 #include "sequence/scene_3d.hpp"
 
+#include "plan/motion.hpp"
+
 #include <algorithm>
 #include <stdexcept>
 
@@ -13,7 +15,6 @@ namespace {
 Q dot3(const QPoint3& a, const QPoint3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
 QPoint3 sub3(const QPoint3& a, const QPoint3& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
 bool is_zero3(const QPoint3& a) { return sgn(a.x) == 0 && sgn(a.y) == 0 && sgn(a.z) == 0; }
-bool same3(const QPoint3& a, const QPoint3& b) { return a.x == b.x && a.y == b.y && a.z == b.z; }
 
 }  // namespace
 
@@ -32,40 +33,11 @@ ExactCellRow pair_row_3d(int i, int j, const QPoint3& n, const Q& b, RowType t) 
 
 double apart_scale_3d(const Scene3& sc, const std::vector<QPoint3>& start,
                       const std::vector<QPoint3>& vel) {
-  Q need = 1;
-  for (const PairSpace3& pr : sc.pairs) {
-    const QPoint3 w = sub3(vel[pr.i], vel[pr.j]);
-    if (is_zero3(w) || pr.obstacle.empty()) continue;
-    Q extent = dot3(w, pr.obstacle.front().vertices.front());
-    for (const ObstaclePiece3& piece : pr.obstacle) {
-      for (const QPoint3& v : piece.vertices) extent = std::max(extent, Q(dot3(w, v)));
-    }
-    const Q t = (extent - dot3(w, sub3(start[pr.i], start[pr.j]))) / dot3(w, w);
-    if (t >= need) need = t;
-  }
-  double scale = 1.0;
-  while (Q(scale) <= need) scale *= 2.0;
-  return scale;
+  return apart_scale(sc.pairs, start, vel);
 }
 
 std::vector<std::vector<int>> groups_by_velocity_3d(const std::vector<QPoint3>& vel) {
-  const int k = static_cast<int>(vel.size());
-  std::vector<std::vector<int>> groups;
-  std::vector<char> done(k, 0);
-  for (int i = 0; i < k; ++i) {
-    if (done[i]) continue;
-    std::vector<int> g;
-    for (int j = i; j < k; ++j) {
-      if (!done[j] && same3(vel[i], vel[j])) {
-        g.push_back(j);
-        done[j] = 1;
-      }
-    }
-    groups.push_back(std::move(g));
-  }
-  std::stable_partition(groups.begin(), groups.end(),
-                        [&](const std::vector<int>& g) { return is_zero3(vel[g[0]]); });
-  return groups;
+  return groups_of_equal_velocity(vel);
 }
 
 void add_pair_spaces_3d(Scene3& sc) {
