@@ -163,6 +163,29 @@ TEST(Sequence3d, CubeInAClosedBoxIsNotSeparableButTheLidLifts) {
   EXPECT_EQ(check_assembly(a, o).verdict, Verdict::kNotSeparable);
 }
 
+TEST(Sequence3d, ANonConvexMeshIsDecomposedAndItsPlanHolds) {
+  // An L-shaped mesh (decomposed into convex pieces by the Nef unit) with a cube in its inner
+  // corner. The plan is checked on the same L given as its two boxes.
+  const std::string mesh = R"({"name": "L", "fixed": true, "mesh": {"vertices": [
+      [0,0,0], [3,0,0], [3,1,0], [1,1,0], [1,3,0], [0,3,0],
+      [0,0,1], [3,0,1], [3,1,1], [1,1,1], [1,3,1], [0,3,1]],
+    "triangles": [[0,2,1], [0,3,2], [0,4,3], [0,5,4], [6,7,8], [6,8,9], [6,9,10], [6,10,11],
+      [0,1,7], [0,7,6], [1,2,8], [1,8,7], [2,3,9], [2,9,8], [3,4,10], [3,10,9], [4,5,11],
+      [4,11,10], [5,0,6], [5,6,11]]}})";
+  const std::string cube = R"({"name": "cube", "boxes": [[1,1,0,2,2,1]]})";
+  const Assembly a = parse(mesh + ", " + cube);
+  const Assembly as_boxes =
+      parse(R"({"name": "L", "fixed": true, "boxes": [[0,0,0,3,1,1], [0,1,0,1,3,1]]}, )" + cube);
+  for (Query q : {Query::kSequence, Query::kDisassemble}) {
+    QueryOptions o;
+    o.query = q;
+    const QueryResult r = check_assembly(a, o);
+    ASSERT_EQ(r.verdict, Verdict::kSeparable) << to_string(q);
+    EXPECT_TRUE(r.verified);
+    EXPECT_EQ(check_plan(as_boxes, r), "");
+  }
+}
+
 TEST(Sequence3d, OneshotAndToleranceAreRefusedClearly) {
   const Assembly a = parse(R"({"name": "table", "fixed": true, "boxes": [[0,0,0,10,10,1]]},
                               {"name": "block", "boxes": [[2,2,1,4,4,3]]})");
