@@ -10,18 +10,16 @@
 #include <string>
 
 #include "geometry/convex_pieces_3d.hpp"
+#include "geometry_test_shapes_3d.hpp"
 #include "tsep/error.hpp"
 
 namespace tsep::detail {
 namespace {
 
-Part box_part(std::vector<Box3> boxes, std::string name = "p") {
-  Part p;
-  p.name = std::move(name);
-  p.kind = GeometryKind::kBoxes;
-  p.boxes3 = std::move(boxes);
-  return p;
-}
+using test::box;
+using test::box_part;
+using test::dot3;
+using test::pair_of;
 
 Part pieces_part(std::vector<ConvexPiece3> pieces, std::string name = "p") {
   Part p;
@@ -31,19 +29,9 @@ Part pieces_part(std::vector<ConvexPiece3> pieces, std::string name = "p") {
   return p;
 }
 
-Box3 box(double x0, double y0, double z0, double x1, double y1, double z1) {
-  return {{x0, y0, z0}, {x1, y1, z1}};
-}
-
 const ConvexPiece3 kTetra{{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}}};
 
-// Part i moves relative to the fixed part j.
-PairSpace3 pair_of(const Part& i, const Part& j) {
-  return build_pair_space_3d(0, 1, convex_pieces_3d(i), convex_pieces_3d(j));
-}
-
 QPoint3 qp(long x, long y, long z) { return {Q(x), Q(y), Q(z)}; }
-Q dot3(const QPoint3& a, const QPoint3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
 QPoint3 cross(const QPoint3& a, const QPoint3& b) {
   return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
 }
