@@ -3,6 +3,7 @@
 target_sources(tsep_core PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/src/query.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/oneshot/oneshot_2d.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/oneshot/oneshot_3d.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/sequence/dgraph_search.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/sequence/dnode_construction.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/sequence/difference_constraints.cpp

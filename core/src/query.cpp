@@ -13,11 +13,32 @@ namespace tsep {
 
 namespace {
 
+// The one-shot queries take neither precedence constraints nor (oneshot) a target.
+void check_oneshot_options(const QueryOptions& options) {
+  if (options.query == Query::kOneshot && options.target >= 0) {
+    throw UnsupportedError("a target part is not available yet with the oneshot query");
+  }
+  if ((options.query == Query::kSingle || options.query == Query::kOneshot) &&
+      !options.before.empty()) {
+    throw UnsupportedError(std::string("precedence constraints are not available with the ") +
+                           to_string(options.query) +
+                           " query (available: sequence, disassemble, expand)");
+  }
+}
+
 QueryResult check_3d(const Assembly& a, const QueryOptions& options) {
   // The geometry and the placement are validated first, whatever is asked.
   const detail::Scene3 scene = detail::build_scene_3d(a, options);
+  check_oneshot_options(options);
   QueryResult r;
   switch (options.query) {
+    case Query::kSingle:
+      r = detail::single_3d(a, scene, options);
+      if (options.min_hands && r.verdict == Verdict::kSeparable) r.hands_minimal = 1;
+      break;
+    case Query::kOneshot:
+      r = detail::oneshot_3d(a, scene, options);
+      break;
     case Query::kSequence:
     case Query::kExpand:
       r = detail::sequence_3d(a, scene, options);
@@ -33,8 +54,8 @@ QueryResult check_3d(const Assembly& a, const QueryOptions& options) {
       break;
     default:
       throw UnsupportedError(std::string("query '") + to_string(options.query) +
-                             "' is not available for 3D assemblies yet (available: sequence, "
-                             "disassemble, expand)");
+                             "' is not available for 3D assemblies yet (available: single, "
+                             "oneshot, sequence, disassemble, expand)");
   }
   if (!r.plan.steps.empty()) {
     const std::string problem = detail::verify_plan_3d(scene, r);
@@ -94,15 +115,7 @@ QueryResult check_assembly(const Assembly& input, const QueryOptions& options) {
                            "' is not available yet (available: single, oneshot, sequence, "
                            "disassemble, expand)");
   }
-  if (options.query == Query::kOneshot && options.target >= 0) {
-    throw UnsupportedError("a target part is not available yet with the oneshot query");
-  }
-  if ((options.query == Query::kSingle || options.query == Query::kOneshot) &&
-      !options.before.empty()) {
-    throw UnsupportedError(std::string("precedence constraints are not available with the ") +
-                           to_string(options.query) +
-                           " query (available: sequence, disassemble, expand)");
-  }
+  check_oneshot_options(options);
   switch (options.query) {
     case Query::kSingle:
       r = detail::single_2d(a, scene, options);

@@ -7,8 +7,9 @@ checker plan_check_3d.py.
                       [--run-slow]
 
 For every EXAMPLES_3D_DIR/*.json (globbed at run time; a file without an entry in EXPECT below
-is a failure, so that a new example gets its expectations) tsep runs with --query sequence and
-disassemble, and with expand on the small ones, each with --time-limit SECONDS (default 120).
+is a failure, so that a new example gets its expectations) tsep runs with every query of its
+entry (single, oneshot, sequence, disassemble; expand on the small ones), each with
+--time-limit SECONDS (default 120).
 Asserted for each answer:
 - the exit code is that of the verdict (0 separable, 1 not separable), the verdict is the
   README's by construction (undecided is a failure: the limit is generous), "parts" are the
@@ -62,32 +63,42 @@ EXPECT = {
     # So a sequence separates {housing, lock} from {bolt}; disassemble then finds
     # {housing, lock} stuck (the lock never leaves its closed channel; tunnel and pocket are
     # narrower than the lock). expand: the whole reachable component, the verdict of sequence.
-    "lock_bolt_3d": {"sequence": SEP, "disassemble": NOT, "expand": SEP},
+    # single, oneshot: the bolt's only ray (down) ends on the lock, the lock's (+x) in the channel.
+    "lock_bolt_3d": {"single": NOT, "oneshot": NOT, "sequence": SEP, "disassemble": NOT,
+                     "expand": SEP},
     # No groove: the lock's flat top covers the bolt's x = 8..12 at every shift 0..4, so the
     # bolt never moves, and the lock's placements are a bounded segment in a closed channel.
-    "lock_bolt_3d_locked": {"sequence": NOT, "disassemble": NOT, "expand": NOT},
+    "lock_bolt_3d_locked": {"single": NOT, "oneshot": NOT, "sequence": NOT, "disassemble": NOT,
+                            "expand": NOT},
     # The box leaves the cage by one translation (e.g. straight up through the open top), so
     # every query is separable, and with two parts disassemble is complete.
-    "box_in_cage": {"sequence": SEP, "disassemble": SEP, "expand": SEP},
+    "box_in_cage": {"single": SEP, "oneshot": SEP, "sequence": SEP, "disassemble": SEP,
+                    "expand": SEP},
     # Slanted faces (the LP path of the 3D floorgraphs): the block fills a slot between two
     # prisms of the fixed base whose faces lie on x + y = 4 and x + y = 5, under a loose roof; it
     # slides out along (-1, 1, 0) or (1, -1, 0), and the roof lifts: complete.
-    "slanted_slot": {"sequence": SEP, "disassemble": SEP, "expand": SEP},
+    # single, oneshot: the roof slides off (or the block along the slot).
+    "slanted_slot": {"single": SEP, "oneshot": SEP, "sequence": SEP, "disassemble": SEP,
+                     "expand": SEP},
     # The same with both ends of the slot capped and the roof part of the base: the block's
     # placements are a bounded segment of the slot.
-    "slanted_slot_locked": {"sequence": NOT, "disassemble": NOT, "expand": NOT},
+    "slanted_slot_locked": {"single": NOT, "oneshot": NOT, "sequence": NOT, "disassemble": NOT,
+                            "expand": NOT},
     # Everything slides out along +y (drawers out of their cabinet, then the cabinets out of
     # their bay): complete into 11 single parts.
-    "desk1": {"sequence": SEP, "disassemble": SEP},
+    "desk1": {"single": SEP, "oneshot": SEP, "sequence": SEP, "disassemble": SEP},
     # The lips in front of the cabinets' bottoms: any drawer slides out over its lip (sequence
     # separable), but each cabinet is enclosed by its bay (back panel, floor, side panels, top
     # plate, lip): {frame, cabinet_L, cabinet_R} is stuck (the cabinets never touch each other).
-    "desk2": {"sequence": SEP, "disassemble": NOT},
+    "desk2": {"single": SEP, "oneshot": SEP, "sequence": SEP, "disassemble": NOT},
     # A shelf lifted by 1 (off its hooks' tips) slides out along +-y; once every shelf is lifted
     # or gone the right panel leaves along +x: completely disassemblable (17 single parts).
-    "bookcase_17": {"sequence": SEP, "disassemble": SEP},
+    # single, oneshot: relative to the left panel a shelf's only ray (up) ends at the next hook,
+    # and the right panel is held by the shelves' pockets, plinth and top board.
+    "bookcase_17": {"single": NOT, "oneshot": NOT, "sequence": SEP, "disassemble": SEP},
     # Pin down 1, latch +x 2, lid up, cubes up, latch out, pin up 2 and out: 12 single parts.
-    "cube_puzzle_12": {"sequence": SEP, "disassemble": SEP},
+    # single, oneshot: along rays the pin only drops by 1, and nothing else moves before it.
+    "cube_puzzle_12": {"single": NOT, "oneshot": NOT, "sequence": SEP, "disassemble": SEP},
 }
 
 # file stem -> the stuck groups of disassemble (as sets), exactly: every other leaf is a
@@ -167,14 +178,14 @@ def claim_box_only(res):
 # (file stem, query) -> claim about the plan of a separable answer (for disassemble: the root's
 # plan, which is a sequence plan of the whole assembly).
 CLAIMS = {}
-for _q in ("sequence", "disassemble", "expand"):
+for _q in ("single", "oneshot", "sequence", "disassemble", "expand"):
     CLAIMS[("lock_bolt_3d", _q)] = claim_lock_first
     CLAIMS[("cube_puzzle_12", _q)] = claim_pin_first
     CLAIMS[("bookcase_17", _q)] = claim_shelves_rise
     CLAIMS[("box_in_cage", _q)] = claim_box_only
 
-# Queries run on every file; expand only where EXPECT lists it (the small files).
-QUERIES = ("sequence", "disassemble", "expand")
+# The queries, each run on the files whose EXPECT entry lists it (expand: the small files).
+QUERIES = ("single", "oneshot", "sequence", "disassemble", "expand")
 
 
 # ---- running tsep ----------------------------------------------------------------------------
@@ -380,8 +391,17 @@ def check_answer(assembly, run, extra_fixed=()):
     expect(res.get("parts") == names, f"parts {res.get('parts')} are not the file's {names}")
     expect((res.get("reason") is None) == (verdict != "undecided"),
            f"reason {res.get('reason')!r} with verdict {verdict!r}")
-    expect(res.get("velocities") is None and res.get("hands") is None,
-           "velocities or hands in a sequence answer")
+    if run.query in ("single", "oneshot") and verdict == SEP:
+        # Velocities and hands are checked against the plan by plan_check_3d below.
+        expect(isinstance(res.get("velocities"), dict) and isinstance(res.get("hands"), int),
+               "a one-shot answer without velocities or hands")
+        expect(len((res.get("plan") or {}).get("steps") or []) == 1, "a one-shot plan of "
+               "more than one step")
+        expect(run.query != "single" or res.get("hands") == 1, "a single-handed answer with "
+               f"{res.get('hands')} hands")
+    else:
+        expect(res.get("velocities") is None and res.get("hands") is None,
+               f"velocities or hands in a {verdict} {run.query} answer")
     checked = 0
     if run.query == "disassemble":
         leaves, checked = check_disassembly(assembly, res, extra_fixed)

@@ -63,6 +63,11 @@ Scene3 build_scene_3d(const Assembly& assembly, const QueryOptions& options);
 // by the parts' offsets. Exactly what build_floorgraph_3d would give for the translated pair.
 Floorgraph3 scene_floorgraph_3d(const Scene3& scene, int i, int j);
 
+// Single-handed (one subset along one direction) and m-handed one-shot separability of polyhedra
+// (2.2.7, oneshot/oneshot_3d.cpp). The result's plan is one step; velocities and hands are set.
+QueryResult single_3d(const Assembly& assembly, const Scene3& scene, const QueryOptions& options);
+QueryResult oneshot_3d(const Assembly& assembly, const Scene3& scene, const QueryOptions& options);
+
 // Separability by sequences of translations (Chapter 3) in 3D: the pairs' floorgraphs
 // (cspace/floorgraph_3d.hpp) and the D-graph search of the 2D query, unchanged.
 // options.query kExpand: the whole reachable component first.
