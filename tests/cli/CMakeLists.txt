@@ -346,7 +346,11 @@ add_test(NAME cli.check.usage.query_overlap
   COMMAND ${_driver} error ${_tsep} 64 "'overlap' is not available yet" check "${_table}"
           --query overlap --json)
 add_test(NAME cli.check.usage.three_d
-  COMMAND ${_driver} error ${_tsep} 64 "3D" check "${_data}/assembly_3d.json" --query single)
+  COMMAND ${_driver} error ${_tsep} 64 "3D" check "${_data}/assembly_3d.json" --query overlap)
+add_test(NAME cli.check.three_d.single
+  COMMAND ${_driver} check_run ${_tsep} 0 separable "${_data}/assembly_3d.json" --query single)
+add_test(NAME cli.check.three_d.oneshot
+  COMMAND ${_driver} check_run ${_tsep} 0 separable "${_data}/assembly_3d.json" --query oneshot)
 # A bad 3D file is bad input (exit 65) before the answer that 3D queries are still to come.
 add_test(NAME cli.bad_input.assembly_3d_overlap
   COMMAND ${_driver} error ${_tsep} 65 "\"table\" and \"sunken_block\" by 0.5" check

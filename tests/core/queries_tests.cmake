@@ -8,3 +8,4 @@ target_compile_definitions(tsep_core_tests PRIVATE TSEP_EXAMPLES_DIR="${PROJECT_
 target_sources(tsep_core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/search_order_test.cpp)
 target_sources(tsep_core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/dnode_construction_test.cpp)
 target_sources(tsep_core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/sequence_3d_test.cpp)
+target_sources(tsep_core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/oneshot_3d_test.cpp)
