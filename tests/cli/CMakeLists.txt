@@ -309,6 +309,12 @@ add_test(NAME cli.check.puzzle_solution_sequence
 add_test(NAME cli.check.puzzle_default_solution
   COMMAND ${_driver} check_puzzle ${_tsep} 0 "${_puzzles}/SolidSixPieceBurrs__p0_s0.json"
           "S13|S14|S14#2|S18|S22|S22#2" "${_burrs}" --query sequence)
+# DESIA puzzles: only the key moves, by one axis translation; every other part is locked.
+foreach(_desia Cube_4x4x4_K9 Cube_4x4x4_K9_01 Cube_Hollow_4x4x4_K7 cube_5x5x5_K16)
+  add_test(NAME cli.check.desia_key.${_desia}
+    COMMAND ${_driver} check_key ${_tsep} "${_puzzles}/result_puz__${_desia}.json"
+            "${_puzzles}/result_puz__${_desia}.puz")
+endforeach()
 add_test(NAME cli.check.bad_input.puzzle_solution_out_of_range
   COMMAND ${_driver} error ${_tsep} 65
           "solution 314 does not exist: problem 0 has 314 stored solutions (0..313)" check

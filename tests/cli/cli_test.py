@@ -38,6 +38,12 @@
       NAMES (separated by "|"), and a separable plan checked by the independent 3D plan checker
       against CONVERTED (the converter's voxels of the same problem and solution,
       tests/data/puzzles/*__p*_s*.json) as unit boxes.
+  cli_test.py check_key TSEP CONVERTED PUZ
+      A DESIA puzzle (only piece 1, the key, can move, along one axis; every other subset is
+      locked: ../shared/data/README.md): `tsep check PUZ --query single --json` is separable by
+      one axis translation that moves the key alone or everything but the key (the first part
+      rests), its plan checked by the independent 3D plan checker against CONVERTED; with
+      `--target "piece 2"` it is not separable.
   cli_test.py check_moves TSEP EXIT ARGS...
       `tsep check ARGS...` with and without --json on a 3D assembly: the report's line
       "moves: S steps; A axis moves (BurrTools counting: ...)" holds the counts computed here
@@ -647,6 +653,26 @@ def cmd_check_puzzle(tsep, exit_code, converted, names, *args):
     expect(problem is None, f"the independent 3D plan check fails: {problem}")
 
 
+def cmd_check_key(tsep, converted, puz):
+    rc, out, err = run([tsep, "check", puz, "--query", "single", "--json"])
+    doc = one_document(out, err, rc, 0)
+    expect(doc["verdict"] == "separable" and doc["verified"] is True, f"verdict {doc['verdict']}")
+    names = doc["parts"]
+    moves = doc["plan"]["steps"][0]["moves"]
+    moving = {m["part"] for m in moves}
+    key = {"piece 1"}
+    expect(moving == key or moving == set(names) - key,
+           f"the moving set {sorted(moving)} is neither the key nor all but the key")
+    for m in moves:
+        expect(sum(1 for c in m["translation"] if c != 0) == 1,
+               f"{m['part']} moves by {m['translation']}, not along one axis")
+    problem = plan_check_3d.check_plan(voxel_assembly(converted, names), doc)
+    expect(problem is None, f"the independent 3D plan check fails: {problem}")
+    rc, out, err = run([tsep, "check", puz, "--query", "single", "--target", "piece 2", "--json"])
+    doc = one_document(out, err, rc, 1)
+    expect(doc["verdict"] == "not_separable", f"--target 'piece 2': verdict {doc['verdict']}")
+
+
 def burrtools_moves(doc):
     """(steps, axis moves) of every plan in the document (docs/cli.md)."""
     plans = []
@@ -733,7 +759,8 @@ def main(argv):
                 "check_golden": cmd_check_golden, "check_run": cmd_check_run,
                 "check_human": cmd_check_human, "result_schema": cmd_result_schema,
                 "progress_pty": cmd_progress_pty, "interrupt": cmd_interrupt,
-                "check_puzzle": cmd_check_puzzle, "check_moves": cmd_check_moves}
+                "check_puzzle": cmd_check_puzzle, "check_moves": cmd_check_moves,
+                "check_key": cmd_check_key}
     if len(argv) < 2 or argv[1] not in commands:
         print(__doc__, file=sys.stderr)
         return 2

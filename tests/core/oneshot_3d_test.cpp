@@ -104,6 +104,35 @@ TEST(Separate3d, APinInATubeLeavesAlongTheAxisOnly) {
   EXPECT_EQ(o.hands, 1);
 }
 
+TEST(Separate3d, TheRayTestAgreesWithTheCones) {
+  // Two ways to the same relation: a ray against the pieces' facets (the axis directions of the
+  // single-handed query, before any cone is built) and the open cones; on the pairs of the cage
+  // and of the tube (both ways round), along random small integer directions.
+  std::vector<detail::PairSpace3> pairs;
+  for (const char* parts : {kCage, kTube}) {
+    const Assembly a = parse(parts);
+    pairs.push_back(pair_of(a.parts[1], a.parts[0]));
+    pairs.push_back(pair_of(a.parts[0], a.parts[1]));
+  }
+  std::mt19937 rng(7);
+  std::uniform_int_distribution<int> c(-3, 3);
+  int blocked = 0, free = 0;
+  for (const detail::PairSpace3& pr : pairs) {
+    const auto cones = detail::blocking_cones_3d(pr);
+    for (int n = 0; n < 300; ++n) {
+      const QPoint3 u{Q(c(rng)), Q(c(rng)), Q(c(rng))};
+      if (sgn(u.x) == 0 && sgn(u.y) == 0 && sgn(u.z) == 0) continue;
+      const bool ray = detail::ray_enters_obstacle_3d(pr, u);
+      EXPECT_EQ(ray, !separates_3d(cones, make_dir3(u)))
+          << detail::to_string(u.x) << " " << detail::to_string(u.y) << " "
+          << detail::to_string(u.z);
+      (ray ? blocked : free) += 1;
+    }
+  }
+  EXPECT_GT(blocked, 0);
+  EXPECT_GT(free, 0);
+}
+
 TEST(Oneshot3d, TheBoxLeavesItsCageByOneTranslation) {
   const Assembly a = parse(kCage);
   for (Query q : {Query::kSingle, Query::kOneshot}) {

@@ -322,6 +322,32 @@ std::vector<BlockingCone3> blocking_cones_3d(const PairSpace3& pair) {
   return out;
 }
 
+bool ray_enters_obstacle_3d(const PairSpace3& pair, const QPoint3& u) {
+  for (const ObstaclePiece3& piece : pair.obstacle) {
+    // t (a_k.u) < c_k for every facet k, for some t > 0.
+    Q lo = 0, hi = 0;
+    bool bounded = false, empty = false;
+    for (std::size_t k = 0; k < piece.normals.size() && !empty; ++k) {
+      const Q d = dotq(piece.normals[k], u);
+      const int s = sgn(d);
+      if (s == 0) {
+        empty = sgn(piece.offsets[k]) <= 0;
+        continue;
+      }
+      const Q t = piece.offsets[k] / d;
+      if (s > 0) {
+        if (!bounded || t < hi) hi = t;
+        bounded = true;
+      } else if (t > lo) {
+        lo = t;
+      }
+      empty = bounded && hi <= lo;
+    }
+    if (!empty) return true;
+  }
+  return false;
+}
+
 bool in_open_cone_3d(const BlockingCone3& cone, const Dir3& u) {
   if (cone.cos_radius > -2.0 && dotd(cone.center, u.unit) < cone.cos_radius - 1e-9) return false;
   return std::all_of(cone.normals.begin(), cone.normals.end(),

@@ -49,6 +49,11 @@ struct BlockingCone3 {
 // overlap (no piece contains the origin in its interior).
 std::vector<BlockingCone3> blocking_cones_3d(const PairSpace3& pair);
 
+// Whether moving part i along u (not zero) relative to part j enters the interior of the
+// obstacle: the ray {t u : t > 0} meets the interior of some piece (each piece's facets give an
+// interval of t, exactly). The same relation as !separates_3d on the pair's cones, without them.
+bool ray_enters_obstacle_3d(const PairSpace3& pair, const QPoint3& u);
+
 // Whether the direction u (not zero) lies in the open cone.
 bool in_open_cone_3d(const BlockingCone3& cone, const Dir3& u);
 

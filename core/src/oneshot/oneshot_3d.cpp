@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cmath>
 #include <functional>
+#include <optional>
 #include <string>
 
 #include "cspace/separate_3d.hpp"
@@ -160,34 +161,46 @@ QueryResult limit_result(Query q, const Limits& lim, const QueryStats& stats) {
 
 // ---- Single-handed: the non-directional blocking graph over the arrangement's vertices ----
 
-QueryResult single_3d(const Assembly&, const Scene3& sc, const QueryOptions& opt) {
-  Limits lim{opt};
-  auto cones = all_cones(sc, lim);
-  if (!cones) return limit_result(Query::kSingle, lim, {});
-  std::vector<const BlockingCone3*> every;
-  for (const auto& list : cones->of_pair) {
-    for (const BlockingCone3& c : list) every.push_back(&c);
-  }
-  QueryResult res;
-  res.query = Query::kSingle;
-  // Part `mover` moving along u (nu = -u) relative to the resting part `rest`.
+namespace {
+
+// What the single-handed search found: the moving set (empty: none) and its direction.
+struct SingleFound {
+  std::vector<int> set;
+  Dir3 dir;
+  bool limit = false;  // lim.reason says which
+};
+
+// The single-handed search. `held_by_convention`: no part is fixed by the file or the options,
+// so part 0 rests only by convention and a set S along u is the same motion as the other parts
+// along -u: its size counts as min(|S|, k - |S|). axes_only: only the six axis directions (a
+// motion found is valid; none found proves nothing).
+SingleFound single_search(const Scene3& sc, const QueryOptions& opt, Limits& lim,
+                          bool held_by_convention, bool axes_only, QueryStats& stats) {
+  SingleFound out;
+  // Blocking by the obstacle pieces directly (a ray against each piece's facets) until the
+  // cones are built for the arrangement, then by the cones (the same relation, faster).
+  std::optional<Cones3> cones;
   auto blocked = [&](int mover, int rest, const Dir3& u, const Dir3& nu) {
-    return mover < rest ? !separates_3d(cones->of_pair[sc.pair_index(mover, rest)], u)
-                        : !separates_3d(cones->of_pair[sc.pair_index(rest, mover)], nu);
+    const int p = mover < rest ? sc.pair_index(mover, rest) : sc.pair_index(rest, mover);
+    const Dir3& w = mover < rest ? u : nu;
+    if (cones) return !separates_3d(cones->of_pair[p], w);
+    return ray_enters_obstacle_3d(sc.pairs[p], w.q);
   };
-  std::vector<int> best_set;
-  Dir3 best_dir;
-  // The smallest moving set wins; among equally small ones an axis direction (what a person
+  auto weight = [&](std::size_t n) {
+    return held_by_convention ? std::min(n, static_cast<std::size_t>(sc.k) - n) : n;
+  };
+  // The lightest moving set wins; among equally light ones an axis direction (what a person
   // would try first) beats a slanted one, then the smaller integer vector.
   auto axis = [](const Dir3& d) {
     return (sgn(d.q.x) != 0) + (sgn(d.q.y) != 0) + (sgn(d.q.z) != 0) == 1;
   };
   auto size = [](const Dir3& d) { return Q(abs(d.q.x) + abs(d.q.y) + abs(d.q.z)); };
   auto better = [&](const std::vector<int>& set, const Dir3& u) {
-    if (best_set.empty() || set.size() < best_set.size()) return true;
-    if (set.size() != best_set.size()) return false;
-    if (axis(u) != axis(best_dir)) return axis(u);
-    return size(u) < size(best_dir);
+    if (out.set.empty()) return true;
+    const std::size_t w = weight(set.size()), best = weight(out.set.size());
+    if (w != best) return w < best;
+    if (axis(u) != axis(out.dir)) return axis(u);
+    return size(u) < size(out.dir);
   };
   bool unrepresentable = false;  // a separating vertex without double coordinates
   std::vector<signed char> memo(static_cast<std::size_t>(sc.k) * sc.k);
@@ -195,21 +208,36 @@ QueryResult single_3d(const Assembly&, const Scene3& sc, const QueryOptions& opt
   // can beat it, and the arrangement is not needed), then every vertex of the arrangement.
   std::vector<Dir3> cand;
   for (int a = 0; a < 3; ++a) {
-    for (int s : {1, -1}) {
+    for (int sign : {1, -1}) {
       QPoint3 e{Q(0), Q(0), Q(0)};
-      (a == 0 ? e.x : a == 1 ? e.y : e.z) = s;
+      (a == 0 ? e.x : a == 1 ? e.y : e.z) = sign;
       cand.push_back(make_dir3(e));
     }
   }
-  bool arranged = false;
+  bool arranged = axes_only;
   for (std::size_t c = 0;; ++c) {
-    if ((c & 63) == 0 && lim.hit(res.stats)) return limit_result(Query::kSingle, lim, res.stats);
+    if ((c & 63) == 0 && lim.hit(stats)) {
+      out.limit = true;
+      return out;
+    }
     if (c == cand.size()) {
       if (arranged) break;
       arranged = true;
-      if (best_set.size() == 1) break;  // a single part along an axis: the best there is
-      std::vector<Dir3> vertices = arrangement_vertices_3d(every, [&] { return lim.hit({}); });
-      if (!lim.reason.empty()) return limit_result(Query::kSingle, lim, res.stats);
+      if (!out.set.empty() && weight(out.set.size()) == 1) break;  // the best there is
+      cones = all_cones(sc, lim);
+      if (!cones) {
+        out.limit = true;
+        return out;
+      }
+      std::vector<const BlockingCone3*> every;
+      for (const auto& list : cones->of_pair) {
+        for (const BlockingCone3& cone : list) every.push_back(&cone);
+      }
+      std::vector<Dir3> vertices = arrangement_vertices_3d(every, [&] { return lim.hit(stats); });
+      if (!lim.reason.empty()) {
+        out.limit = true;
+        return out;
+      }
       cand.insert(cand.end(), vertices.begin(), vertices.end());
       if (c == cand.size()) break;
     }
@@ -227,8 +255,8 @@ QueryResult single_3d(const Assembly&, const Scene3& sc, const QueryOptions& opt
       if (exact_only) {
         unrepresentable = true;
       } else if (better(set, u)) {
-        best_set = std::move(set);
-        best_dir = u;
+        out.set = std::move(set);
+        out.dir = u;
       }
     };
     if (opt.target >= 0) {
@@ -277,19 +305,42 @@ QueryResult single_3d(const Assembly&, const Scene3& sc, const QueryOptions& opt
       if (static_cast<int>(set.size()) < sc.k) consider(std::move(set));
     }
   }
-  res.stats.seconds = since(lim.t0);
-  if (best_set.empty() && unrepresentable) {
+  if (out.set.empty() && unrepresentable) {
     // Never a wrong "not separable": a separating direction exists, only not in doubles.
     throw InternalError("single: the only separating directions have no double representation");
   }
-  if (best_set.empty()) {
-    res.verdict = Verdict::kNotSeparable;
-    return res;
-  }
+  return out;
+}
+
+// No part fixed by the file or the options: part 0 rests by convention only.
+bool held_by_convention(const Assembly& a, const QueryOptions& opt) {
+  return opt.extra_fixed.empty() &&
+         std::none_of(a.parts.begin(), a.parts.end(), [](const Part& p) { return p.fixed; });
+}
+
+void fill_single(const Scene3& sc, const SingleFound& found, QueryResult& res) {
   std::vector<QPoint3> vel(sc.k, QPoint3{Q(0), Q(0), Q(0)});
-  for (int i : best_set) vel[i] = best_dir.q;
+  for (int i : found.set) vel[i] = found.dir.q;
   res.verdict = Verdict::kSeparable;
   fill_motion(sc, vel, res);
+}
+
+}  // namespace
+
+// ---- Single-handed: the non-directional blocking graph over the arrangement's vertices ----
+
+QueryResult single_3d(const Assembly& assembly, const Scene3& sc, const QueryOptions& opt) {
+  Limits lim{opt};
+  QueryResult res;
+  res.query = Query::kSingle;
+  const SingleFound found =
+      single_search(sc, opt, lim, held_by_convention(assembly, opt), false, res.stats);
+  if (found.limit) return limit_result(Query::kSingle, lim, res.stats);
+  if (found.set.empty()) {
+    res.verdict = Verdict::kNotSeparable;
+  } else {
+    fill_single(sc, found, res);
+  }
   res.stats.seconds = since(lim.t0);
   return res;
 }
@@ -549,10 +600,23 @@ std::optional<std::vector<QPoint3>> fewer_hands_3d(const Scene3& sc, const Cones
 
 QueryResult oneshot_3d(const Assembly& assembly, const Scene3& sc, const QueryOptions& opt) {
   Limits lim{opt};
-  auto cones = all_cones(sc, lim);
-  if (!cones) return limit_result(Query::kOneshot, lim, {});
   QueryResult res;
   res.query = Query::kOneshot;
+  // A single-handed motion along an axis is a one-shot motion (with the fewest hands there
+  // are), found without the cones of every pair: tried first.
+  if (opt.target < 0) {
+    const SingleFound axial =
+        single_search(sc, opt, lim, held_by_convention(assembly, opt), true, res.stats);
+    if (axial.limit) return limit_result(Query::kOneshot, lim, res.stats);
+    if (!axial.set.empty()) {
+      fill_single(sc, axial, res);
+      if (opt.min_hands) res.hands_minimal = 1;
+      res.stats.seconds = since(lim.t0);
+      return res;
+    }
+  }
+  auto cones = all_cones(sc, lim);
+  if (!cones) return limit_result(Query::kOneshot, lim, res.stats);
   OneshotRun3 run = run_oneshot_3d(sc, *cones, lim, {}, res.stats);
   res.stats.disjunctions = run.disjunctions;
   res.stats.disjunctions_left = run.disjunctions_left;
