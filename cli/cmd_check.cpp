@@ -628,6 +628,9 @@ CLI::App* setup_check(CLI::App& app, CheckCommandOptions& options) {
   cmd->add_flag("--no-decouple", options.no_decouple,
                 "Sequence search: one search over all parts, no independent subproblems (for "
                 "comparison)");
+  cmd->add_flag("--no-grid-search", options.no_grid_search,
+                "Sequence search on 3D integer boxes (voxel puzzles): the exact search only, "
+                "without the search over unit axis moves of groups first (for comparison)");
   return cmd;
 }
 
@@ -677,6 +680,7 @@ int run_check(const CheckCommandOptions& options) {
                             : options.dnode_reduction == "triples" ? TSEP_DNODE_REDUCTION_TRIPLES
                                                                    : TSEP_DNODE_REDUCTION_AUTO;
     query.decouple = options.no_decouple ? 0 : 1;
+    query.grid_search = options.no_grid_search ? 0 : 1;
     if (options.has_target) {
       query.target = resolve_part(assembly.get(), options.target, "--target", options.file);
     }

@@ -85,6 +85,9 @@ tsep::QueryOptions query_options(const tsep_query_options& o, int32_t part_count
   require(o.difference_constraints == 0 || o.difference_constraints == 1, function,
           "options->difference_constraints is neither 0 nor 1");
   q.difference_constraints = o.difference_constraints == 1;
+  require(o.grid_search == 0 || o.grid_search == 1, function,
+          "options->grid_search is neither 0 nor 1");
+  q.grid_search = o.grid_search == 1;
   require(o.before_count >= 0, function, "options->before_count is negative");
   require(o.before_count == 0 || o.before_parts != nullptr, function,
           "options->before_parts is NULL");
@@ -218,6 +221,7 @@ int32_t tsep_query_options_init(tsep_query_options* options, size_t struct_size)
     defaults.difference_constraints = 1;
     defaults.before_parts = nullptr;
     defaults.before_count = 0;
+    defaults.grid_search = 1;
     std::memcpy(options, &defaults, std::min(struct_size, sizeof(tsep_query_options)));
     return TSEP_OK;
   });
@@ -268,6 +272,9 @@ int32_t tsep_assembly_check(tsep_result** out, const tsep_assembly* assembly,
       if (size < TSEP_FIELD_END(tsep_query_options, before_count)) {
         given.before_parts = nullptr;
         given.before_count = 0;
+      }
+      if (size < TSEP_FIELD_END(tsep_query_options, grid_search)) {
+        given.grid_search = defaults.grid_search;
       }
     }
     tsep::QueryOptions q = query_options(given, part_count, kFn);

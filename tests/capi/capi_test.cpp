@@ -1115,6 +1115,8 @@ TEST(AssemblyArguments, BadValuesAreInvalidArgument) {
   bad[18].before_count = 1;
   bad[19].before_parts = nullptr;
   bad[19].before_count = 1;
+  bad.push_back(query_options(TSEP_QUERY_SEQUENCE));
+  bad.back().grid_search = 2;
   for (size_t k = 0; k < bad.size(); ++k) {
     SCOPED_TRACE(k);
     tsep_result* r = reinterpret_cast<tsep_result*>(context.get());
@@ -1163,6 +1165,7 @@ TEST(AssemblyArguments, QueryOptionsInitSetsSizeAndDefaults) {
   EXPECT_EQ(options.difference_constraints, 1);
   EXPECT_EQ(options.before_parts, nullptr);
   EXPECT_EQ(options.before_count, 0);
+  EXPECT_EQ(options.grid_search, 1);
 
   // An older client's struct that ends after struct_size: nothing past it is written.
   struct {
@@ -1476,7 +1479,7 @@ TEST(AssemblyQuery, OverlapQueryIsUnsupportedYet) {
   EXPECT_EQ(int_of(tsep_result_node_count, r), 3);  // the root and two single parts
 }
 
-TEST(AssemblyQuery, ThreeDimensionalBoxesAreUnsupportedYet) {
+TEST(AssemblyQuery, ThreeDimensionalBoxesAnswerEveryQueryButOverlap) {
   ContextPtr context = make_context();
   AssemblyPtr a = make_assembly(context.get(), 3);
   const double table[6] = {0, 0, 0, 10, 10, 1};
@@ -1491,9 +1494,18 @@ TEST(AssemblyQuery, ThreeDimensionalBoxesAreUnsupportedYet) {
   EXPECT_EQ(tsep_assembly_add_boxes_part(a.get(), "flat", 0, 1, flat), TSEP_ERROR_BAD_INPUT);
   EXPECT_NE(std::string(tsep_last_error_message()).find("\"flat\""), std::string::npos)
       << tsep_last_error_message();
-  tsep_query_options o = query_options(TSEP_QUERY_SINGLE);
+  for (int32_t q : {TSEP_QUERY_SINGLE, TSEP_QUERY_ONESHOT, TSEP_QUERY_SEQUENCE}) {
+    SCOPED_TRACE(q);
+    QueryResultPtr result = run_query(a.get(), q);
+    ASSERT_NE(result, nullptr);
+    int32_t verdict = -1;
+    ASSERT_EQ(tsep_result_verdict(&verdict, result.get()), TSEP_OK);
+    EXPECT_EQ(verdict, TSEP_VERDICT_SEPARABLE);  // the tower lifts off the table
+  }
+  tsep_query_options o = query_options(TSEP_QUERY_OVERLAP);
   tsep_result* r = nullptr;
   EXPECT_EQ(tsep_assembly_check(&r, a.get(), &o), TSEP_ERROR_UNSUPPORTED);
+  EXPECT_EQ(r, nullptr);
 }
 
 TEST(AssemblyBuild, NamesMustBeUniqueAndNonEmpty) {

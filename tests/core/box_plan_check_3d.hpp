@@ -1,9 +1,11 @@
-// The 3D query tests' own plan check for parts made of axis-parallel boxes (the three axes
-// separate two boxes): every step swept exactly, the last one continued forever. Shares no code
-// with the library's verification.
+// What the 3D query tests share: their own plan check for parts made of axis-parallel boxes (the
+// three axes separate two boxes: every step swept exactly, the last one continued forever;
+// no code shared with the library's verification), and random voxel assemblies.
 #pragma once
 
 #include <array>
+#include <random>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -84,6 +86,35 @@ inline std::string check_plan(const Assembly& a, const QueryResult& r) {
       for (int c = 0; c < 3; ++c) pos[p][c] += w[p][c];
   }
   return {};
+}
+
+// A random assembly: the voxels of a 3 x 3 x 2 block dealt to `k` parts (part 0 fixed, with a
+// floor under the block).
+inline Assembly random_voxels(std::mt19937& rng, int k) {
+  std::vector<std::ostringstream> boxes(k);
+  std::vector<bool> any(k, false);
+  std::uniform_int_distribution<int> who(0, k - 1);
+  for (int x = 0; x < 3; ++x) {
+    for (int y = 0; y < 3; ++y) {
+      for (int z = 0; z < 2; ++z) {
+        const int p = who(rng);
+        boxes[p] << (any[p] ? ", " : "") << '[' << x << ',' << y << ',' << z << ',' << x + 1 << ','
+                 << y + 1 << ',' << z + 1 << ']';
+        any[p] = true;
+      }
+    }
+  }
+  boxes[0] << (any[0] ? ", " : "") << "[-1, -1, -1, 4, 4, 0]";
+  any[0] = true;
+  std::ostringstream doc;
+  doc << R"({"format": "tsep-assembly", "version": 1, "dimension": 3, "parts": [)";
+  for (int p = 0; p < k; ++p) {
+    if (!any[p]) boxes[p] << "[10, 10, 10, 11, 11, 11]";  // a part far away
+    doc << (p ? ", " : "") << R"({"name": "p)" << p << '"' << (p == 0 ? R"(, "fixed": true)" : "")
+        << R"(, "boxes": [)" << boxes[p].str() << "]}";
+  }
+  doc << "]}";
+  return parse_assembly_json(doc.str());
 }
 
 }  // namespace tsep::test

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <random>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -27,6 +28,7 @@ using detail::test::box;
 using detail::test::box_part;
 using detail::test::pair_of;
 using test::check_plan;
+using test::random_voxels;
 
 Assembly parse(const std::string& parts) {
   return parse_assembly_json(R"({"format": "tsep-assembly", "version": 1, "dimension": 3,
@@ -165,15 +167,17 @@ TEST(Oneshot3d, AClosedCageHoldsTheBox) {
 // direction, is blocked; A up and B right together separate.
 Assembly two_hands_3d() {
   auto prism = [](std::vector<std::array<double, 2>> poly) {
-    std::string s = R"({"vertices": [)";
+    std::ostringstream s;
+    s << R"({"vertices": [)";
+    const char* sep = "";
     for (int z = 0; z < 2; ++z) {
       for (const auto& p : poly) {
-        s += "[" + std::to_string(p[0]) + "," + std::to_string(p[1]) + "," + std::to_string(z) +
-             "],";
+        s << sep << '[' << p[0] << ',' << p[1] << ',' << z << ']';
+        sep = ",";
       }
     }
-    s.back() = ']';
-    return s + "}";
+    s << "]}";
+    return s.str();
   };
   const std::string a =
       prism({{1, 2}, {2.5, 2}, {2.5, 8}, {1, 8}}) + "," + prism({{1, 2}, {2.5, 1.25}, {2.125, 2}});
@@ -224,31 +228,6 @@ TEST(Oneshot3d, TargetAndPrecedenceOptions) {
   EXPECT_THROW(check_assembly(a, o), UnsupportedError);
 }
 
-// A random assembly: the voxels of a 3 x 3 x 2 block dealt to `k` parts (part 0 fixed, with a
-// floor under the block).
-Assembly random_voxels(std::mt19937& rng, int k) {
-  std::vector<std::string> boxes(k);
-  std::uniform_int_distribution<int> who(0, k - 1);
-  for (int x = 0; x < 3; ++x) {
-    for (int y = 0; y < 3; ++y) {
-      for (int z = 0; z < 2; ++z) {
-        const int p = who(rng);
-        boxes[p] += (boxes[p].empty() ? "" : ", ") + std::string("[") + std::to_string(x) + "," +
-                    std::to_string(y) + "," + std::to_string(z) + "," + std::to_string(x + 1) +
-                    "," + std::to_string(y + 1) + "," + std::to_string(z + 1) + "]";
-      }
-    }
-  }
-  boxes[0] += std::string(boxes[0].empty() ? "" : ", ") + "[-1, -1, -1, 4, 4, 0]";
-  std::string parts;
-  for (int p = 0; p < k; ++p) {
-    if (boxes[p].empty()) boxes[p] = "[10, 10, 10, 11, 11, 11]";  // a part far away
-    parts += (p ? ", " : "") + std::string(R"({"name": "p)") + std::to_string(p) + "\"" +
-             (p == 0 ? R"(, "fixed": true)" : "") + R"(, "boxes": [)" + boxes[p] + "]}";
-  }
-  return parse(parts);
-}
-
 // Some subset moving along some direction with components in [-2, 2] separates, by this test's
 // own box sweep: the brute force that the single-handed query must never contradict.
 bool brute_force_single(const Assembly& a) {
@@ -296,9 +275,13 @@ TEST(Oneshot3d, SingleAgreesWithABruteForceOnRandomVoxelAssemblies) {
     }
     if (o.verdict == Verdict::kSeparable) {
       EXPECT_EQ(check_plan(a, o), "");
-      if (o.hands == 1) EXPECT_EQ(s.verdict, Verdict::kSeparable);
+      if (o.hands == 1) {
+        EXPECT_EQ(s.verdict, Verdict::kSeparable);
+      }
     }
-    if (brute) EXPECT_EQ(s.verdict, Verdict::kSeparable);
+    if (brute) {
+      EXPECT_EQ(s.verdict, Verdict::kSeparable);
+    }
   }
   // Both answers occur, so that the comparison means something.
   EXPECT_GT(separable, 0);

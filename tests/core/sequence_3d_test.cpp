@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <random>
 #include <string>
 
 #include "box_plan_check_3d.hpp"
@@ -116,6 +117,64 @@ TEST(Sequence3d, ANonConvexMeshIsDecomposedAndItsPlanHolds) {
     EXPECT_TRUE(r.verified);
     EXPECT_EQ(check_plan(as_boxes, r), "");
   }
+}
+
+QueryResult sequence(const Assembly& a, bool grid) {
+  QueryOptions o;
+  o.query = Query::kSequence;
+  o.grid_search = grid;
+  return check_assembly(a, o);
+}
+
+TEST(GridSearch3d, TheBoltLeavesByTwoAxisMoves) {
+  // Integer boxes: the grid search answers (no door test), with BurrTools' moves: the bolt
+  // slides 6 along x (one move), then leaves up the shaft.
+  const Assembly a = parse(std::string(R"({"name": "housing", "fixed": true, )") + kHousingWalls +
+                           R"(}, {"name": "bolt", "boxes": [[1,1,1,2,2,2]]})");
+  const QueryResult r = sequence(a, true);
+  ASSERT_EQ(r.verdict, Verdict::kSeparable);
+  EXPECT_TRUE(r.verified);
+  EXPECT_EQ(check_plan(a, r), "");
+  EXPECT_EQ(r.stats.door_tests, 0);
+  ASSERT_EQ(r.plan.steps.size(), 2u);
+  EXPECT_EQ(r.plan.steps[0].moves[0].translation, std::vector<double>({6.0, 0.0, 0.0}));
+  EXPECT_EQ(r.plan.steps[1].moves[0].translation[0], 0.0);
+  EXPECT_GT(r.plan.steps[1].moves[0].translation[2], 0.0);
+  // The exact search alone finds a plan too.
+  const QueryResult exact = sequence(a, false);
+  ASSERT_EQ(exact.verdict, Verdict::kSeparable);
+  EXPECT_GT(exact.stats.door_tests, 0);
+  EXPECT_EQ(check_plan(a, exact), "");
+}
+
+TEST(GridSearch3d, AClosedHousingIsLeftToTheExactSearch) {
+  // No way out on the grid proves nothing: the exact search gives the verdict.
+  const Assembly a = parse(std::string(R"({"name": "housing", "fixed": true, )") + kHousingClosed +
+                           R"(}, {"name": "bolt", "boxes": [[1,1,1,2,2,2]]})");
+  const QueryResult r = sequence(a, true);
+  EXPECT_EQ(r.verdict, Verdict::kNotSeparable);
+  EXPECT_GT(r.stats.door_tests + r.stats.unboundedness_tests, 0);
+}
+
+TEST(GridSearch3d, AgreesWithTheExactSearchOnRandomVoxelAssemblies) {
+  std::mt19937 rng(1215);
+  int separable = 0, stuck = 0;
+  for (int trial = 0; trial < 30; ++trial) {
+    SCOPED_TRACE("trial " + std::to_string(trial));
+    const Assembly a = test::random_voxels(rng, 3 + trial % 2);
+    const QueryResult grid = sequence(a, true);
+    const QueryResult exact = sequence(a, false);
+    ASSERT_NE(exact.verdict, Verdict::kUndecided);
+    EXPECT_EQ(grid.verdict, exact.verdict);
+    for (const QueryResult* r : {&grid, &exact}) {
+      if (r->verdict == Verdict::kSeparable) {
+        EXPECT_EQ(check_plan(a, *r), "");
+      }
+    }
+    (exact.verdict == Verdict::kSeparable ? separable : stuck) += 1;
+  }
+  EXPECT_GT(separable, 0);
+  EXPECT_GT(stuck, 0);
 }
 
 TEST(Sequence3d, ToleranceAndOverlapQueryAreRefusedClearly) {

@@ -9,7 +9,8 @@ checker plan_check_3d.py.
 For every EXAMPLES_3D_DIR/*.json (globbed at run time; a file without an entry in EXPECT below
 is a failure, so that a new example gets its expectations) tsep runs with every query of its
 entry (single, oneshot, sequence, disassemble; expand on the small ones), each with
---time-limit SECONDS (default 120).
+--time-limit SECONDS (default 120); sequence and disassemble also with --no-grid-search (the
+exact search alone; the grid search over unit axis moves answers most of these files first).
 Asserted for each answer:
 - the exit code is that of the verdict (0 separable, 1 not separable), the verdict is the
   README's by construction (undecided is a failure: the limit is generous), "parts" are the
@@ -186,14 +187,18 @@ for _q in ("single", "oneshot", "sequence", "disassemble", "expand"):
 
 # The queries, each run on the files whose EXPECT entry lists it (expand: the small files).
 QUERIES = ("single", "oneshot", "sequence", "disassemble", "expand")
+# Queries run a second time with --no-grid-search: the integer boxes of most examples are
+# answered by the grid search first, and the exact search must hold the same answers.
+EXACT_TOO = ("sequence", "disassemble")
 
 
 # ---- running tsep ----------------------------------------------------------------------------
 
 
 class Run:
-    def __init__(self, path, query, argv, label=None):
+    def __init__(self, path, query, argv, label=None, variant=""):
         self.path, self.query, self.argv = path, query, list(argv)
+        self.variant = variant  # "" or a flag added to argv (shown in the report)
         self.label = label or os.path.splitext(os.path.basename(path))[0]
         self.rc = None
         self.doc = None
@@ -477,15 +482,19 @@ def main(argv):
                 continue
             runs.append(Run(path, query, tsep_argv(args.tsep, path, query, args.time_limit),
                             stem))
+            if query in EXACT_TOO:
+                # The exact search alone as well (the grid search answers most of these files).
+                runs.append(Run(path, query, tsep_argv(args.tsep, path, query, args.time_limit) +
+                                ["--no-grid-search"], stem, "--no-grid-search"))
     # Longest first, so that two cores stay busy.
     order = {"bookcase_17": 0, "desk2": 1, "cube_puzzle_12": 2, "desk1": 3}
     runs.sort(key=lambda r: (order.get(r.label, 9), r.query != "disassemble"))
     with concurrent.futures.ThreadPoolExecutor(max_workers=args.jobs) as pool:
         list(pool.map(lambda r: run_tsep(r, args.time_limit + 60), runs))
     plans = 0
-    for run in sorted(runs, key=lambda r: (r.label, QUERIES.index(r.query))):
+    for run in sorted(runs, key=lambda r: (r.label, QUERIES.index(r.query), r.variant)):
         assembly = assemblies[run.label]
-        where = f"{run.label} {run.query}"
+        where = f"{run.label} {run.query} {run.variant}".rstrip()
         try:
             checked, leaves = check_answer(assembly, run)
             plans += checked
@@ -507,8 +516,9 @@ def main(argv):
         except Failure as e:
             failures.append(f"{where}: {e}\n    command: {run.command}")
     wall = time.monotonic() - start
-    ordered = sorted(runs, key=lambda r: (r.label, QUERIES.index(r.query)))
-    times = ", ".join(f"{r.label} {r.query} {r.seconds:.2f} s "
+    ordered = sorted(runs, key=lambda r: (r.label, QUERIES.index(r.query), r.variant))
+    times = ", ".join(f"{r.label} {r.query}{' ' + r.variant if r.variant else ''} "
+                      f"{r.seconds:.2f} s "
                       f"({r.doc['verdict'] if r.doc else r.rc})" for r in ordered)
     print(f"examples_3d_test: {len(assemblies)} examples, {len(runs)} tsep runs "
           f"(--time-limit {args.time_limit:g}, {args.jobs} jobs), {plans} plans checked exactly, "

@@ -299,6 +299,11 @@ typedef struct tsep_query_options {
    * group of the fixed parts only when A leaves it too, in a group of its own. Default none. */
   const int32_t* before_parts;
   int32_t before_count;
+  /* sequence on 3D parts made of boxes with integer corners (voxel puzzles): 1 (default) first a
+   * search over integer placements with unit axis moves of groups (BurrTools' move model), whose
+   * plan is the answer when it finds one; 0: the exact search only (for comparison). Added in
+   * 0.2. */
+  int32_t grid_search;
 } tsep_query_options;
 
 /* Expansion orders of the sequence search (3.5.1; docs/sequence.md). */
@@ -326,11 +331,11 @@ typedef struct tsep_result tsep_result;
  * (NULL: the defaults). The verdict is in the result, never in the status.
  * TSEP_ERROR_BAD_INPUT: invalid geometry or an overlapping initial placement (the message
  * names every overlapping pair and by how much). TSEP_ERROR_UNSUPPORTED: a query or dimension
- * this version cannot answer yet (overlap; single and oneshot on 3D assemblies; the message says
- * which are available).
+ * this version cannot answer yet (overlap; a contact tolerance on a 3D assembly; the message
+ * says which are available).
  * TSEP_ERROR_INVALID_ARGUMENT: an unknown query, a NaN or infinite tolerance or time limit, a
- * negative limit, a part index out of range, min_hands, reduction, decouple or
- * difference_constraints neither 0 nor 1, an unknown order or dnode_reduction, a precedence
+ * negative limit, a part index out of range, min_hands, reduction, decouple,
+ * difference_constraints or grid_search neither 0 nor 1, an unknown order or dnode_reduction, a precedence
  * pair with a part out of range or twice the same part.
  * TSEP_ERROR_STRUCT_SIZE: options not initialised. TSEP_ERROR_INTERNAL: a plan failed its
  * independent exact verification (a bug), or a C++ exception left the progress callback. */

@@ -101,6 +101,11 @@ struct QueryOptions {
   // sequence: split the search at a part that separates the others in the reduced initial
   // D-node (independent subproblems, 3.5.3); false: one search over all parts (for comparison).
   bool decouple = true;
+  // sequence in 3D, parts made of boxes with integer corners (voxel puzzles): first a
+  // breadth-first search over integer placements with unit axis moves of groups (BurrTools' move
+  // model); a plan found there is the answer (verified exactly), otherwise the exact search runs.
+  // false: the exact search only (for comparison).
+  bool grid_search = true;
   bool branch_and_bound = true;  // oneshot: false = test every cell of the disjunctive normal
                                  // form (the naive approach, for benchmarks only)
   // Called about every 0.2 s by long searches with the statistics so far (seconds set);

@@ -8,6 +8,7 @@
 #include "cspace/floorgraph_3d.hpp"
 #include "sequence/dgraph_search.hpp"
 #include "sequence/disassembler.hpp"
+#include "sequence/grid_search_3d.hpp"
 #include "sequence/scene_3d.hpp"
 #include "sequence/subproblems.hpp"
 #include "tsep/error.hpp"
@@ -17,6 +18,9 @@ namespace tsep::detail {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+
+// Placements the grid search may reach before the exact search takes over.
+constexpr long kGridStates = 1000000;
 
 EmbeddedFloorgraph embed_floorgraph(const PairSpace3& pr, const Floorgraph3& fg) {
   EmbeddedFloorgraph e;
@@ -146,6 +150,23 @@ QueryResult sequence_3d(const Assembly& /*assembly*/, const Scene3& sc, const Qu
   problem.parts = sc.k;
   problem.dim = 3;
   problem.fixed = sc.fixed;
+  if (opt.grid_search && opt.query == Query::kSequence) {
+    // Voxel puzzles: unit axis moves of groups first (grid_search_3d.hpp); a plan found there
+    // proves separability, running out of placements proves nothing.
+    GridSearchStats grid;
+    auto stop = [&] {
+      const double used = std::chrono::duration<double>(Clock::now() - t0).count();
+      if (opt.time_limit > 0.0 && used >= opt.time_limit) return true;
+      if (!opt.progress) return false;
+      QueryStats s;
+      s.seconds = used;
+      return !opt.progress(s);
+    };
+    if (auto found = grid_sequence_3d(sc, opt, kGridStates, stop, grid)) {
+      found->stats.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+      return *found;
+    }
+  }
   // The floorgraphs, within the limits: a time limit or a cancel during their construction
   // ends the query undecided.
   for (const PairSpace3& pr : sc.pairs) {

@@ -1,0 +1,31 @@
+// A fast path of the 3D sequence query for parts made of boxes with integer coordinates (voxel
+// puzzles, BurrTools' move model): breadth-first search over integer placements, a move being a
+// group of parts translated by one unit along an axis, until some group can leave along an axis
+// for ever. A plan found this way proves separability (it is verified exactly, like every plan);
+// running out of placements proves nothing (a diagonal escape or a fractional shift may exist),
+// and the exact search of Chapter 3 runs instead.
+#pragma once
+
+#include <functional>
+#include <optional>
+
+#include "sequence/scene_3d.hpp"
+
+namespace tsep::detail {
+
+struct GridSearchStats {
+  long states = 0;    // placements reached
+  long expanded = 0;  // placements whose moves were generated
+  bool applicable = false;
+  bool exhausted = false;  // every reachable placement seen without a way out
+};
+
+// The plan (one step per run of equal moves, the last one out along its axis, scaled so that the
+// groups end apart) and groups of a separation, or nullopt: not applicable (some piece is not an
+// integer box, or options the search does not model: precedence constraints), no way out within
+// max_states placements, or `stop` said so (checked now and then).
+std::optional<QueryResult> grid_sequence_3d(const Scene3& scene, const QueryOptions& options,
+                                            long max_states, const std::function<bool()>& stop,
+                                            GridSearchStats& stats);
+
+}  // namespace tsep::detail
