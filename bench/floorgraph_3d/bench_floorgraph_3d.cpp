@@ -90,6 +90,7 @@ int main(int argc, char** argv) {
     }
     const auto s0 = Clock::now();
     const tsep::detail::Scene3 sc = tsep::detail::build_scene_3d(a, tsep::QueryOptions{});
+    tsep::detail::ensure_pair_spaces_3d(sc);  // parts of boxes leave them for later
     const double scene_ms = std::chrono::duration<double, std::milli>(Clock::now() - s0).count();
     std::printf("%s: %d parts, %zu pairs, scene (pieces, Minkowski sums) %.1f ms\n", argv[1], sc.k,
                 sc.pairs.size(), scene_ms);

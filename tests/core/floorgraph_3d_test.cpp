@@ -144,6 +144,7 @@ TEST(Floorgraph3, TranslatedGroupsReuseTheRootFloorgraphExactly) {
              box_part({box(0, 0, 1, 1, 1, 2)}, "v")};
   for (bool root_first : {true, false}) {
     const Scene3 root = build_scene_3d(a, QueryOptions{});
+    ensure_pair_spaces_3d(root);  // boxes: built when first needed
     Scene3 moved = root;
     moved.offset = {QPoint3{Q(1, 2), Q(0), Q(-3)}, QPoint3{Q(-2), Q(1, 4), Q(5)}};
     for (int p = 0; p < 2; ++p) {

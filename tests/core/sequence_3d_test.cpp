@@ -177,6 +177,27 @@ TEST(GridSearch3d, AgreesWithTheExactSearchOnRandomVoxelAssemblies) {
   EXPECT_GT(stuck, 0);
 }
 
+TEST(Sequence3d, OverlapsOfBoxPartsAreReportedAsFromThePairSpaces) {
+  // Parts made of boxes are checked box by box (their pair spaces wait until needed); a part
+  // that is not a box sends the scene through the pair spaces. Both report the same.
+  const std::string boxes = R"({"name": "table", "fixed": true, "boxes": [[0,0,0,10,10,1]]},
+      {"name": "sunk", "boxes": [[2,2,0.5,4,4,3], [6,6,0.75,7,7,2]]},
+      {"name": "peg", "boxes": [[3,3,2,3.5,3.5,5]]})";
+  const std::string tetra = R"(, {"name": "far", "convex_pieces": [{"vertices":
+      [[50,50,50],[51,50,50],[50,51,50],[50,50,51]]}]})";
+  std::string by_boxes, by_pairs;
+  for (auto [parts, out] : {std::pair{boxes, &by_boxes}, std::pair{boxes + tetra, &by_pairs}}) {
+    try {
+      sequence(parse(parts), true);
+    } catch (const BadInputError& e) {
+      *out = e.what();
+    }
+  }
+  EXPECT_NE(by_boxes.find(R"("table" and "sunk" by 0.5)"), std::string::npos) << by_boxes;
+  EXPECT_NE(by_boxes.find(R"("sunk" and "peg" by 1)"), std::string::npos) << by_boxes;
+  EXPECT_EQ(by_boxes, by_pairs);
+}
+
 TEST(Sequence3d, ToleranceAndOverlapQueryAreRefusedClearly) {
   const Assembly a = parse(R"({"name": "table", "fixed": true, "boxes": [[0,0,0,10,10,1]]},
                               {"name": "block", "boxes": [[2,2,1,4,4,3]]})");

@@ -330,6 +330,7 @@ void fill_single(const Scene3& sc, const SingleFound& found, QueryResult& res) {
 // ---- Single-handed: the non-directional blocking graph over the arrangement's vertices ----
 
 QueryResult single_3d(const Assembly& assembly, const Scene3& sc, const QueryOptions& opt) {
+  ensure_pair_spaces_3d(sc);
   Limits lim{opt};
   QueryResult res;
   res.query = Query::kSingle;
@@ -599,6 +600,7 @@ std::optional<std::vector<QPoint3>> fewer_hands_3d(const Scene3& sc, const Cones
 }  // namespace
 
 QueryResult oneshot_3d(const Assembly& assembly, const Scene3& sc, const QueryOptions& opt) {
+  ensure_pair_spaces_3d(sc);
   Limits lim{opt};
   QueryResult res;
   res.query = Query::kOneshot;

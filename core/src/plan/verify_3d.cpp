@@ -1,5 +1,6 @@
 // Independent verification of 3D plans: shares nothing with the search but the obstacle pieces
 // of the pairs (their H-representation) and the exact arithmetic.
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -7,8 +8,55 @@
 
 namespace tsep::detail {
 
+namespace {
+
+// The pair spaces the plan needs: every pair whose relative position changes in some step (the
+// others keep the placement the scene was built in, which no query accepts overlapping). Taken
+// from the scene when it has them, else built here.
+std::vector<const PairSpace3*> moving_pairs(const Scene3& sc, const QueryResult& r,
+                                            std::vector<PairSpace3>& built) {
+  std::vector<std::vector<double>> seen;
+  std::vector<char> moves(static_cast<std::size_t>(sc.k) * sc.k, 0);
+  for (const PlanStep& step : r.plan.steps) {
+    std::vector<const std::vector<double>*> t(sc.k, nullptr);
+    for (const Move& m : step.moves) {
+      if (m.part >= 0 && m.part < sc.k) t[m.part] = &m.translation;
+    }
+    auto zero = [](const std::vector<double>* v) {
+      return v == nullptr || std::all_of(v->begin(), v->end(), [](double c) { return c == 0.0; });
+    };
+    for (int i = 0; i < sc.k; ++i) {
+      for (int j = i + 1; j < sc.k; ++j) {
+        const bool same = (zero(t[i]) && zero(t[j])) || (t[i] && t[j] && *t[i] == *t[j]);
+        if (!same) moves[static_cast<std::size_t>(i) * sc.k + j] = 1;
+      }
+    }
+  }
+  std::vector<std::pair<int, int>> wanted;
+  for (int i = 0; i < sc.k; ++i) {
+    for (int j = i + 1; j < sc.k; ++j) {
+      if (moves[static_cast<std::size_t>(i) * sc.k + j]) wanted.emplace_back(i, j);
+    }
+  }
+  std::vector<const PairSpace3*> out;
+  if (!sc.pairs_built) {
+    built.reserve(wanted.size());  // no reallocation: the pointers below stay valid
+    for (const auto& [i, j] : wanted) {
+      built.push_back(build_pair_space_3d(i, j, sc.pieces[i], sc.pieces[j]));
+    }
+    for (const PairSpace3& pr : built) out.push_back(&pr);
+  } else {
+    for (const auto& [i, j] : wanted) out.push_back(&sc.pair(i, j));
+  }
+  return out;
+}
+
+}  // namespace
+
 std::string verify_plan_3d(const Scene3& sc, const QueryResult& r) {
   std::ostringstream err;
+  std::vector<PairSpace3> built;
+  const std::vector<const PairSpace3*> pairs = moving_pairs(sc, r, built);
   const QPoint3 zero{Q(0), Q(0), Q(0)};
   std::vector<QPoint3> pos(sc.k, zero);
   std::vector<QPoint3> last(sc.k, zero);
@@ -36,7 +84,8 @@ std::string verify_plan_3d(const Scene3& sc, const QueryResult& r) {
       const QPoint3& p = pos[m.part];
       next[m.part] = {p.x + disp[m.part].x, p.y + disp[m.part].y, p.z + disp[m.part].z};
     }
-    for (const PairSpace3& pr : sc.pairs) {
+    for (const PairSpace3* p : pairs) {
+      const PairSpace3& pr = *p;
       const QPoint3 a{pos[pr.i].x - pos[pr.j].x, pos[pr.i].y - pos[pr.j].y,
                       pos[pr.i].z - pos[pr.j].z};
       const QPoint3 b{next[pr.i].x - next[pr.j].x, next[pr.i].y - next[pr.j].y,
@@ -61,7 +110,23 @@ std::string verify_plan_3d(const Scene3& sc, const QueryResult& r) {
   for (int i = 0; i < sc.k; ++i) {
     if (group[i] < 0) return "a part belongs to no group";
   }
-  for (const PairSpace3& pr : sc.pairs) {
+  // Parts of different groups that never moved apart are caught here as well: their pair is
+  // looked up among the moving ones.
+  for (int i = 0; i < sc.k; ++i) {
+    for (int j = i + 1; j < sc.k; ++j) {
+      if (group[i] == group[j]) continue;
+      const bool listed = std::any_of(pairs.begin(), pairs.end(), [&](const PairSpace3* pr) {
+        return pr->i == i && pr->j == j;
+      });
+      if (!listed) {
+        err << "parts " << i << " and " << j << " are in different groups but did not move "
+            << "apart in the last step";
+        return err.str();
+      }
+    }
+  }
+  for (const PairSpace3* p : pairs) {
+    const PairSpace3& pr = *p;
     if (group[pr.i] == group[pr.j]) continue;
     const QPoint3 w{last[pr.i].x - last[pr.j].x, last[pr.i].y - last[pr.j].y,
                     last[pr.i].z - last[pr.j].z};

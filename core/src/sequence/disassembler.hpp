@@ -119,6 +119,9 @@ class Disassembler {
       for (int a : g) members.push_back(parts[a]);
       n.groups.push_back(members);
     }
+    // The group's own scene is not needed below (each child builds its own): freed first, so
+    // that a deep tree (one part peeled off at a time) holds one scene per level at most once.
+    local = Scene();
     for (const std::vector<int>& g : n.groups) n.children.push_back(node(g, end, nullptr));
     return n;
   }

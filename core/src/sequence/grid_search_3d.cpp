@@ -114,7 +114,7 @@ std::optional<QueryResult> grid_sequence_3d(const Scene3& sc, const QueryOptions
   }
   stats.applicable = true;
   // CO(i, j) = P_j - P_i: box A of j and B of i give [A.lo - B.hi, A.hi - B.lo].
-  std::vector<GridPair> pairs(sc.pairs.size());
+  std::vector<GridPair> pairs(static_cast<std::size_t>(k) * (k - 1) / 2);
   for (int i = 0; i < k; ++i) {
     for (int j = i + 1; j < k; ++j) {
       GridPair& gp = pairs[sc.pair_index(i, j)];
@@ -263,13 +263,27 @@ std::optional<QueryResult> grid_sequence_3d(const Scene3& sc, const QueryOptions
       runs.push_back({m, m.units});
     }
   }
-  // The way out: far enough that every pair across the groups is beyond its obstacle.
+  // The way out: far enough that every pair across the groups is beyond its obstacle along
+  // the motion (the smallest power of two T >= 1 with T > hi - x, or x - lo, over its boxes).
   const Move& out = goal->second;
   const State& at = states[goal->first];
-  std::vector<QPoint3> start(k), vel(k, QPoint3{Q(0), Q(0), Q(0)});
-  for (int p = 0; p < k; ++p) start[p] = {Q(at[3 * p]), Q(at[3 * p + 1]), Q(at[3 * p + 2])};
+  std::vector<QPoint3> vel(k, QPoint3{Q(0), Q(0), Q(0)});
   for (int p : out.set) (out.axis == 0 ? vel[p].x : out.axis == 1 ? vel[p].y : vel[p].z) = out.sign;
-  const double scale = apart_scale_3d(sc, start, vel);
+  std::vector<char> moving(k, 0);
+  for (int p : out.set) moving[p] = 1;
+  std::int64_t need = 0;
+  for (int i = 0; i < k; ++i) {
+    for (int j = i + 1; j < k; ++j) {
+      if (moving[i] == moving[j]) continue;
+      const int s = moving[i] ? out.sign : -out.sign;  // of x = p_i - p_j
+      const std::int64_t x = rel(at, i, j)[out.axis];
+      for (const IBox& b : pairs[sc.pair_index(i, j)].obstacle) {
+        need = std::max(need, s > 0 ? b.hi[out.axis] - x : x - b.lo[out.axis]);
+      }
+    }
+  }
+  double scale = 1.0;
+  while (scale <= static_cast<double>(need)) scale *= 2.0;
   QueryResult res;
   res.query = Query::kSequence;
   res.verdict = Verdict::kSeparable;

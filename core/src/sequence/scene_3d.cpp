@@ -1,11 +1,13 @@
 // The 3D scene: pieces, pair spaces, composite rows, and the helpers of 3D plans.
 #include "sequence/scene_3d.hpp"
 
-#include "plan/motion.hpp"
-
 #include <algorithm>
+#include <array>
+#include <cmath>
+#include <optional>
 #include <stdexcept>
 
+#include "plan/motion.hpp"
 #include "tsep/error.hpp"
 
 namespace tsep::detail {
@@ -40,17 +42,110 @@ std::vector<std::vector<int>> groups_by_velocity_3d(const std::vector<QPoint3>& 
   return groups_of_equal_velocity(vel);
 }
 
-void add_pair_spaces_3d(Scene3& sc) {
-  sc.pairs.clear();
+void hold_first_if_none_fixed_3d(Scene3& sc) {
   if (std::none_of(sc.fixed.begin(), sc.fixed.end(), [](char f) { return f != 0; }) && sc.k > 0) {
     sc.fixed[0] = 1;
   }
+}
+
+void ensure_pair_spaces_3d(const Scene3& sc) {
+  if (sc.pairs_built) return;
+  sc.pairs.clear();
   for (int i = 0; i < sc.k; ++i) {
     for (int j = i + 1; j < sc.k; ++j) {
       sc.pairs.push_back(build_pair_space_3d(i, j, sc.pieces[i], sc.pieces[j]));
     }
   }
+  sc.pairs_built = true;
 }
+
+void add_pair_spaces_3d(Scene3& sc) {
+  hold_first_if_none_fixed_3d(sc);
+  sc.pairs_built = false;
+  ensure_pair_spaces_3d(sc);
+}
+
+namespace {
+
+// The pieces of every part as axis-parallel boxes [lo, hi] in doubles (the input's exact
+// coordinates), or nullopt when some piece is not such a box.
+using DBox = std::array<std::array<double, 3>, 2>;
+std::optional<std::vector<std::vector<DBox>>> boxes_of(const Scene3& sc) {
+  std::vector<std::vector<DBox>> out(sc.k);
+  for (int p = 0; p < sc.k; ++p) {
+    for (const ConvexPolyhedron3& piece : sc.pieces[p]) {
+      if (piece.vertices.size() != 8 || piece.normals.size() != 6) return std::nullopt;
+      for (const QPoint3& n : piece.normals) {
+        if ((sgn(n.x) != 0) + (sgn(n.y) != 0) + (sgn(n.z) != 0) != 1) return std::nullopt;
+      }
+      DBox b{{{HUGE_VAL, HUGE_VAL, HUGE_VAL}, {-HUGE_VAL, -HUGE_VAL, -HUGE_VAL}}};
+      for (const QPoint3& v : piece.vertices) {
+        const Q* c[3] = {&v.x, &v.y, &v.z};
+        for (int a = 0; a < 3; ++a) {
+          const double d = to_double(*c[a]);
+          if (to_rational(d) != *c[a]) return std::nullopt;
+          b[0][a] = std::min(b[0][a], d);
+          b[1][a] = std::max(b[1][a], d);
+        }
+      }
+      out[p].push_back(b);
+    }
+  }
+  return out;
+}
+
+bool open_boxes_meet(const DBox& a, const DBox& b) {
+  for (int c = 0; c < 3; ++c) {
+    if (!(a[0][c] < b[1][c] && b[0][c] < a[1][c])) return false;
+  }
+  return true;
+}
+
+// The overlapping pairs of parts made of boxes, as throw_if_overlapping_3d reports them from the
+// pair spaces (the same depth: the origin's distance to the nearest face of the obstacle box),
+// without building the pair spaces: only parts whose bounding boxes meet are compared.
+void throw_if_boxes_overlap_3d(const Assembly& a, const std::vector<std::vector<DBox>>& boxes,
+                               double tolerance) {
+  const int k = static_cast<int>(boxes.size());
+  std::vector<DBox> bound(k);
+  for (int p = 0; p < k; ++p) {
+    bound[p] = {{{HUGE_VAL, HUGE_VAL, HUGE_VAL}, {-HUGE_VAL, -HUGE_VAL, -HUGE_VAL}}};
+    for (const DBox& b : boxes[p]) {
+      for (int c = 0; c < 3; ++c) {
+        bound[p][0][c] = std::min(bound[p][0][c], b[0][c]);
+        bound[p][1][c] = std::max(bound[p][1][c], b[1][c]);
+      }
+    }
+  }
+  std::vector<PairSpace3> report;  // only i, j, overlapping and overlap_depth are used
+  for (int i = 0; i < k; ++i) {
+    for (int j = i + 1; j < k; ++j) {
+      if (!open_boxes_meet(bound[i], bound[j])) continue;
+      double depth = 0.0;
+      for (const DBox& bi : boxes[i]) {
+        for (const DBox& bj : boxes[j]) {
+          if (!open_boxes_meet(bi, bj)) continue;
+          double d = HUGE_VAL;
+          for (int c = 0; c < 3; ++c) {
+            d = std::min({d, bj[1][c] - bi[0][c], bi[1][c] - bj[0][c]});
+          }
+          depth = std::max(depth, d);
+        }
+      }
+      if (depth > 0.0) {
+        PairSpace3 pr;
+        pr.i = i;
+        pr.j = j;
+        pr.overlapping = true;
+        pr.overlap_depth = depth;
+        report.push_back(std::move(pr));
+      }
+    }
+  }
+  throw_if_overlapping_3d(a, report, tolerance);
+}
+
+}  // namespace
 
 Scene3 build_scene_3d(const Assembly& a, const QueryOptions& opt) {
   const double tol = opt.tolerance >= 0.0 ? opt.tolerance : a.tolerance;
@@ -63,17 +158,24 @@ Scene3 build_scene_3d(const Assembly& a, const QueryOptions& opt) {
     sc.fixed[i] = 1;
   }
   for (const Part& p : a.parts) sc.pieces.push_back(convex_pieces_3d(p));
-  add_pair_spaces_3d(sc);
   for (int p = 0; p < sc.k; ++p) {
     sc.root.push_back(p);
     sc.offset.push_back({Q(0), Q(0), Q(0)});
   }
   sc.cache = std::make_shared<FloorgraphCache>();
   sc.cache->k = sc.k;
-  sc.cache->pairs.resize(sc.pairs.size());
+  sc.cache->pairs.resize(static_cast<std::size_t>(sc.k) * (sc.k - 1) / 2);
   // Overlaps beyond the tolerance are bad input whatever is asked; within it, the queries
-  // cannot run yet.
-  throw_if_overlapping_3d(a, sc.pairs, tol);
+  // cannot run yet. Parts made of boxes are checked box by box, and their pair spaces wait
+  // until a query needs them (the grid search of voxel puzzles does not).
+  hold_first_if_none_fixed_3d(sc);
+  if (const auto boxes = boxes_of(sc)) {
+    sc.pairs_built = false;
+    throw_if_boxes_overlap_3d(a, *boxes, tol);
+  } else {
+    add_pair_spaces_3d(sc);
+    throw_if_overlapping_3d(a, sc.pairs, tol);
+  }
   if (tol > 0.0) {
     throw UnsupportedError(
         "a contact tolerance is not available with 3D assemblies yet (the file or --tolerance "
@@ -92,6 +194,7 @@ Floorgraph3 scene_floorgraph_3d(const Scene3& sc, int i, int j) {
   const QPoint3 d = sub3(sc.offset[i], sc.offset[j]);
   if (!cached) {
     // Built from this scene's pair, moved back to the root's placement.
+    ensure_pair_spaces_3d(sc);
     PairSpace3 at_root = sc.pair(i, j);
     for (ObstaclePiece3& piece : at_root.obstacle) {
       for (QPoint3& v : piece.vertices) v = {v.x + d.x, v.y + d.y, v.z + d.z};

@@ -24,8 +24,12 @@ struct FloorgraphCache {
 struct Scene3 {
   int k = 0;                                           // parts
   std::vector<std::vector<ConvexPolyhedron3>> pieces;  // per part
-  std::vector<PairSpace3> pairs;                       // (i, j), i < j, row by row
-  std::vector<char> fixed;                             // held still
+  // (i, j), i < j, row by row. The scenes of a disassembly's groups build them only when a
+  // query needs them (ensure_pair_spaces_3d): the grid search and the verification of its plans
+  // do without (pairs_built false).
+  mutable std::vector<PairSpace3> pairs;
+  mutable bool pairs_built = true;
+  std::vector<char> fixed;  // held still
   // Part p is part root[p] of the root assembly translated by offset[p]; its pairs' floorgraphs
   // are the root's, translated (cache).
   std::vector<int> root;
@@ -52,6 +56,12 @@ std::vector<std::vector<int>> groups_by_velocity_3d(const std::vector<QPoint3>& 
 // The pair spaces of every pair of sc.pieces, replacing sc.pairs; when no part is fixed, the
 // first one is held still (only relative motion matters).
 void add_pair_spaces_3d(Scene3& sc);
+
+// When no part of the scene is fixed, the first one is held still.
+void hold_first_if_none_fixed_3d(Scene3& sc);
+
+// sc.pairs built now if they were left for later (pairs_built false).
+void ensure_pair_spaces_3d(const Scene3& sc);
 
 // Pieces and pair spaces of a normalized 3D assembly (its fixed parts and options.extra_fixed
 // held still). BadInputError for bad geometry (convex_pieces_3d) and for every pair whose

@@ -117,11 +117,11 @@ Scene3 group_scene_3d(const Scene3& root, const std::vector<char>& user_fixed,
     }
     sc.pieces.push_back(std::move(moved));
   }
-  add_pair_spaces_3d(sc);
-  for (const PairSpace3& pr : sc.pairs) {
-    if (pr.overlapping)
-      throw InternalError("disassemble: a verified plan left two parts overlapping");
-  }
+  // The pair spaces only when a query needs them: the grid search and the verification of its
+  // plans do without (a deep tree would otherwise build k^3 / 6 of them). The placement came
+  // from a verified plan: no pair overlaps.
+  hold_first_if_none_fixed_3d(sc);
+  sc.pairs_built = false;
   return sc;
 }
 
@@ -169,6 +169,7 @@ QueryResult sequence_3d(const Assembly& /*assembly*/, const Scene3& sc, const Qu
   }
   // The floorgraphs, within the limits: a time limit or a cancel during their construction
   // ends the query undecided.
+  ensure_pair_spaces_3d(sc);
   for (const PairSpace3& pr : sc.pairs) {
     const double used = std::chrono::duration<double>(Clock::now() - t0).count();
     std::string stop;
