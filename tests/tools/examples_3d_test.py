@@ -92,6 +92,9 @@ EXPECT = {
     # separable), but each cabinet is enclosed by its bay (back panel, floor, side panels, top
     # plate, lip): {frame, cabinet_L, cabinet_R} is stuck (the cabinets never touch each other).
     "desk2": {"single": SEP, "oneshot": SEP, "sequence": SEP, "disassemble": NOT},
+    # The dissertation's Desk2: the drawers slide to their stops and back, never out, never
+    # into each other: nothing separates (the decoupling splits the search, 3.5.3).
+    "desk_secured": {"single": NOT, "oneshot": NOT, "sequence": NOT, "disassemble": NOT},
     # A shelf lifted by 1 (off its hooks' tips) slides out along +-y; once every shelf is lifted
     # or gone the right panel leaves along +x: completely disassemblable (17 single parts).
     # single, oneshot: relative to the left panel a shelf's only ray (up) ends at the next hook,
@@ -112,6 +115,7 @@ STUCK = {
     "lock_bolt_3d_locked": [{"housing", "lock", "bolt"}],
     "slanted_slot_locked": [{"base", "block"}],
     "desk2": [{"frame", "cabinet_L", "cabinet_R"}],
+    "desk_secured": [{"container"} | {f"drawer_{s}{k}" for s in "LR" for k in range(1, 5)}],
 }
 
 # (file stem, query) pairs skipped unless --run-slow: they take longer than --time-limit 120
@@ -487,7 +491,7 @@ def main(argv):
                 runs.append(Run(path, query, tsep_argv(args.tsep, path, query, args.time_limit) +
                                 ["--no-grid-search"], stem, "--no-grid-search"))
     # Longest first, so that two cores stay busy.
-    order = {"bookcase_17": 0, "desk2": 1, "cube_puzzle_12": 2, "desk1": 3}
+    order = {"bookcase_17": 0, "desk_secured": 1, "desk2": 2, "cube_puzzle_12": 3, "desk1": 4}
     runs.sort(key=lambda r: (order.get(r.label, 9), r.query != "disassemble"))
     with concurrent.futures.ThreadPoolExecutor(max_workers=args.jobs) as pool:
         list(pool.map(lambda r: run_tsep(r, args.time_limit + 60), runs))

@@ -20,7 +20,7 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 // Placements the grid search may reach before the exact search takes over.
-constexpr long kGridStates = 1000000;
+constexpr long kGridStates = 100000;
 
 EmbeddedFloorgraph embed_floorgraph(const PairSpace3& pr, const Floorgraph3& fg) {
   EmbeddedFloorgraph e;
