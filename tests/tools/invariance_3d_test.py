@@ -3,19 +3,19 @@
 independent exact checker plan_check_3d.py.
 
   invariance_3d_test.py TSEP EXAMPLES_3D_DIR [--cases N] [--seed S] [--time-limit SECONDS]
-                        [--jobs J] [--repro-dir DIR] [--without-desk]
+                        [--jobs J] [--repro-dir DIR] [--without-desk] [--no-grid-search]
 
 1. The small 3D examples (SMALL_EXAMPLES) and copies of them with the axes permuted (all five
    non-trivial permutations), mirrored (x -> -x, z -> -z), translated by the dyadic vector
    (1024.5, -37.25, 3.125), with the parts in reverse order or rotated in the list by one, and
-   combinations of two of these, each answered with --query sequence and --query disassemble.
+   combinations of two of these, each answered with --query single, oneshot, sequence and
+   disassemble.
    A copy must get the original's verdict (and the verdict examples/3d/README.md gives by
    construction, examples_3d_test.EXPECT); every answer passes examples_3d_test.check_answer
    (exit code, document, every plan and every node plan of a disassembly exactly by
    plan_check_3d); the original's plan (and tree), mapped by the copy's transformation, must
-   pass the checker on the copy too (the checker's own invariance). desk1 (11 parts, 1-3 s a
-   run; disassemble 12-20 s on a copy with the parts reordered, whose tree peels one drawer at
-   a time) with four copies only: permuted, mirrored, permuted and mirrored, translated and
+   pass the checker on the copy too (the checker's own invariance). desk1 (11 parts; its
+   disassembly on a copy with the parts reordered peels one drawer at a time) with four copies only: permuted, mirrored, permuted and mirrored, translated and
    reversed, its runs first and with --time-limit 60 (--without-desk leaves it out).
 2. N random voxel assemblies (default 20; seeded, deterministic), unions of unit boxes with
    integer coordinates, overlap-free (checked by plan_check_3d), each with one transformed copy:
@@ -28,12 +28,13 @@ independent exact checker plan_check_3d.py.
       next one): not separable by construction (linked rings cannot be pulled apart), or with
       one ring cut open (not known in advance);
    d) an open box (a cup) around 2-3 polycubes that fill its cavity (not known in advance).
-3. On every assembly the oracles: disassemble separable (into single parts) implies sequence
-   separable; the root of the disassembly tree has the sequence query's verdict (it is that
+3. On every assembly the oracles: single separable implies oneshot separable implies sequence
+   separable, and a one-hand oneshot motion implies single separable; disassemble separable
+   (into single parts) implies sequence separable; the root of the disassembly tree has the sequence query's verdict (it is that
    query); with two parts the two verdicts are equal. On the random ones an independent one:
    when some part is removable by one straight axis-parallel move (a candidate plan built
-   here, each part along +-x, +-y, +-z far away, accepted by plan_check_3d), sequence must be
-   separable; when the parts can be taken away one after the other so (greedily: taking a part
+   here, each part along +-x, +-y, +-z far away, accepted by plan_check_3d), single and
+   sequence must be separable; when the parts can be taken away one after the other so (greedily: taking a part
    away never blocks another), disassemble must be separable.
 
 Exit code 0 when everything holds, 1 with a list of failures (each with the file and the
@@ -59,11 +60,13 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import examples_3d_test as ex  # noqa: E402
 import plan_check_3d  # noqa: E402
 
-QUERIES = ("sequence", "disassemble")
+QUERIES = ("single", "oneshot", "sequence", "disassemble")
 SMALL_EXAMPLES = ("lock_bolt_3d", "lock_bolt_3d_locked", "box_in_cage")
 # desk1 and its copies: a longer limit (a reordered copy's disassembly takes 12-20 s).
 DESK_TIME_LIMIT = 60.0
 SEP, NOT = ex.SEP, ex.NOT
+# Not separable by construction: by no query.
+ALL_NOT = {"single": NOT, "oneshot": NOT, "sequence": NOT, "disassemble": NOT}
 
 # ---- transformations ------------------------------------------------------------------------
 
@@ -159,6 +162,9 @@ def transform_result(res, names, transforms):
     out = copy.deepcopy(res)
     out["parts"] = names
     out["plan"] = map_plan(out.get("plan"), transforms)
+    # Velocities are not mapped: the checker then holds the mapped plan alone.
+    out["velocities"] = None
+    out["hands"] = None
 
     def tree(node):
         node["plan"] = map_plan(node.get("plan"), transforms)
@@ -253,7 +259,7 @@ def random_shell(rng, index, closed):
     rng.shuffle(parts)
     # Closed: every inner part stays in the bounded cavity forever, so it never gets apart from
     # the shell (cells that grow() leaves unowned only add room inside).
-    expect = {"sequence": NOT, "disassemble": NOT} if closed else {}
+    expect = ALL_NOT if closed else {}
     return document(f"random shell {index} ({'closed' if closed else 'open'})", parts), expect
 
 
@@ -312,7 +318,7 @@ def random_chain(rng, index, cut):
     if rng.random() < 0.5:
         rng.choice(parts)["fixed"] = True
     rng.shuffle(parts)
-    expect = {} if cut else {"sequence": NOT, "disassemble": NOT}
+    expect = {} if cut else ALL_NOT
     kind = ("three" if three else "two") + (" cut" if cut else " linked")
     return document(f"random chain {index} ({kind})", parts), expect
 
@@ -465,6 +471,16 @@ def check_case(case, report):
     got = {q: r.doc["verdict"] for q, r in case.runs.items()
            if r.doc is not None and r.doc.get("verdict") in (SEP, NOT)}
     seq, dis = got.get("sequence"), got.get("disassemble")
+    one, many = got.get("single"), got.get("oneshot")
+    # One subset along one direction is a one-shot motion, and a one-shot motion a sequence.
+    for weaker, w, stronger, s in (("single", one, "oneshot", many),
+                                   ("oneshot", many, "sequence", seq)):
+        if w == SEP and s == NOT:
+            report.fail(case, f"{weaker} is separable but {stronger} is not", case.runs[stronger])
+    if one is not None and many == SEP and case.runs["oneshot"].doc.get("hands") == 1 and \
+            one == NOT:
+        report.fail(case, "oneshot found a one-hand motion but single is not separable",
+                    case.runs["single"])
     if dis == SEP and seq == NOT:
         report.fail(case, "disassemble is separable (into single parts) but sequence is not "
                           "separable", case.runs["sequence"])
@@ -491,6 +507,10 @@ def check_oracle(case, report):
     if order is not None and dis is not None and dis["verdict"] == NOT:
         report.fail(case, f"disassemble: not separable, but the parts leave one by one by "
                           f"straight moves: {order}", case.runs["disassemble"])
+    single = case.runs["single"].doc
+    if removal is not None and single is not None and single["verdict"] == NOT:
+        report.fail(case, f"single: not separable, but {removal[0]!r} leaves by the straight "
+                          f"move {removal[1]} (plan_check_3d accepts it)", case.runs["single"])
     if case.expect.get("sequence") == NOT and removal is not None:
         report.fail(case, f"GENERATOR: not separable by construction, but {removal[0]!r} leaves "
                           f"by {removal[1]}")
@@ -516,7 +536,7 @@ def compare_with_original(case, report):
             continue
         # The original's plan mapped to the copy: valid there too (the checker's invariance).
         mapped = transform_result(a, case.names, case.transforms)
-        if query == "sequence" and a["verdict"] == SEP:
+        if query in ("single", "oneshot", "sequence") and a["verdict"] == SEP:
             error = plan_check_3d.check_plan(case.doc, mapped)
             report.plans_checked += 1
             if error is not None:
@@ -545,6 +565,9 @@ def main(argv):
     ap.add_argument("--repro-dir", default=None,
                     help="copy the files of failing cases here (default: keep the work folder "
                          "when something fails)")
+    ap.add_argument("--no-grid-search", action="store_true",
+                    help="pass --no-grid-search to every run: the exact search alone (the grid "
+                         "search over unit axis moves answers most box assemblies first)")
     ap.add_argument("--without-desk", action="store_true",
                     help="leave out desk1 and its four copies (about 25 s of the run)")
     try:
@@ -600,8 +623,10 @@ def main(argv):
         desk = case.label.startswith("desk1")
         limit = max(args.time_limit, DESK_TIME_LIMIT) if desk else args.time_limit
         for query in QUERIES:
-            run = ex.Run(case.path, query, ex.tsep_argv(args.tsep, case.path, query, limit),
-                         case.label)
+            argv = ex.tsep_argv(args.tsep, case.path, query, limit)
+            if args.no_grid_search:
+                argv.append("--no-grid-search")
+            run = ex.Run(case.path, query, argv, case.label)
             run.limit = limit
             case.runs[query] = run
             runs.append(run)

@@ -21,14 +21,15 @@ add_test(NAME tools.invariance
           --repro-dir "${CMAKE_CURRENT_BINARY_DIR}/invariance-repro")
 # About 30 s on two cores; generous for a loaded machine.
 set_tests_properties(tools.invariance PROPERTIES TIMEOUT 600)
-# The 3D examples (examples/3d/) with the answers their README gives by construction: sequence,
-# disassemble (every node plan checked exactly on its own) and expand on the small ones, each
-# with --time-limit 120; slow pairs are skipped by name (examples_3d_test.py, SLOW).
+# The 3D examples (examples/3d/) with the answers their README gives by construction: single,
+# oneshot, sequence and disassemble (both also with --no-grid-search; every node plan checked
+# exactly on its own) and expand on the small ones, each with --time-limit 120; slow pairs are
+# skipped by name (examples_3d_test.py, SLOW).
 add_test(NAME tools.examples_3d
   COMMAND "${Python3_EXECUTABLE}" -B "${CMAKE_CURRENT_LIST_DIR}/examples_3d_test.py"
           "$<TARGET_FILE:tsep_cli>" "${PROJECT_SOURCE_DIR}/examples/3d")
-# 70-80 s on two cores under load (bookcase_17's sequence alone 48-80 s; its disassemble,
-# 566 s, is skipped by name).
+# About 30 s on two cores (bookcase_17's single and oneshot 10 s each, its exact disassemble
+# 14 s).
 set_tests_properties(tools.examples_3d PROPERTIES TIMEOUT 900)
 # Small 3D examples permuted, mirrored, translated and reordered, and seeded random voxel
 # assemblies (polycubes, closed and open hollow boxes, linked rings, cups): verdicts compared,
@@ -37,5 +38,12 @@ add_test(NAME tools.invariance_3d
   COMMAND "${Python3_EXECUTABLE}" -B "${CMAKE_CURRENT_LIST_DIR}/invariance_3d_test.py"
           "$<TARGET_FILE:tsep_cli>" "${PROJECT_SOURCE_DIR}/examples/3d"
           --repro-dir "${CMAKE_CURRENT_BINARY_DIR}/invariance-3d-repro")
-# About 40 s on two cores under load (desk1's reordered copy the longest run, 12-20 s).
+# About 10 s on two cores: the grid search answers the box assemblies (single and oneshot
+# included).
 set_tests_properties(tools.invariance_3d PROPERTIES TIMEOUT 300)
+# The same with the exact search alone (about 10 s as well).
+add_test(NAME tools.invariance_3d_exact
+  COMMAND "${Python3_EXECUTABLE}" -B "${CMAKE_CURRENT_LIST_DIR}/invariance_3d_test.py"
+          "$<TARGET_FILE:tsep_cli>" "${PROJECT_SOURCE_DIR}/examples/3d" --no-grid-search
+          --repro-dir "${CMAKE_CURRENT_BINARY_DIR}/invariance-3d-exact-repro")
+set_tests_properties(tools.invariance_3d_exact PROPERTIES TIMEOUT 300)
