@@ -335,10 +335,10 @@ typedef struct tsep_result tsep_result;
  * says which are available).
  * TSEP_ERROR_INVALID_ARGUMENT: an unknown query, a NaN or infinite tolerance or time limit, a
  * negative limit, a part index out of range, min_hands, reduction, decouple,
- * difference_constraints or grid_search neither 0 nor 1, an unknown order or dnode_reduction, a precedence
- * pair with a part out of range or twice the same part.
- * TSEP_ERROR_STRUCT_SIZE: options not initialised. TSEP_ERROR_INTERNAL: a plan failed its
- * independent exact verification (a bug), or a C++ exception left the progress callback. */
+ * difference_constraints or grid_search neither 0 nor 1, an unknown order or dnode_reduction, a
+ * precedence pair with a part out of range or twice the same part. TSEP_ERROR_STRUCT_SIZE: options
+ * not initialised. TSEP_ERROR_INTERNAL: a plan failed its independent exact verification (a bug),
+ * or a C++ exception left the progress callback. */
 TSEP_API int32_t tsep_assembly_check(tsep_result** out, const tsep_assembly* assembly,
                                      const tsep_query_options* options);
 TSEP_API void tsep_result_destroy(tsep_result* result);

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "lp/linear_program.hpp"
+#include "oneshot/fewest_hands.hpp"
 #include "oneshot/scene_2d.hpp"
 #include "plan/motion.hpp"
 #include "tsep/error.hpp"
@@ -748,64 +749,6 @@ int hands_of(const std::vector<QPoint2>& vel) {
   return static_cast<int>(distinct.size());
 }
 
-// A one-shot motion with at most m hands (m >= 2), or nullopt when there is none (exhaustive,
-// exact) or a limit was hit (limit set). Depth first over the assignments of the parts to the
-// resting class 0 and the moving classes 1..m (classes opened in order, so that no assignment
-// is tried twice under another labelling); parts of one class share one velocity. Every node
-// runs the m-handed search with these equalities: no motion prunes the subtree, a motion with
-// at most m hands ends the search. A complete assignment leaves at most m non-zero velocities,
-// so the search is complete.
-std::optional<std::vector<QPoint2>> fewer_hands(const Scene2& sc, const QueryOptions& opt,
-                                                Clock::time_point t0, int m, QueryStats& stats,
-                                                bool& limit) {
-  std::vector<int> order;
-  for (int i = 0; i < sc.k; ++i) {
-    if (!sc.fixed[i]) order.push_back(i);
-  }
-  std::vector<int> cls(sc.k, -1), rep(m + 1, -1);
-  for (int i = 0; i < sc.k; ++i) {
-    if (sc.fixed[i]) cls[i] = 0;
-  }
-  std::function<std::optional<std::vector<QPoint2>>(std::size_t, int)> dfs =
-      [&](std::size_t pos, int used) -> std::optional<std::vector<QPoint2>> {
-    std::vector<ExactCellRow> rows;
-    for (std::size_t q = 0; q < pos; ++q) {
-      const int a = order[q];
-      if (cls[a] > 0 && rep[cls[a]] == a) continue;  // the class's velocity itself is free
-      for (int c = 0; c < 2; ++c) {
-        // v_a = 0 (resting) or v_a = v_rep (the first part of its class).
-        ExactCellRow r;
-        r.type = RowType::kEqual;
-        r.entries.emplace_back(2 * a + c, Q(1));
-        if (cls[a] > 0) r.entries.emplace_back(2 * rep[cls[a]] + c, Q(-1));
-        rows.push_back(std::move(r));
-      }
-    }
-    OneshotRun run = run_oneshot(sc, opt, t0, rows, stats);
-    if (run.limit) {
-      limit = true;
-      return std::nullopt;
-    }
-    if (!run.velocities) return std::nullopt;
-    if (hands_of(*run.velocities) <= m) return run.velocities;
-    if (pos == order.size()) {
-      throw InternalError("fewest hands: a complete assignment with more than m velocities");
-    }
-    const int a = order[pos];
-    for (int c = 0; c <= std::min(used, m); ++c) {
-      cls[a] = c;
-      const bool opened = c == used;
-      if (opened) rep[c] = a;
-      auto found = dfs(pos + 1, opened ? used + 1 : used);
-      if (opened) rep[c] = -1;
-      cls[a] = -1;
-      if (found || limit) return found;
-    }
-    return std::nullopt;
-  };
-  return dfs(0, 1);
-}
-
 }  // namespace
 
 QueryResult oneshot_2d(const Assembly& assembly, const Scene2& sc, const QueryOptions& opt) {
@@ -830,39 +773,29 @@ QueryResult oneshot_2d(const Assembly& assembly, const Scene2& sc, const QueryOp
   std::vector<QPoint2> best = *run.velocities;
   if (opt.min_hands) {
     // Fewest hands: a motion with h hands is known; look for one with at most h - 1 until
-    // there is none (then h is the minimum: no motion with h - 1 means none with fewer) or a
-    // limit is hit (then h is only an upper bound). One hand is the single-handed query.
-    bool proven = false;
-    for (bool limit = false; !limit;) {
-      const int h = hands_of(best);
-      if (h <= 1) {
-        proven = true;
-        break;
-      }
-      std::optional<std::vector<QPoint2>> fewer;
-      if (h == 2) {
-        QueryOptions o1 = opt;
-        o1.query = Query::kSingle;
-        QueryResult one = single_2d(assembly, sc, o1);
-        if (one.verdict == Verdict::kUndecided) {
-          limit = true;
-        } else if (one.verdict == Verdict::kSeparable) {
-          fewer.emplace();
-          for (const auto& v : one.velocities) {
-            fewer->push_back({to_rational(v[0]), to_rational(v[1])});
-          }
-        }
-      } else {
-        fewer = fewer_hands(sc, opt, t0, h - 1, res.stats, limit);
-      }
-      if (limit) break;
-      if (!fewer) {
-        proven = true;
-        break;
-      }
-      best = *fewer;
-    }
-    res.hands_minimal = proven ? 1 : 0;
+    // there is none (then h is the minimum) or a limit is hit (then h is only an upper bound).
+    // Two hands: the single-handed query decides.
+    const std::function<int(const std::vector<QPoint2>&)> hands = hands_of;
+    auto single = [&](bool& limit) -> std::optional<std::vector<QPoint2>> {
+      QueryOptions o1 = opt;
+      o1.query = Query::kSingle;
+      const QueryResult one = single_2d(assembly, sc, o1);
+      limit = one.verdict == Verdict::kUndecided;
+      if (one.verdict != Verdict::kSeparable) return std::nullopt;
+      std::vector<QPoint2> v;
+      for (const auto& u : one.velocities) v.push_back({to_rational(u[0]), to_rational(u[1])});
+      return v;
+    };
+    auto fewer = [&](int m, bool& limit) {
+      return fewer_hands<QPoint2>(
+          sc.k, 2, sc.fixed, m,
+          [&](const std::vector<ExactCellRow>& rows) {
+            OneshotRun r = run_oneshot(sc, opt, t0, rows, res.stats);
+            return HandsRun<QPoint2>{r.velocities, r.limit};
+          },
+          hands, limit);
+    };
+    res.hands_minimal = lower_hands<QPoint2>(best, hands, single, fewer) ? 1 : 0;
   }
   auto vel = double_velocities(sc, best);
   if (!vel) throw InternalError("oneshot: no double velocities for the exact direction");

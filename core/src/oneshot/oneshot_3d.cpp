@@ -12,6 +12,7 @@
 
 #include "cspace/separate_3d.hpp"
 #include "lp/linear_program.hpp"
+#include "oneshot/fewest_hands.hpp"
 #include "plan/motion.hpp"
 #include "sequence/scene_3d.hpp"
 #include "tsep/error.hpp"
@@ -544,59 +545,6 @@ OneshotRun3 run_oneshot_3d(const Scene3& sc, const Cones3& cones, Limits& lim,
   return run;
 }
 
-// A one-shot motion with at most m hands (m >= 2), as fewer_hands of the 2D query: depth first
-// over the assignments of the parts to the resting class 0 and moving classes 1..m, each node
-// running the m-handed search with the equalities of its classes.
-std::optional<std::vector<QPoint3>> fewer_hands_3d(const Scene3& sc, const Cones3& cones,
-                                                   Limits& lim, int m, QueryStats& stats,
-                                                   bool& limit) {
-  std::vector<int> order;
-  for (int i = 0; i < sc.k; ++i) {
-    if (!sc.fixed[i]) order.push_back(i);
-  }
-  std::vector<int> cls(sc.k, -1), rep(m + 1, -1);
-  for (int i = 0; i < sc.k; ++i) {
-    if (sc.fixed[i]) cls[i] = 0;
-  }
-  std::function<std::optional<std::vector<QPoint3>>(std::size_t, int)> dfs =
-      [&](std::size_t pos, int used) -> std::optional<std::vector<QPoint3>> {
-    std::vector<ExactCellRow> rows;
-    for (std::size_t q = 0; q < pos; ++q) {
-      const int a = order[q];
-      if (cls[a] > 0 && rep[cls[a]] == a) continue;
-      for (int c = 0; c < 3; ++c) {
-        ExactCellRow r;
-        r.type = RowType::kEqual;
-        r.entries.emplace_back(3 * a + c, Q(1));
-        if (cls[a] > 0) r.entries.emplace_back(3 * rep[cls[a]] + c, Q(-1));
-        rows.push_back(std::move(r));
-      }
-    }
-    OneshotRun3 run = run_oneshot_3d(sc, cones, lim, rows, stats);
-    if (run.limit) {
-      limit = true;
-      return std::nullopt;
-    }
-    if (!run.velocities) return std::nullopt;
-    if (hands_of(*run.velocities) <= m) return run.velocities;
-    if (pos == order.size()) {
-      throw InternalError("fewest hands: a complete assignment with more than m velocities");
-    }
-    const int a = order[pos];
-    for (int c = 0; c <= std::min(used, m); ++c) {
-      cls[a] = c;
-      const bool opened = c == used;
-      if (opened) rep[c] = a;
-      auto found = dfs(pos + 1, opened ? used + 1 : used);
-      if (opened) rep[c] = -1;
-      cls[a] = -1;
-      if (found || limit) return found;
-    }
-    return std::nullopt;
-  };
-  return dfs(0, 1);
-}
-
 }  // namespace
 
 QueryResult oneshot_3d(const Assembly& assembly, const Scene3& sc, const QueryOptions& opt) {
@@ -634,39 +582,30 @@ QueryResult oneshot_3d(const Assembly& assembly, const Scene3& sc, const QueryOp
   }
   std::vector<QPoint3> best = *run.velocities;
   if (opt.min_hands) {
-    // Fewest hands, as in 2D: look for a motion with fewer hands until there is none (the
-    // count is then minimal) or a limit is hit (then it is only an upper bound).
-    bool proven = false;
-    for (bool limit = false; !limit;) {
-      const int h = hands_of(best);
-      if (h <= 1) {
-        proven = true;
-        break;
+    // Fewest hands, as in 2D (oneshot/fewest_hands.hpp).
+    const std::function<int(const std::vector<QPoint3>&)> hands = hands_of;
+    auto single = [&](bool& limit) -> std::optional<std::vector<QPoint3>> {
+      QueryOptions o1 = opt;
+      o1.query = Query::kSingle;
+      const QueryResult one = single_3d(assembly, sc, o1);
+      limit = one.verdict == Verdict::kUndecided;
+      if (one.verdict != Verdict::kSeparable) return std::nullopt;
+      std::vector<QPoint3> v;
+      for (const auto& u : one.velocities) {
+        v.push_back({to_rational(u[0]), to_rational(u[1]), to_rational(u[2])});
       }
-      std::optional<std::vector<QPoint3>> fewer;
-      if (h == 2) {
-        QueryOptions o1 = opt;
-        o1.query = Query::kSingle;
-        QueryResult one = single_3d(assembly, sc, o1);
-        if (one.verdict == Verdict::kUndecided) {
-          limit = true;
-        } else if (one.verdict == Verdict::kSeparable) {
-          fewer.emplace();
-          for (const auto& v : one.velocities) {
-            fewer->push_back({to_rational(v[0]), to_rational(v[1]), to_rational(v[2])});
-          }
-        }
-      } else {
-        fewer = fewer_hands_3d(sc, *cones, lim, h - 1, res.stats, limit);
-      }
-      if (limit) break;
-      if (!fewer) {
-        proven = true;
-        break;
-      }
-      best = *fewer;
-    }
-    res.hands_minimal = proven ? 1 : 0;
+      return v;
+    };
+    auto fewer = [&](int m, bool& limit) {
+      return fewer_hands<QPoint3>(
+          sc.k, 3, sc.fixed, m,
+          [&](const std::vector<ExactCellRow>& rows) {
+            OneshotRun3 r = run_oneshot_3d(sc, *cones, lim, rows, res.stats);
+            return HandsRun<QPoint3>{r.velocities, r.limit};
+          },
+          hands, limit);
+    };
+    res.hands_minimal = lower_hands<QPoint3>(best, hands, single, fewer) ? 1 : 0;
   }
   res.verdict = Verdict::kSeparable;
   fill_motion(sc, best, res);
