@@ -269,6 +269,8 @@ void crossings(const SphereArc3& a, const SphereArc3& b, bool all_tiny, PointSet
 }
 }  // namespace
 
+Dir3 negate_3d(const Dir3& d) { return negate(d); }
+
 Dir3 make_dir3(const QPoint3& v) {
   if (is_zero(v)) throw InternalError("direction: the zero vector");
   const QVector p = primitive_integer_vector(QVector{v.x, v.y, v.z});

@@ -21,6 +21,7 @@ struct Dir3 {
   std::array<double, 3> unit;     // q / |q| in doubles, for culling only
 };
 Dir3 make_dir3(const QPoint3& v);  // made primitive; v must not be zero
+Dir3 negate_3d(const Dir3& d);     // -d, without recomputing anything
 
 // A great-circle arc of less than pi from `from` to `to` (integer directions), on the circle
 // with normal from x to.

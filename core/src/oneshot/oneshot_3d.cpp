@@ -243,7 +243,7 @@ SingleFound single_search(const Scene3& sc, const QueryOptions& opt, Limits& lim
       if (c == cand.size()) break;
     }
     const Dir3& u = cand[c];
-    const Dir3 nu = make_dir3(neg(u.q));
+    const Dir3 nu = negate_3d(u);
     const bool exact_only = !representable(u.q);
     std::fill(memo.begin(), memo.end(), -1);
     auto blk = [&](int a, int b) {

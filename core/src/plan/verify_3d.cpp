@@ -13,10 +13,11 @@ namespace {
 // The pair spaces the plan needs: every pair whose relative position changes in some step (the
 // others keep the placement the scene was built in, which no query accepts overlapping). Taken
 // from the scene when it has them, else built here.
+// moves[i * k + j] (i < j) tells which pairs they are.
 std::vector<const PairSpace3*> moving_pairs(const Scene3& sc, const QueryResult& r,
-                                            std::vector<PairSpace3>& built) {
-  std::vector<std::vector<double>> seen;
-  std::vector<char> moves(static_cast<std::size_t>(sc.k) * sc.k, 0);
+                                            std::vector<PairSpace3>& built,
+                                            std::vector<char>& moves) {
+  moves.assign(static_cast<std::size_t>(sc.k) * sc.k, 0);
   for (const PlanStep& step : r.plan.steps) {
     std::vector<const std::vector<double>*> t(sc.k, nullptr);
     for (const Move& m : step.moves) {
@@ -56,7 +57,8 @@ std::vector<const PairSpace3*> moving_pairs(const Scene3& sc, const QueryResult&
 std::string verify_plan_3d(const Scene3& sc, const QueryResult& r) {
   std::ostringstream err;
   std::vector<PairSpace3> built;
-  const std::vector<const PairSpace3*> pairs = moving_pairs(sc, r, built);
+  std::vector<char> moves;
+  const std::vector<const PairSpace3*> pairs = moving_pairs(sc, r, built, moves);
   const QPoint3 zero{Q(0), Q(0), Q(0)};
   std::vector<QPoint3> pos(sc.k, zero);
   std::vector<QPoint3> last(sc.k, zero);
@@ -111,14 +113,11 @@ std::string verify_plan_3d(const Scene3& sc, const QueryResult& r) {
     if (group[i] < 0) return "a part belongs to no group";
   }
   // Parts of different groups that never moved apart are caught here as well: their pair is
-  // looked up among the moving ones.
+  // not among the moving ones.
   for (int i = 0; i < sc.k; ++i) {
     for (int j = i + 1; j < sc.k; ++j) {
       if (group[i] == group[j]) continue;
-      const bool listed = std::any_of(pairs.begin(), pairs.end(), [&](const PairSpace3* pr) {
-        return pr->i == i && pr->j == j;
-      });
-      if (!listed) {
+      if (!moves[static_cast<std::size_t>(i) * sc.k + j]) {
         err << "parts " << i << " and " << j << " are in different groups but did not move "
             << "apart in the last step";
         return err.str();

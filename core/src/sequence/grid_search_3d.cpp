@@ -112,7 +112,6 @@ std::optional<QueryResult> grid_sequence_3d(const Scene3& sc, const QueryOptions
       boxes[p].push_back(*b);
     }
   }
-  stats.applicable = true;
   // CO(i, j) = P_j - P_i: box A of j and B of i give [A.lo - B.hi, A.hi - B.lo].
   std::vector<GridPair> pairs(static_cast<std::size_t>(k) * (k - 1) / 2);
   for (int i = 0; i < k; ++i) {
@@ -240,10 +239,7 @@ std::optional<QueryResult> grid_sequence_3d(const Scene3& sc, const QueryOptions
     }
   }
   stats.states = static_cast<long>(states.size());
-  if (!goal) {
-    stats.exhausted = true;
-    return std::nullopt;
-  }
+  if (!goal) return std::nullopt;  // every reachable placement seen without a way out
   // The moves from the start, runs of the same move merged into one step.
   std::vector<Move> path;
   for (int s = goal->first; s > 0; s = parent[s]) path.push_back(via[s]);

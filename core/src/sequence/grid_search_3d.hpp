@@ -16,8 +16,6 @@ namespace tsep::detail {
 struct GridSearchStats {
   long states = 0;    // placements reached
   long expanded = 0;  // placements whose moves were generated
-  bool applicable = false;
-  bool exhausted = false;  // every reachable placement seen without a way out
 };
 
 // The plan (one step per run of equal moves, the last one out along its axis, scaled so that the
