@@ -309,6 +309,20 @@ add_test(NAME cli.check.puzzle_solution_sequence
 add_test(NAME cli.check.puzzle_default_solution
   COMMAND ${_driver} check_puzzle ${_tsep} 0 "${_puzzles}/SolidSixPieceBurrs__p0_s0.json"
           "S13|S14|S14#2|S18|S22|S22#2" "${_burrs}" --query sequence)
+# BurrTools puzzles with known answers: PelikanBurr (98 moves before the first piece comes out)
+# and DraculasDentalDesaster separable, their plans checked by the independent 3D checker against
+# the converter's voxels; CubeInCage's three cage pieces are interlocked by design.
+add_test(NAME cli.check.puzzle_pelikan_sequence
+  COMMAND ${_driver} check_puzzle ${_tsep} 0 "${_puzzles}/PelikanBurr__p0_s0.json"
+          "Cage|S3|S4|S5|S6|S7|S8" "${_puzzles}/PelikanBurr.xmpuzzle" --query sequence)
+add_test(NAME cli.check.puzzle_dracula_sequence
+  COMMAND ${_driver} check_puzzle ${_tsep} 0 "${_puzzles}/DraculasDentalDesaster__p0_s0.json"
+          "S1|S2|S3|S4|S5|S6|S7|S8|S9" "${_puzzles}/DraculasDentalDesaster.xmpuzzle"
+          --query sequence)
+add_test(NAME cli.check.puzzle_cube_in_cage_stuck
+  COMMAND ${_driver} check_human ${_tsep} 1
+          "not separable: the assembly cannot be taken apart into single parts; stuck: {Frame1, Frame2, Frame2#2} (query disassemble)"
+          "${_puzzles}/CubeInCage.xmpuzzle")
 # DESIA puzzles: only the key moves, by one axis translation; every other part is locked.
 foreach(_desia Cube_4x4x4_K9 Cube_4x4x4_K9_01 Cube_Hollow_4x4x4_K7 cube_5x5x5_K16)
   add_test(NAME cli.check.desia_key.${_desia}
