@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <cctype>
 #include <random>
 #include <string>
 
@@ -145,6 +146,36 @@ TEST(GridSearch3d, TheBoltLeavesByTwoAxisMoves) {
   ASSERT_EQ(exact.verdict, Verdict::kSeparable);
   EXPECT_GT(exact.stats.door_tests, 0);
   EXPECT_EQ(check_plan(a, exact), "");
+}
+
+TEST(GridSearch3d, MovesOnTheModelsOwnGrid) {
+  // The same housing and bolt in units ten times smaller: the grid is the corners' greatest
+  // common divisor, so the search meets the same placements and the plan is ten times longer.
+  auto scaled = [](const std::string& boxes, int f) {
+    std::string out;
+    for (std::size_t i = 0; i < boxes.size();) {
+      if (std::isdigit(static_cast<unsigned char>(boxes[i]))) {
+        std::size_t j = i;
+        while (j < boxes.size() && std::isdigit(static_cast<unsigned char>(boxes[j]))) ++j;
+        out += std::to_string(std::stoi(boxes.substr(i, j - i)) * f);
+        i = j;
+      } else {
+        out += boxes[i++];
+      }
+    }
+    return out;
+  };
+  const std::string parts = std::string(R"({"name": "housing", "fixed": true, )") + kHousingWalls +
+                            R"(}, {"name": "bolt", "boxes": [[1,1,1,2,2,2]]})";
+  const Assembly a = parse(parts);
+  const Assembly a10 = parse(scaled(parts, 10));
+  const QueryResult r = sequence(a, true);
+  const QueryResult r10 = sequence(a10, true);
+  ASSERT_EQ(r10.verdict, Verdict::kSeparable);
+  EXPECT_EQ(check_plan(a10, r10), "");
+  EXPECT_EQ(r10.stats.cells, r.stats.cells);
+  ASSERT_EQ(r10.plan.steps.size(), 2u);
+  EXPECT_EQ(r10.plan.steps[0].moves[0].translation, std::vector<double>({60.0, 0.0, 0.0}));
 }
 
 TEST(GridSearch3d, AClosedHousingIsLeftToTheExactSearch) {

@@ -7,6 +7,7 @@
 #include <array>
 #include <cstdint>
 #include <deque>
+#include <numeric>
 #include <unordered_map>
 #include <vector>
 
@@ -110,6 +111,23 @@ std::optional<QueryResult> grid_sequence_3d(const Scene3& sc, const QueryOptions
       const auto b = integer_box(piece);
       if (!b) return std::nullopt;
       boxes[p].push_back(*b);
+    }
+  }
+  // The grid: the greatest common divisor of all corners (a model of 10 mm cubes moves by
+  // 10 mm, not by 1), so that the placements are those of the puzzle's own grid.
+  std::int64_t unit = 0;
+  for (const auto& list : boxes) {
+    for (const IBox& b : list) {
+      for (int c = 0; c < 3; ++c) unit = std::gcd(std::gcd(unit, b.lo[c]), b.hi[c]);
+    }
+  }
+  unit = std::max<std::int64_t>(std::abs(unit), 1);
+  for (auto& list : boxes) {
+    for (IBox& b : list) {
+      for (int c = 0; c < 3; ++c) {
+        b.lo[c] /= unit;
+        b.hi[c] /= unit;
+      }
     }
   }
   // CO(i, j) = P_j - P_i: box A of j and B of i give [A.lo - B.hi, A.hi - B.lo].
@@ -287,7 +305,7 @@ std::optional<QueryResult> grid_sequence_3d(const Scene3& sc, const QueryOptions
     PlanStep step;
     for (int p : m.set) {
       std::vector<double> t(3, 0.0);
-      t[m.axis] = m.sign * amount;
+      t[m.axis] = static_cast<double>(m.sign) * amount * static_cast<double>(unit);
       step.moves.push_back({p, t});
     }
     return step;
