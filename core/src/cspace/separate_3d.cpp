@@ -398,21 +398,24 @@ std::vector<Dir3> arrangement_vertices_3d(const std::vector<const BlockingCone3*
     points.add(a.from);
     points.add(a.to);
   }
-  // Crossings. Each arc lies in the cap around its middle of half its angle; arcs whose caps are
-  // apart cannot cross. The caps' boxes are hashed in a grid over [-1, 1]^3 so that only arcs
-  // sharing a grid cell are compared (each pair once: in the first cell the two share).
+  // Crossings. Two arcs can only cross in a grid cell (over [-1, 1]^3) that both pass near: each
+  // arc is sampled along its length at half a cell's width, and every cell within half a cell
+  // of a sample is its (a crossing point lies within a quarter cell of a sample of each arc, so
+  // its own cell is one of both arcs'). Only arcs sharing a cell are compared, each pair once;
+  // a cap test (each arc lies in the cap around its middle of half its angle) culls further.
   struct Cap {
     std::array<double, 3> center;
     double cos_radius, sin_radius;
-    std::array<int, 3> lo, hi;
     bool tiny;
   };
-  constexpr int kGrid = 16;
+  constexpr int kGrid = 32;
+  constexpr double kCell = 2.0 / kGrid;
   auto cell_of = [](double x) {
-    return std::clamp(static_cast<int>(std::floor((x + 1.0) * 0.5 * kGrid)), 0, kGrid - 1);
+    return std::clamp(static_cast<int>(std::floor((x + 1.0) / kCell)), 0, kGrid - 1);
   };
   std::vector<Cap> caps(arcs.size());
-  std::vector<std::vector<int>> grid(kGrid * kGrid * kGrid);
+  std::vector<std::vector<int>> grid(static_cast<std::size_t>(kGrid) * kGrid * kGrid);
+  std::vector<std::vector<int>> cells_of(arcs.size());
   for (std::size_t a = 0; a < arcs.size(); ++a) {
     const auto& f = arcs[a].from.unit;
     const auto& t = arcs[a].to.unit;
@@ -422,43 +425,49 @@ std::vector<Dir3> arrangement_vertices_3d(const std::vector<const BlockingCone3*
     cap.cos_radius = std::clamp(cap.cos_radius, -1.0, 1.0);
     cap.sin_radius = std::sqrt(std::max(0.0, 1.0 - cap.cos_radius * cap.cos_radius));
     cap.tiny = tiny(arcs[a].from) && tiny(arcs[a].to) && tiny(arcs[a].normal);
-    const double half = std::sqrt(std::max(0.0, 2.0 - 2.0 * cap.cos_radius)) + 1e-9;  // chord
-    for (int c = 0; c < 3; ++c) {
-      cap.lo[c] = cell_of(cap.center[c] - half);
-      cap.hi[c] = cell_of(cap.center[c] + half);
-    }
-    for (int x = cap.lo[0]; x <= cap.hi[0]; ++x) {
-      for (int y = cap.lo[1]; y <= cap.hi[1]; ++y) {
-        for (int z = cap.lo[2]; z <= cap.hi[2]; ++z) {
-          grid[(x * kGrid + y) * kGrid + z].push_back(static_cast<int>(a));
+    // Samples by spherical interpolation from f to t (the arc is less than pi).
+    const double angle = std::acos(std::clamp(dotd(f, t), -1.0, 1.0));
+    const int n = std::max(1, static_cast<int>(std::ceil(angle / (0.5 * kCell))));
+    std::vector<int>& mine = cells_of[a];
+    for (int k = 0; k <= n; ++k) {
+      const double w = static_cast<double>(k) / n;
+      const double sa = std::sin((1.0 - w) * angle), sb = std::sin(w * angle);
+      const double so = std::sin(angle);
+      std::array<double, 3> p{};
+      for (int c = 0; c < 3; ++c) {
+        p[c] = so > 1e-12 ? (sa * f[c] + sb * t[c]) / so : f[c];
+      }
+      std::array<int, 3> lo{}, hi{};
+      for (int c = 0; c < 3; ++c) {
+        lo[c] = cell_of(p[c] - 0.5 * kCell - 1e-9);
+        hi[c] = cell_of(p[c] + 0.5 * kCell + 1e-9);
+      }
+      for (int x = lo[0]; x <= hi[0]; ++x) {
+        for (int y = lo[1]; y <= hi[1]; ++y) {
+          for (int z = lo[2]; z <= hi[2]; ++z) mine.push_back((x * kGrid + y) * kGrid + z);
         }
       }
     }
+    std::sort(mine.begin(), mine.end());
+    mine.erase(std::unique(mine.begin(), mine.end()), mine.end());
+    for (int cell : mine) grid[cell].push_back(static_cast<int>(a));
   }
+  std::vector<int> seen_by(arcs.size(), -1);
   long tested = 0;
-  for (int x = 0; x < kGrid; ++x) {
-    for (int y = 0; y < kGrid; ++y) {
-      for (int z = 0; z < kGrid; ++z) {
-        const std::vector<int>& cell = grid[(x * kGrid + y) * kGrid + z];
-        for (std::size_t p = 0; p < cell.size(); ++p) {
-          const Cap& ca = caps[cell[p]];
-          for (std::size_t q = p + 1; q < cell.size(); ++q) {
-            const Cap& cb = caps[cell[q]];
-            // The first cell the two boxes share.
-            if (std::max(ca.lo[0], cb.lo[0]) != x || std::max(ca.lo[1], cb.lo[1]) != y ||
-                std::max(ca.lo[2], cb.lo[2]) != z) {
-              continue;
-            }
-            // Caps apart: the angle between the centres exceeds the sum of the radii.
-            // cos(ra + rb), when ra + rb < pi (radii below pi / 2 each: sin(ra + rb) > 0 or
-            // the sum is at least pi).
-            const double cos_sum = ca.cos_radius * cb.cos_radius - ca.sin_radius * cb.sin_radius;
-            const double sin_sum = ca.sin_radius * cb.cos_radius + ca.cos_radius * cb.sin_radius;
-            if (sin_sum > 1e-9 && dotd(ca.center, cb.center) < cos_sum - 1e-9) continue;
-            if ((++tested & 4095) == 0 && stop && stop()) return {};
-            crossings(arcs[cell[p]], arcs[cell[q]], ca.tiny && cb.tiny, points);
-          }
-        }
+  for (std::size_t a = 0; a < arcs.size(); ++a) {
+    const Cap& ca = caps[a];
+    for (int cell : cells_of[a]) {
+      for (int b : grid[cell]) {
+        if (b <= static_cast<int>(a) || seen_by[b] == static_cast<int>(a)) continue;
+        seen_by[b] = static_cast<int>(a);
+        const Cap& cb = caps[b];
+        // cos(ra + rb), when ra + rb < pi (radii below pi / 2 each: sin(ra + rb) > 0 or the
+        // sum is at least pi).
+        const double cos_sum = ca.cos_radius * cb.cos_radius - ca.sin_radius * cb.sin_radius;
+        const double sin_sum = ca.sin_radius * cb.cos_radius + ca.cos_radius * cb.sin_radius;
+        if (sin_sum > 1e-9 && dotd(ca.center, cb.center) < cos_sum - 1e-9) continue;
+        if ((++tested & 4095) == 0 && stop && stop()) return {};
+        crossings(arcs[a], arcs[b], ca.tiny && cb.tiny, points);
       }
     }
   }
