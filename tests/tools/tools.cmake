@@ -47,3 +47,10 @@ add_test(NAME tools.invariance_3d_exact
           "$<TARGET_FILE:tsep_cli>" "${PROJECT_SOURCE_DIR}/examples/3d" --no-grid-search
           --repro-dir "${CMAKE_CURRENT_BINARY_DIR}/invariance-3d-exact-repro")
 set_tests_properties(tools.invariance_3d_exact PROPERTIES TIMEOUT 300)
+# Every converted voxel puzzle of the shared test data (tests/data/puzzles/*.json) against the
+# converter's ground truth (separable, stuck designer groups, removable by one translation),
+# every plan checked exactly. About 30 s on two cores.
+add_test(NAME tools.voxel_data
+  COMMAND "${Python3_EXECUTABLE}" -B "${CMAKE_CURRENT_LIST_DIR}/voxel_data_test.py"
+          "$<TARGET_FILE:tsep_cli>" "${PROJECT_SOURCE_DIR}/tests/data/puzzles")
+set_tests_properties(tools.voxel_data PROPERTIES TIMEOUT 600)
