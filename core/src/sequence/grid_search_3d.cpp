@@ -147,6 +147,8 @@ std::optional<QueryResult> grid_sequence_3d(const Scene3& sc, const QueryOptions
       }
     }
   }
+  // Placements take 3k integers each: at most about 80 MB of them, whatever max_states says.
+  max_states = std::min(max_states, std::max(1000L, 20000000L / (3L * k)));
   using State = std::vector<std::int32_t>;
   std::vector<State> states{State(3 * k, 0)};
   std::vector<int> parent{-1};
@@ -181,7 +183,8 @@ std::optional<QueryResult> grid_sequence_3d(const Scene3& sc, const QueryOptions
   std::vector<signed char> memo(static_cast<std::size_t>(k) * k);
   std::optional<std::pair<int, Move>> goal;
   for (std::size_t head = 0; head < states.size() && !goal; ++head) {
-    if ((head & 255) == 0 && stop && stop()) return std::nullopt;
+    // The limits now and then (every placement when there are many parts: each costs k^2 tests).
+    if (((head & 255) == 0 || k > 32) && stop && stop()) return std::nullopt;
     ++stats.expanded;
     const State cur = states[head];
     for (int a = 0; a < 3 && !goal; ++a) {

@@ -21,7 +21,8 @@ struct GridSearchStats {
 // The plan (one step per run of equal moves, the last one out along its axis, scaled so that the
 // groups end apart) and groups of a separation, or nullopt: not applicable (some piece is not an
 // integer box, or options the search does not model: precedence constraints), no way out within
-// max_states placements, or `stop` said so (checked now and then).
+// max_states placements (at most 2 * 10^7 / 3k of them, for memory), or `stop` said so (checked
+// now and then).
 std::optional<QueryResult> grid_sequence_3d(const Scene3& scene, const QueryOptions& options,
                                             long max_states, const std::function<bool()>& stop,
                                             GridSearchStats& stats);
