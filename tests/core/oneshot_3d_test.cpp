@@ -230,7 +230,8 @@ TEST(Oneshot3d, TargetAndPrecedenceOptions) {
 
 // Some subset moving along some direction with components in [-2, 2] separates, by this test's
 // own box sweep: the brute force that the single-handed query must never contradict.
-bool brute_force_single(const Assembly& a) {
+// only_set: the moving set must be exactly this one (a bit mask; 0: any).
+bool brute_force_single(const Assembly& a, int only_set = 0) {
   const int k = static_cast<int>(a.parts.size());
   for (int x = -2; x <= 2; ++x) {
     for (int y = -2; y <= 2; ++y) {
@@ -238,6 +239,7 @@ bool brute_force_single(const Assembly& a) {
         if (x == 0 && y == 0 && z == 0) continue;
         for (int set = 1; set < (1 << k) - 1; ++set) {
           if (set & 1) continue;  // part 0 is fixed
+          if (only_set != 0 && set != only_set) continue;
           QueryResult r;
           PlanStep step;
           for (int p = 0; p < k; ++p) {
@@ -281,6 +283,25 @@ TEST(Oneshot3d, SingleAgreesWithABruteForceOnRandomVoxelAssemblies) {
     }
     if (brute) {
       EXPECT_EQ(s.verdict, Verdict::kSeparable);
+    }
+    // With part 1 as the target (part 0 is fixed, so part 1 must leave alone): the target's
+    // own pairs decide, against the brute force of part 1 alone.
+    QueryOptions ot;
+    ot.query = Query::kSingle;
+    ot.target = 1;
+    const QueryResult t = check_assembly(a, ot);
+    const bool brute_t = brute_force_single(a, 1 << 1);
+    if (t.verdict == Verdict::kSeparable) {
+      EXPECT_EQ(check_plan(a, t), "");
+      ASSERT_EQ(t.plan.steps.size(), 1u);
+      ASSERT_EQ(t.plan.steps[0].moves.size(), 1u);
+      EXPECT_EQ(t.plan.steps[0].moves[0].part, 1);
+    } else {
+      EXPECT_EQ(t.verdict, Verdict::kNotSeparable);
+      EXPECT_FALSE(brute_t);
+    }
+    if (brute_t) {
+      EXPECT_EQ(t.verdict, Verdict::kSeparable);
     }
   }
   // Both answers occur, so that the comparison means something.

@@ -230,9 +230,13 @@ SingleFound single_search(const Scene3& sc, const QueryOptions& opt, Limits& lim
         out.limit = true;
         return out;
       }
+      // With a target only its own pairs decide (it leaves alone, or all the others leave it):
+      // the arrangement of their cones is enough.
       std::vector<const BlockingCone3*> every;
-      for (const auto& list : cones->of_pair) {
-        for (const BlockingCone3& cone : list) every.push_back(&cone);
+      for (std::size_t p = 0; p < cones->of_pair.size(); ++p) {
+        const PairSpace3& pr = sc.pairs[p];
+        if (opt.target >= 0 && pr.i != opt.target && pr.j != opt.target) continue;
+        for (const BlockingCone3& cone : cones->of_pair[p]) every.push_back(&cone);
       }
       std::vector<Dir3> vertices = arrangement_vertices_3d(every, [&] { return lim.hit(stats); });
       if (!lim.reason.empty()) {
