@@ -31,8 +31,8 @@ SLOW with the measured time and skipped (named in the output) unless --run-slow 
 A summary line gives every run's time. Exit code 0 when everything holds, 1 with the list of
 failures (each with the command that reproduces it), 2 on a usage error.
 
-The helpers (run_tsep, check_answer, check_disassembly, translated_part) are used by
-invariance_3d_test.py too. Part of tsep; GPL-3.0-or-later.
+The helpers (run_tsep, check_answer, check_disassembly, translated_part, finish) are used by
+invariance_3d_test.py and voxel_data_test.py too. Part of tsep; GPL-3.0-or-later.
 """
 
 import argparse
@@ -530,6 +530,11 @@ def main(argv):
     print("  times: " + times)
     for line in skipped:
         print("  " + line)
+    return finish(failures)
+
+
+def finish(failures):
+    """Print the failures (or "ok") and return the exit code."""
     if failures:
         print(f"FAILED: {len(failures)} failure(s)")
         for line in failures:

@@ -133,13 +133,7 @@ def main(argv):
     print(f"voxel_data_test: {len(cases)} puzzles, {len(runs)} tsep runs, {plans} plans checked "
           f"exactly, {wall:.1f} s wall; slowest: " +
           ", ".join(f"{r.label} {r.query} {r.seconds:.2f} s" for r in slowest))
-    if failures:
-        print(f"FAILED: {len(failures)} failure(s)")
-        for line in failures:
-            print("- " + line)
-        return 1
-    print("ok")
-    return 0
+    return ex.finish(failures)
 
 
 if __name__ == "__main__":

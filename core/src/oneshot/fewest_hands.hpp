@@ -7,7 +7,9 @@
 #include <optional>
 #include <vector>
 
+#include "plan/motion.hpp"
 #include "tsep/error.hpp"
+#include "tsep/query.hpp"
 #include "unbounded/exact_cell.hpp"
 
 namespace tsep::detail {
@@ -79,6 +81,17 @@ std::optional<std::vector<P>> fewer_hands(
     return std::nullopt;
   };
   return dfs(0, 1);
+}
+
+// The motion of a single-handed answer as exact velocities: nullopt unless it is separable;
+// limit set when a limit stopped it (the `single` of lower_hands).
+template <class P>
+std::optional<std::vector<P>> motion_of_single(const QueryResult& one, bool& limit) {
+  limit = one.verdict == Verdict::kUndecided;
+  if (one.verdict != Verdict::kSeparable) return std::nullopt;
+  std::vector<P> v;
+  for (const auto& u : one.velocities) v.push_back(PointOps<P>::from_doubles(u));
+  return v;
 }
 
 // Lowers the hands of `best` (a valid motion) while a motion with fewer exists: with two hands

@@ -776,15 +776,10 @@ QueryResult oneshot_2d(const Assembly& assembly, const Scene2& sc, const QueryOp
     // there is none (then h is the minimum) or a limit is hit (then h is only an upper bound).
     // Two hands: the single-handed query decides.
     const std::function<int(const std::vector<QPoint2>&)> hands = hands_of;
-    auto single = [&](bool& limit) -> std::optional<std::vector<QPoint2>> {
+    auto single = [&](bool& limit) {
       QueryOptions o1 = opt;
       o1.query = Query::kSingle;
-      const QueryResult one = single_2d(assembly, sc, o1);
-      limit = one.verdict == Verdict::kUndecided;
-      if (one.verdict != Verdict::kSeparable) return std::nullopt;
-      std::vector<QPoint2> v;
-      for (const auto& u : one.velocities) v.push_back({to_rational(u[0]), to_rational(u[1])});
-      return v;
+      return motion_of_single<QPoint2>(single_2d(assembly, sc, o1), limit);
     };
     auto fewer = [&](int m, bool& limit) {
       return fewer_hands<QPoint2>(

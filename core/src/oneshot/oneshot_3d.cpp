@@ -588,17 +588,10 @@ QueryResult oneshot_3d(const Assembly& assembly, const Scene3& sc, const QueryOp
   if (opt.min_hands) {
     // Fewest hands, as in 2D (oneshot/fewest_hands.hpp).
     const std::function<int(const std::vector<QPoint3>&)> hands = hands_of;
-    auto single = [&](bool& limit) -> std::optional<std::vector<QPoint3>> {
+    auto single = [&](bool& limit) {
       QueryOptions o1 = opt;
       o1.query = Query::kSingle;
-      const QueryResult one = single_3d(assembly, sc, o1);
-      limit = one.verdict == Verdict::kUndecided;
-      if (one.verdict != Verdict::kSeparable) return std::nullopt;
-      std::vector<QPoint3> v;
-      for (const auto& u : one.velocities) {
-        v.push_back({to_rational(u[0]), to_rational(u[1]), to_rational(u[2])});
-      }
-      return v;
+      return motion_of_single<QPoint3>(single_3d(assembly, sc, o1), limit);
     };
     auto fewer = [&](int m, bool& limit) {
       return fewer_hands<QPoint3>(

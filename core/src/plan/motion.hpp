@@ -20,6 +20,9 @@ struct PointOps<QPoint2> {
   static QPoint2 sub(const QPoint2& a, const QPoint2& b) { return {a.x - b.x, a.y - b.y}; }
   static bool zero(const QPoint2& a) { return sgn(a.x) == 0 && sgn(a.y) == 0; }
   static bool equal(const QPoint2& a, const QPoint2& b) { return a.x == b.x && a.y == b.y; }
+  static QPoint2 from_doubles(const std::vector<double>& v) {
+    return {to_rational(v[0]), to_rational(v[1])};
+  }
 };
 
 template <>
@@ -31,6 +34,9 @@ struct PointOps<QPoint3> {
   static bool zero(const QPoint3& a) { return sgn(a.x) == 0 && sgn(a.y) == 0 && sgn(a.z) == 0; }
   static bool equal(const QPoint3& a, const QPoint3& b) {
     return a.x == b.x && a.y == b.y && a.z == b.z;
+  }
+  static QPoint3 from_doubles(const std::vector<double>& v) {
+    return {to_rational(v[0]), to_rational(v[1]), to_rational(v[2])};
   }
 };
 

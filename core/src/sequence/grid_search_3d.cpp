@@ -185,7 +185,6 @@ std::optional<QueryResult> grid_sequence_3d(const Scene3& sc, const QueryOptions
   for (std::size_t head = 0; head < states.size() && !goal; ++head) {
     // The limits now and then (every placement when there are many parts: each costs k^2 tests).
     if (((head & 255) == 0 || k > 32) && stop && stop()) return std::nullopt;
-    ++stats.expanded;
     const State cur = states[head];
     for (int a = 0; a < 3 && !goal; ++a) {
       for (int s : {1, -1}) {
@@ -242,7 +241,10 @@ std::optional<QueryResult> grid_sequence_3d(const Scene3& sc, const QueryOptions
               if (stopped) break;
             }
             for (int p : mv.set) next[3 * p + a] += s;
-            if (seen.count(next)) continue;
+            if (seen.count(next)) {
+              ++stats.revisits;
+              continue;
+            }
             if (static_cast<long>(states.size()) >= max_states) {
               stats.states = static_cast<long>(states.size());
               return std::nullopt;
@@ -320,8 +322,10 @@ std::optional<QueryResult> grid_sequence_3d(const Scene3& sc, const QueryOptions
   res.plan.steps.push_back(
       step_of(out, scale + (merge_last ? static_cast<double>(runs.back().count) : 0.0)));
   res.groups = groups_by_velocity_3d(vel);
+  // As the D-graph search counts: cells = placements reached, visited = moves that led to a
+  // placement already seen.
   res.stats.cells = stats.states;
-  res.stats.visited = stats.expanded;
+  res.stats.visited = stats.revisits;
   return res;
 }
 

@@ -15,7 +15,7 @@ namespace tsep::detail {
 
 struct GridSearchStats {
   long states = 0;    // placements reached
-  long expanded = 0;  // placements whose moves were generated
+  long revisits = 0;  // moves that led to a placement already seen
 };
 
 // The plan (one step per run of equal moves, the last one out along its axis, scaled so that the
