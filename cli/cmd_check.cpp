@@ -160,6 +160,10 @@ std::string not_separable_sentence(const std::string& query, const CheckCommandO
   const std::string what =
       subject(options) + (options.before.empty() ? "" : " in the order --before asks");
   if (query == "single") return "no single-handed translation separates " + what;
+  if (query == "oneshot" && options.max_groups > 0) {
+    return "no one-shot translation with at most " + std::to_string(options.max_groups) +
+           " hands (--max-groups) separates " + what;
+  }
   if (query == "oneshot") return "no one-shot m-handed translation separates " + what;
   if (query == "disassemble") return "the assembly cannot be taken apart into single parts";
   if (query == "overlap")
@@ -171,6 +175,10 @@ std::string reason_sentence(const std::string& reason) {
   if (reason == "time_limit") return "the time limit (--time-limit) was reached";
   if (reason == "cell_limit") return "the cell budget (--max-cells) was used up";
   if (reason == "cancelled") return "the run was cancelled (Ctrl-C)";
+  if (reason == "group_bound") {
+    return "the parts come apart, but no plan with at most --max-groups moving groups per step "
+           "was found";
+  }
   return reason;
 }
 
@@ -631,6 +639,11 @@ CLI::App* setup_check(CLI::App& app, CheckCommandOptions& options) {
   cmd->add_flag("--no-grid-search", options.no_grid_search,
                 "Sequence search on 3D integer boxes (voxel puzzles): the exact search only, "
                 "without the search over unit axis moves of groups first (for comparison)");
+  cmd->add_option("--max-groups", options.max_groups,
+                  "At most N groups move in any plan step, each with its own translation "
+                  "(sequence, disassemble, expand, oneshot; 1: one group at a time)")
+      ->check(CLI::Range(1, 1 << 30))
+      ->type_name("N");
   return cmd;
 }
 
@@ -681,6 +694,7 @@ int run_check(const CheckCommandOptions& options) {
                                                                    : TSEP_DNODE_REDUCTION_AUTO;
     query.decouple = options.no_decouple ? 0 : 1;
     query.grid_search = options.no_grid_search ? 0 : 1;
+    query.max_groups = options.max_groups;
     if (options.has_target) {
       query.target = resolve_part(assembly.get(), options.target, "--target", options.file);
     }

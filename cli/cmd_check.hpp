@@ -29,6 +29,7 @@ struct CheckCommandOptions {
   std::string dnode_reduction = "auto";  // auto, none, triples
   bool no_decouple = false;              // one search over all parts
   bool no_grid_search = false;           // 3D integer boxes: the exact search only
+  int32_t max_groups = 0;                // moving groups per plan step; 0: no bound
   // BurrTools puzzles: the problem and its stored solution to read (docs/puzzles.md). "Given" is
   // kept apart: either option with any other kind of file is a usage error.
   int32_t problem = 0;

@@ -15,6 +15,7 @@ target_sources(tsep_core PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/src/sequence/scene_3d.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/sequence/sequence_3d.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/sequence/grid_search_3d.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/plan/group_bound.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/plan/verify_2d.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/plan/verify_3d.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/plan/svg_2d.cpp)

@@ -88,6 +88,8 @@ tsep::QueryOptions query_options(const tsep_query_options& o, int32_t part_count
   require(o.grid_search == 0 || o.grid_search == 1, function,
           "options->grid_search is neither 0 nor 1");
   q.grid_search = o.grid_search == 1;
+  require(o.max_groups >= 0, function, "options->max_groups is negative");
+  q.max_groups = o.max_groups;
   require(o.before_count >= 0, function, "options->before_count is negative");
   require(o.before_count == 0 || o.before_parts != nullptr, function,
           "options->before_parts is NULL");
@@ -222,6 +224,7 @@ int32_t tsep_query_options_init(tsep_query_options* options, size_t struct_size)
     defaults.before_parts = nullptr;
     defaults.before_count = 0;
     defaults.grid_search = 1;
+    defaults.max_groups = 0;
     std::memcpy(options, &defaults, std::min(struct_size, sizeof(tsep_query_options)));
     return TSEP_OK;
   });
@@ -275,6 +278,9 @@ int32_t tsep_assembly_check(tsep_result** out, const tsep_assembly* assembly,
       }
       if (size < TSEP_FIELD_END(tsep_query_options, grid_search)) {
         given.grid_search = defaults.grid_search;
+      }
+      if (size < TSEP_FIELD_END(tsep_query_options, max_groups)) {
+        given.max_groups = defaults.max_groups;
       }
     }
     tsep::QueryOptions q = query_options(given, part_count, kFn);

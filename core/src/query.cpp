@@ -26,6 +26,32 @@ void check_oneshot_options(const QueryOptions& options) {
   }
 }
 
+// oneshot with --max-groups: the fewest hands decide. Above the bound with the minimum proven:
+// not separable within it (exact); a limit before the proof: undecided.
+QueryOptions oneshot_options(const QueryOptions& options) {
+  QueryOptions o = options;
+  if (o.max_groups > 0) o.min_hands = true;
+  return o;
+}
+
+void bound_oneshot_hands(QueryResult& r, const QueryOptions& options) {
+  if (options.max_groups <= 0 || r.verdict != Verdict::kSeparable ||
+      r.hands <= options.max_groups) {
+    return;
+  }
+  if (r.hands_minimal == 1) {
+    r.verdict = Verdict::kNotSeparable;
+  } else {
+    r.verdict = Verdict::kUndecided;
+    const bool timed = options.time_limit > 0.0 && r.stats.seconds >= options.time_limit;
+    r.reason = !r.reason.empty() ? r.reason : timed ? "time_limit" : "cell_limit";
+  }
+  r.plan.steps.clear();
+  r.groups.clear();
+  r.velocities.clear();
+  r.hands = -1;
+}
+
 QueryResult check_3d(const Assembly& a, const QueryOptions& options) {
   // The geometry and the placement are validated first, whatever is asked.
   const detail::Scene3 scene = detail::build_scene_3d(a, options);
@@ -37,7 +63,8 @@ QueryResult check_3d(const Assembly& a, const QueryOptions& options) {
       if (options.min_hands && r.verdict == Verdict::kSeparable) r.hands_minimal = 1;
       break;
     case Query::kOneshot:
-      r = detail::oneshot_3d(a, scene, options);
+      r = detail::oneshot_3d(a, scene, oneshot_options(options));
+      bound_oneshot_hands(r, options);
       break;
     case Query::kSequence:
     case Query::kExpand:
@@ -75,6 +102,7 @@ QueryResult check_assembly(const Assembly& input, const QueryOptions& options) {
   if (a.dimension != 2 && a.dimension != 3) {
     throw std::invalid_argument("assembly dimension must be 2 or 3");
   }
+  if (options.max_groups < 0) throw std::invalid_argument("max_groups is negative");
   if (options.target >= static_cast<int>(a.parts.size())) {
     throw std::invalid_argument("target part out of range");
   }
@@ -121,7 +149,8 @@ QueryResult check_assembly(const Assembly& input, const QueryOptions& options) {
       r = detail::single_2d(a, scene, options);
       break;
     case Query::kOneshot:
-      r = detail::oneshot_2d(a, scene, options);
+      r = detail::oneshot_2d(a, scene, oneshot_options(options));
+      bound_oneshot_hands(r, options);
       break;
     case Query::kDisassemble:
       if (options.target >= 0) {

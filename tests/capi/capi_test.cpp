@@ -1117,6 +1117,8 @@ TEST(AssemblyArguments, BadValuesAreInvalidArgument) {
   bad[19].before_count = 1;
   bad.push_back(query_options(TSEP_QUERY_SEQUENCE));
   bad.back().grid_search = 2;
+  bad.push_back(query_options(TSEP_QUERY_SEQUENCE));
+  bad.back().max_groups = -1;
   for (size_t k = 0; k < bad.size(); ++k) {
     SCOPED_TRACE(k);
     tsep_result* r = reinterpret_cast<tsep_result*>(context.get());
@@ -1166,6 +1168,7 @@ TEST(AssemblyArguments, QueryOptionsInitSetsSizeAndDefaults) {
   EXPECT_EQ(options.before_parts, nullptr);
   EXPECT_EQ(options.before_count, 0);
   EXPECT_EQ(options.grid_search, 1);
+  EXPECT_EQ(options.max_groups, 0);
 
   // An older client's struct that ends after struct_size: nothing past it is written.
   struct {
@@ -2232,6 +2235,31 @@ TEST(AssemblySearchOptions, BeforeConstrainsTheOrder) {
   tsep_result* r = nullptr;
   EXPECT_EQ(tsep_assembly_check(&r, lock.get(), &o), TSEP_ERROR_UNSUPPORTED);
   EXPECT_EQ(r, nullptr);
+}
+
+TEST(AssemblySearchOptions, MaxGroupsBoundsEveryStep) {
+  ContextPtr context = make_context();
+  // two_hands: A and B must move at once; one group per step finds no plan (undecided, not a
+  // proof), two groups per step do.
+  AssemblyPtr a = load_example(context.get(), "two_hands");
+  tsep_query_options o = query_options(TSEP_QUERY_SEQUENCE);
+  o.max_groups = 1;
+  QueryResultPtr one = run_query(a.get(), o);
+  EXPECT_EQ(int_of(tsep_result_verdict, one.get()), TSEP_VERDICT_UNDECIDED);
+  EXPECT_EQ(
+      text_of([&](size_t* l, char* b, size_t c) { return tsep_result_reason(l, b, c, one.get()); }),
+      "group_bound");
+  EXPECT_EQ(int_of(tsep_result_step_count, one.get()), 0);
+  o.max_groups = 2;
+  QueryResultPtr two = run_query(a.get(), o);
+  EXPECT_EQ(int_of(tsep_result_verdict, two.get()), TSEP_VERDICT_SEPARABLE);
+  EXPECT_EQ(int_of(tsep_result_verified, two.get()), 1);
+  // oneshot: the fewest hands of fig2_2_three_hands are 3 (proven), so 2 is not enough.
+  AssemblyPtr three = load_example(context.get(), "fig2_2_three_hands");
+  o = query_options(TSEP_QUERY_ONESHOT);
+  o.max_groups = 2;
+  EXPECT_EQ(int_of(tsep_result_verdict, run_query(three.get(), o).get()),
+            TSEP_VERDICT_NOT_SEPARABLE);
 }
 
 // ---- Load options: problem and solution of a BurrTools puzzle (added in 0.2) -----------------

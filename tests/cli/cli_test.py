@@ -538,6 +538,11 @@ def cmd_check_run(tsep, exit_code, verdict, *args):
         want_query = "sequence"  # docs/cli.md: with a target, the sequence that frees it
     expect(doc["query"] == want_query, f"query {doc['query']!r}, expected {want_query!r}")
     check_plan(args[0], doc, option_values(list(args), "--fixed"))
+    bound = option_values(list(args), "--max-groups")
+    if bound and verdict == "separable":
+        check_group_bound(doc, int(bound[0]))
+    if bound and verdict == "undecided" and want_query != "oneshot":
+        expect(doc["reason"] == "group_bound", f"reason {doc['reason']!r}, expected group_bound")
     if target and verdict == "separable" and want_query == "single":
         # Kept to what holds under every reading of --target: the target is among the movers.
         moves = doc["plan"]["steps"][0]["moves"]
@@ -547,6 +552,23 @@ def cmd_check_run(tsep, exit_code, verdict, *args):
         # Sequences: the target ends alone, apart from every other part (the plan was checked).
         expect([target[0]] in doc["groups"],
                f"the target {target[0]!r} is not a group of its own: {doc['groups']}")
+
+
+def check_group_bound(doc, bound):
+    """--max-groups N: no step of the plan (or of any disassembly node's plan) moves more than N
+    groups, counted as distinct non-zero translations."""
+    plans = [doc["plan"]] if doc["plan"] else []
+    nodes = [doc["disassembly"]] if doc["disassembly"] else []
+    while nodes:
+        n = nodes.pop()
+        if n.get("plan"):
+            plans.append(n["plan"])
+        nodes.extend(n.get("children", []))
+    expect(plans, "a separable answer without a plan")
+    for plan in plans:
+        for k, step in enumerate(plan["steps"]):
+            groups = {tuple(m["translation"]) for m in step["moves"] if any(m["translation"])}
+            expect(len(groups) <= bound, f"step {k} moves {len(groups)} groups, --max-groups {bound}")
 
 
 def cmd_check_human(tsep, exit_code, lines, *args):

@@ -304,6 +304,11 @@ typedef struct tsep_query_options {
    * plan is the answer when it finds one; 0: the exact search only (for comparison). Added in
    * 0.2. */
   int32_t grid_search;
+  /* At most this many moving groups (distinct non-zero translations) in every plan step of
+   * sequence, disassemble and expand, and hands of oneshot; 0 (default): no bound, else >= 1.
+   * A plan that cannot be rewritten within the bound gives undecided, reason "group_bound";
+   * not_separable stays a proof (docs/sequence.md). Added in 0.2. */
+  int32_t max_groups;
 } tsep_query_options;
 
 /* Expansion orders of the sequence search (3.5.1; docs/sequence.md). */
@@ -335,7 +340,7 @@ typedef struct tsep_result tsep_result;
  * says which are available).
  * TSEP_ERROR_INVALID_ARGUMENT: an unknown query, a NaN or infinite tolerance or time limit, a
  * negative limit, a part index out of range, min_hands, reduction, decouple,
- * difference_constraints or grid_search neither 0 nor 1, an unknown order or dnode_reduction, a
+ * difference_constraints or grid_search neither 0 nor 1, a negative max_groups, an unknown order or dnode_reduction, a
  * precedence pair with a part out of range or twice the same part. TSEP_ERROR_STRUCT_SIZE: options
  * not initialised. TSEP_ERROR_INTERNAL: a plan failed its independent exact verification (a bug),
  * or a C++ exception left the progress callback. */
@@ -347,7 +352,8 @@ TSEP_API void tsep_result_destroy(tsep_result* result);
 TSEP_API int32_t tsep_result_query(int32_t* out, const tsep_result* result);
 /* TSEP_VERDICT_*. */
 TSEP_API int32_t tsep_result_verdict(int32_t* out, const tsep_result* result);
-/* Why the result is undecided: "time_limit", "cell_limit" or "cancelled"; "" otherwise.
+/* Why the result is undecided: "time_limit", "cell_limit", "cancelled" or "group_bound"
+ * (max_groups); "" otherwise.
  * Count-then-fill on bytes as in tsep_cell_result_direction_exact. */
 TSEP_API int32_t tsep_result_reason(size_t* length, char* buffer, size_t capacity,
                                     const tsep_result* result);

@@ -106,6 +106,12 @@ struct QueryOptions {
   // model); a plan found there is the answer (verified exactly), otherwise the exact search runs.
   // false: the exact search only (for comparison).
   bool grid_search = true;
+  // sequence, disassemble, expand, oneshot: at most this many moving groups (distinct non-zero
+  // translations) in every plan step; 0 = no bound. sequence plans are rewritten as staircases
+  // of chunks of groups (sound, not complete: undecided "group_bound" when none is found;
+  // not_separable stays a proof, the search is unchanged); oneshot asks for the fewest hands
+  // and is not_separable when they exceed the bound (docs/sequence.md).
+  int max_groups = 0;
   bool branch_and_bound = true;  // oneshot: false = test every cell of the disjunctive normal
                                  // form (the naive approach, for benchmarks only)
   // Called about every 0.2 s by long searches with the statistics so far (seconds set);
@@ -122,7 +128,7 @@ struct QueryOptions {
 struct DisassemblyNode {
   std::vector<int> parts;
   Verdict verdict = Verdict::kUndecided;
-  std::string reason;  // "" or time_limit / cell_limit / cancelled
+  std::string reason;  // "" or time_limit / cell_limit / cancelled / group_bound
   std::vector<std::vector<int>> groups;
   Plan plan;
   std::vector<DisassemblyNode> children;
@@ -131,7 +137,7 @@ struct DisassemblyNode {
 struct QueryResult {
   Query query = Query::kDisassemble;
   Verdict verdict = Verdict::kUndecided;
-  std::string reason;                    // "" or time_limit / cell_limit / cancelled
+  std::string reason;                    // "" or time_limit / cell_limit / cancelled / group_bound
   std::vector<std::vector<int>> groups;  // part indices
   Plan plan;
   std::vector<std::vector<double>> velocities;  // oneshot/single: one per part (else empty)

@@ -716,6 +716,18 @@ class Search {
     const std::vector<ExactCellRow> rows_b = rows_of(b);
     for (const ExactCellRow& r : rows_b) lp.add_row_q(r.entries, sense_of(r.type), r.b);
     std::optional<QVector> exact;
+    if (p_.central_waypoints) {
+      ++res_.stats.lp_solves;
+      std::optional<QVector> w;
+      if (lp.confirm_feasible(lp.solve(), w) == LpStatus::kOptimal && w) {
+        ExactCell door;
+        door.dimension = dimension_;
+        door.rows = rows_of(a);
+        door.rows.insert(door.rows.end(), rows_b.begin(), rows_b.end());
+        if (auto d = grid_point(door, *w, 40, &res_.stats.lp_solves); d && on_grid(*d)) return *d;
+        exact = std::move(*w);
+      }
+    }
     // Objectives: none, then a few deterministic sign patterns (other vertices of the door).
     for (int attempt = 0; attempt < 6; ++attempt) {
       if (attempt > 0) {

@@ -47,6 +47,9 @@ struct DgraphProblem {
   // --before (A, B): only splits in which B stays with the fixed parts, or A leaves in a group of
   // its own, end the search (goal_direction).
   std::vector<std::pair<int, int>> before;
+  // Waypoints in the relative interior of their door cells (most interior grid points) rather
+  // than at vertices: plans that a bound on moving groups per step can cut into staircases.
+  bool central_waypoints = false;
 };
 
 struct DgraphResult {

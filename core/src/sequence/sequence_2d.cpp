@@ -6,6 +6,7 @@
 
 #include "cspace/floorgraph_2d.hpp"
 #include "oneshot/scene_2d.hpp"
+#include "plan/group_bound.hpp"
 #include "sequence/dgraph_search.hpp"
 #include "sequence/subproblems.hpp"
 #include "tsep/error.hpp"
@@ -126,6 +127,7 @@ QueryResult sequence_2d(const Assembly& assembly, const Scene2& sc, const QueryO
   };
   problem.target = opt.target;
   problem.before = opt.before;
+  problem.central_waypoints = opt.max_groups > 0;
   DgraphResult found;
   if (opt.decouple && opt.query == Query::kSequence && opt.target < 0 && opt.before.empty() &&
       problem.reducible && sc.k >= 3) {
@@ -181,6 +183,22 @@ QueryResult sequence_2d(const Assembly& assembly, const Scene2& sc, const QueryO
   // Groups: parts with equal components of u leave together; the resting parts first.
   res.groups = groups_by_velocity(vel);
   res.verdict = Verdict::kSeparable;
+  if (opt.max_groups > 0) {
+    GroupBoundGeometry g;
+    g.parts = sc.k;
+    g.dim = 2;
+    g.segment_free = problem.segment_free;
+    g.apart_scale = [&sc, part_point](const QVector& at, const QVector& dir) {
+      std::vector<QPoint2> from(sc.k), v(sc.k);
+      for (int p = 0; p < sc.k; ++p) {
+        from[p] = part_point(at, p);
+        v[p] = part_point(dir, p);
+      }
+      return apart_scale_2d(sc, from, v);
+    };
+    g.verify = [&sc](const QueryResult& r) { return verify_plan_2d(sc, r); };
+    apply_group_bound(res, opt, std::move(g), t0);
+  }
   res.stats.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
   return res;
 }

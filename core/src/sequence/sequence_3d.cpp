@@ -6,6 +6,7 @@
 #include <string>
 
 #include "cspace/floorgraph_3d.hpp"
+#include "plan/group_bound.hpp"
 #include "sequence/dgraph_search.hpp"
 #include "sequence/disassembler.hpp"
 #include "sequence/grid_search_3d.hpp"
@@ -125,6 +126,31 @@ Scene3 group_scene_3d(const Scene3& root, const std::vector<char>& user_fixed,
   return sc;
 }
 
+// QueryOptions::max_groups on a separable result (apply_group_bound); the pair spaces are built
+// only when a step must be rewritten (grid plans move one group per step).
+void bound_groups_3d(const Scene3& sc, QueryResult& res, const QueryOptions& opt,
+                     Clock::time_point t0) {
+  if (opt.max_groups <= 0 || res.verdict != Verdict::kSeparable) return;
+  GroupBoundGeometry g;
+  g.parts = sc.k;
+  g.dim = 3;
+  g.segment_free = [&sc](const QVector& from, const QVector& to) {
+    ensure_pair_spaces_3d(sc);
+    return segment_free_among(sc, from, to, nullptr);
+  };
+  g.apart_scale = [&sc](const QVector& at, const QVector& dir) {
+    ensure_pair_spaces_3d(sc);
+    std::vector<QPoint3> from(sc.k), v(sc.k);
+    for (int p = 0; p < sc.k; ++p) {
+      from[p] = part_point(at, p);
+      v[p] = part_point(dir, p);
+    }
+    return apart_scale_3d(sc, from, v);
+  };
+  g.verify = [&sc](const QueryResult& r) { return verify_plan_3d(sc, r); };
+  apply_group_bound(res, opt, std::move(g), t0);
+}
+
 struct Geo3 {
   static constexpr int kDim = 3;
   using Scene = Scene3;
@@ -163,6 +189,7 @@ QueryResult sequence_3d(const Assembly& /*assembly*/, const Scene3& sc, const Qu
       return !opt.progress(s);
     };
     if (auto found = grid_sequence_3d(sc, opt, kGridStates, stop, grid)) {
+      bound_groups_3d(sc, *found, opt, t0);
       found->stats.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
       return *found;
     }
@@ -193,6 +220,7 @@ QueryResult sequence_3d(const Assembly& /*assembly*/, const Scene3& sc, const Qu
   };
   problem.target = opt.target;
   problem.before = opt.before;
+  problem.central_waypoints = opt.max_groups > 0;
   DgraphResult found;
   if (opt.decouple && opt.query == Query::kSequence && opt.target < 0 && opt.before.empty() &&
       sc.k >= 3) {
@@ -247,6 +275,7 @@ QueryResult sequence_3d(const Assembly& /*assembly*/, const Scene3& sc, const Qu
   res.plan.steps.push_back(std::move(out));
   res.groups = groups_by_velocity_3d(vel);
   res.verdict = Verdict::kSeparable;
+  bound_groups_3d(sc, res, opt, t0);
   res.stats.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
   return res;
 }

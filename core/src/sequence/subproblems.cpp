@@ -195,6 +195,7 @@ DgraphProblem restrict_problem(const DgraphProblem& p, const std::vector<int>& p
   sub.parts = static_cast<int>(parts.size());
   sub.dim = p.dim;
   sub.reducible = p.reducible;
+  sub.central_waypoints = p.central_waypoints;
   sub.target = -1;
   std::vector<int> local(p.parts, -1);
   for (std::size_t a = 0; a < parts.size(); ++a) local[parts[a]] = static_cast<int>(a);
