@@ -16,9 +16,16 @@
 // safety verdict is exact (--float: the float simplex's verdict alone, to see what exactness
 // costs). The RH seed of each construction and each placement derive from --seed.
 //
+// --layout regular (boxes only): the boxes "arranged with some clearance between them to form a
+// regular square" of 6.3.4, where CF is said to beat CH. ceil(sqrt(k)) boxes per row, row by
+// row, --clearance C between neighbours (a multiple of 1/64, default 1/2), each box moved by an
+// independent multiple of 1/64 in [0, J] in x and in y (--jitter J <= C, default 0). Without
+// jitter there is one placement (--placements is ignored), and CH's many exact ties are broken
+// by the pair index.
+//
 //   tsep_bench_construction [--shapes box,triangle,octagon] [--k 3,4,5,10,15,...,50]
-//       [--placements N] [--seed S] [--density D] [--orders CH,CF,RH] [--floorgraph]
-//       [--float] [--out FILE]
+//       [--placements N] [--seed S] [--density D] [--layout random|regular] [--clearance C]
+//       [--jitter J] [--orders CH,CF,RH] [--floorgraph] [--float] [--out FILE]
 //
 // --floorgraph adds the floorgraph-node mode (whole floorgraph cells, pairs in CH order): the
 // number of pairs needed and of rows. JSON lines out (one per shape, k and order, then one per
@@ -91,6 +98,23 @@ bool interiors_meet(const IPoly& p, const IPoly& q) {
   return true;
 }
 
+// The assembly of the placed parts (vertices in units of 1/64).
+Assembly assembly_of(const std::vector<IPoly>& placed) {
+  Assembly a;
+  a.dimension = 2;
+  for (std::size_t i = 0; i < placed.size(); ++i) {
+    Part p;
+    p.name = "P" + std::to_string(i + 1);
+    Polygon2 g;
+    for (const auto& [x, y] : placed[i]) {
+      g.outer.push_back({static_cast<double>(x) / kGrid, static_cast<double>(y) / kGrid});
+    }
+    p.regions.push_back(std::move(g));
+    a.parts.push_back(std::move(p));
+  }
+  return a;
+}
+
 // A random overlap-free placement of k copies of the shape (see the file comment).
 Assembly random_placement(const Shape& shape, int k, double density, std::mt19937_64& rng) {
   const double side = std::sqrt(k * shape.area / density);
@@ -116,19 +140,34 @@ Assembly random_placement(const Shape& shape, int k, double density, std::mt1993
     placed.push_back(std::move(poly));
     tries = 0;
   }
-  Assembly a;
-  a.dimension = 2;
+  return assembly_of(placed);
+}
+
+// The regular square of 6.3.4 (see the file comment): clearance and jitter in units of 1/64.
+// Neighbours stay at least clearance - jitter >= 0 apart, so the placement is overlap-free.
+Assembly regular_placement(const Shape& shape, int k, std::int64_t clearance, std::int64_t jitter,
+                           std::mt19937_64& rng) {
+  int columns = 1;
+  while (columns * columns < k) ++columns;
+  const std::int64_t pitch = shape.width * kGrid + clearance;
+  std::uniform_int_distribution<std::int64_t> shift(0, jitter);
+  std::vector<IPoly> placed;
   for (int i = 0; i < k; ++i) {
-    Part p;
-    p.name = "P" + std::to_string(i + 1);
-    Polygon2 g;
-    for (const auto& [x, y] : placed[i]) {
-      g.outer.push_back({static_cast<double>(x) / kGrid, static_cast<double>(y) / kGrid});
-    }
-    p.regions.push_back(std::move(g));
-    a.parts.push_back(std::move(p));
+    const std::int64_t dx = (i % columns) * pitch + (jitter > 0 ? shift(rng) : 0);
+    const std::int64_t dy = (i / columns) * pitch + (jitter > 0 ? shift(rng) : 0);
+    IPoly poly;
+    for (const auto& [x, y] : shape.vertices) poly.emplace_back(x * kGrid + dx, y * kGrid + dy);
+    placed.push_back(std::move(poly));
   }
-  return a;
+  return assembly_of(placed);
+}
+
+// A length given on the command line as a count of 1/64 units; -1 when it is negative or not a
+// multiple of 1/64 (exact coordinates stay multiples of 1/64).
+std::int64_t grid_units(double value) {
+  const double u = value * kGrid;
+  if (!(u >= 0.0) || std::abs(u - std::round(u)) > 1e-9) return -1;
+  return static_cast<std::int64_t>(std::round(u));
 }
 
 struct Stat {
@@ -196,8 +235,9 @@ struct Cell {  // one (shape, k, variant): per placement
 
 int usage() {
   std::cerr << "usage: tsep_bench_construction [--shapes box,triangle,octagon] [--k 3,4,5,10,...]"
-               " [--placements N] [--seed S] [--density D] [--orders CH,CF,RH] [--floorgraph]"
-               " [--float] [--out FILE]\n";
+               " [--placements N] [--seed S] [--density D] [--layout random|regular]"
+               " [--clearance C] [--jitter J] [--orders CH,CF,RH] [--floorgraph] [--float]"
+               " [--out FILE]\n";
   return 64;
 }
 
@@ -208,6 +248,8 @@ int run(int argc, char** argv) {
   int placements = 100;
   std::uint64_t seed = 1;
   double density = 0.3;
+  std::string layout = "random";
+  double clearance = 0.5, jitter = 0.0;
   bool floorgraph = false, exact = true;
   std::string out_path;
   for (int a = 1; a < argc; ++a) {
@@ -226,6 +268,12 @@ int run(int argc, char** argv) {
       seed = std::stoull(argv[++a]);
     } else if (arg == "--density" && has) {
       density = std::stod(argv[++a]);
+    } else if (arg == "--layout" && has) {
+      layout = argv[++a];
+    } else if (arg == "--clearance" && has) {
+      clearance = std::stod(argv[++a]);
+    } else if (arg == "--jitter" && has) {
+      jitter = std::stod(argv[++a]);
     } else if (arg == "--out" && has) {
       out_path = argv[++a];
     } else if (arg == "--floorgraph") {
@@ -256,6 +304,27 @@ int run(int argc, char** argv) {
     }
     if (!found) return usage();
   }
+  const bool regular = layout == "regular";
+  if (!regular && layout != "random") return usage();
+  const std::int64_t clearance_units = grid_units(clearance), jitter_units = grid_units(jitter);
+  if (regular) {
+    if (std::any_of(shapes.begin(), shapes.end(), [](const Shape& s) { return s.name != "box"; })) {
+      std::cerr << "tsep_bench_construction: --layout regular is for boxes only (--shapes box)\n";
+      return 64;
+    }
+    if (clearance_units < 0 || jitter_units < 0 || jitter_units > clearance_units) {
+      std::cerr << "tsep_bench_construction: --clearance and --jitter must be multiples of 1/64"
+                   " with 0 <= jitter <= clearance\n";
+      return 64;
+    }
+    if (jitter_units == 0 && placements != 1) {
+      std::printf(
+          "regular layout without jitter: one deterministic placement, --placements %d"
+          " ignored\n",
+          placements);
+      placements = 1;
+    }
+  }
   std::ofstream file_out;
   if (!out_path.empty()) file_out.open(out_path);
   auto emit = [&](const nlohmann::ordered_json& j) {
@@ -266,8 +335,14 @@ int run(int argc, char** argv) {
   std::map<std::string, std::map<std::string, std::pair<std::vector<double>, std::vector<double>>>>
       means;
   for (const Shape& shape : shapes) {
-    std::printf("\n%s (density %.3g, %d placements, %s verdicts)\n", shape.name.c_str(), density,
-                placements, exact ? "exact" : "float");
+    if (regular) {
+      std::printf(
+          "\n%s (regular square, clearance %.6g, jitter %.6g, %d placements, %s verdicts)\n",
+          shape.name.c_str(), clearance, jitter, placements, exact ? "exact" : "float");
+    } else {
+      std::printf("\n%s (density %.3g, %d placements, %s verdicts)\n", shape.name.c_str(), density,
+                  placements, exact ? "exact" : "float");
+    }
     std::printf("%4s %7s", "k", "k(k-1)/2");
     for (const Variant& v : variants) std::printf(" %18s %9s", v.name.c_str(), "ms/place");
     std::printf(" %9s\n", "scene ms");
@@ -279,7 +354,8 @@ int run(int argc, char** argv) {
         std::seed_seq sq{seed, static_cast<std::uint64_t>(k), static_cast<std::uint64_t>(p),
                          static_cast<std::uint64_t>(shape.vertices.size())};
         std::mt19937_64 rng(sq);
-        Assembly a = random_placement(shape, k, density, rng);
+        Assembly a = regular ? regular_placement(shape, k, clearance_units, jitter_units, rng)
+                             : random_placement(shape, k, density, rng);
         normalize_assembly(a);
         const auto t0 = Clock::now();
         const detail::Scene2 scene = detail::build_scene_2d(a, QueryOptions{});
@@ -326,6 +402,7 @@ int run(int argc, char** argv) {
             {"order", variants[vi].name},
             {"mode", variants[vi].floorgraph ? "floorgraph" : "hyperplane"},
             {"placements", placements},
+            {"layout", layout},
             {"density", density},
             {"exact", exact},
             {"complete", k * (k - 1) / 2},
@@ -342,6 +419,12 @@ int run(int argc, char** argv) {
             {"scene_seconds_mean", scene_seconds.mean()},
             {"floorgraph_seconds_mean", fg_seconds.mean()},
             {"seed", seed}};
+        if (regular) {
+          // Density means nothing for the regular square: its spacing is the clearance.
+          j.erase("density");
+          j["clearance"] = clearance;
+          j["jitter"] = jitter;
+        }
         emit(j);
       }
       std::printf(" %9.2f\n", 1e3 * scene_seconds.mean());
@@ -360,6 +443,7 @@ int run(int argc, char** argv) {
             {"fit", "a k^2 + b k + c"},
             {"shape", shape.name},
             {"order", v.name},
+            {"layout", layout},
             {"a", f[0]},
             {"b", f[1]},
             {"c", f[2]},
