@@ -8,7 +8,7 @@
 // Usage: tsep_bench_sequence [--time-limit S] [--max-cells N] [--query sequence|expand]
 //                            [--only basic|improved|auto] [--order NAME|all]
 //                            [--visited hash|trie|both] [--decouple on|off|both] [--isolate]
-//                            [--simplex] [--out FILE] FILE...
+//                            [--simplex] [--no-cover] [--out FILE] FILE...
 // --decouple: independent subproblems searched apart (on, the library's default), or one search
 // over all parts (off; the variant's name gets "-1"), or both.
 // --max-cells: stop after N D-nodes (equal work for comparing stores on searches that a time
@@ -17,7 +17,9 @@
 // counters, active, or all of them. --visited: the library's default store unless given. --isolate:
 // each run in a child process (fork), so that its peak RSS is its own (VmHWM only grows in one
 // process). The store's lookups and insertions are timed (two clock reads each, included in
-// seconds). --simplex: door and cell tests always by the simplex (no difference-constraint engine),
+// seconds). --no-cover: the improved search counts only equal tuples as visited, not those whose
+// cell a stored reduced D-node contains (QueryOptions::cover). --simplex: door and cell tests
+// always by the simplex (no difference-constraint engine),
 // to compare on axis-parallel examples.
 #include <sys/wait.h>
 #include <unistd.h>
@@ -66,7 +68,8 @@ struct Run {
 const char* usage =
     "usage: tsep_bench_sequence [--time-limit S] [--max-cells N] [--query sequence|expand] "
     "[--only basic|improved|auto] [--order depth_first|h|h0|counters|active|all] "
-    "[--visited hash|trie|both] [--decouple on|off|both] [--isolate] [--simplex] [--out FILE] "
+    "[--visited hash|trie|both] [--decouple on|off|both] [--isolate] [--simplex] [--no-cover] "
+    "[--out FILE] "
     "FILE...\n";
 
 }  // namespace
@@ -77,6 +80,7 @@ int main(int argc, char** argv) {
   std::string out_path, only;
   tsep::Query query = tsep::Query::kSequence;
   bool simplex = false;  // --simplex: no difference-constraint engine (5.3)
+  bool cover = true;     // --no-cover: equal tuples only count as visited
   bool isolate = false;
   std::vector<tsep::SearchOrder> orders{tsep::SearchOrder::kDepthFirst};
   std::vector<tsep::VisitedStore> stores{tsep::QueryOptions{}.visited};
@@ -92,6 +96,8 @@ int main(int argc, char** argv) {
       out_path = argv[++a];
     } else if (arg == "--simplex") {
       simplex = true;
+    } else if (arg == "--no-cover") {
+      cover = false;
     } else if (arg == "--isolate") {
       isolate = true;
     } else if (arg == "--only" && a + 1 < argc) {
@@ -197,6 +203,7 @@ int main(int argc, char** argv) {
       opt.order = run.order;
       opt.visited = run.store;
       opt.decouple = run.decouple;
+      opt.cover = cover;
       tsep::detail::time_visited_store(true);
       tsep::detail::take_visited_store_report();
       const auto t0 = std::chrono::steady_clock::now();
@@ -232,6 +239,7 @@ int main(int argc, char** argv) {
           << ", \"unboundedness_tests\": " << r.stats.unboundedness_tests
           << ", \"lp_solves\": " << r.stats.lp_solves << ", \"mean_entries\": " << entries
           << ", \"guard_tests\": " << r.stats.guard_tests << ", \"readded\": " << r.stats.readded
+          << ", \"covered\": " << r.stats.covered << ", \"cover\": " << (cover ? "true" : "false")
           << ", \"store_bytes\": " << store_bytes << ", \"store_seconds\": " << store.seconds
           << ", \"store_operations\": " << store.operations << ", \"peak_rss_kb\": " << rss
           << ", \"isolated\": " << (isolate ? "true" : "false") << ", \"seconds\": " << seconds

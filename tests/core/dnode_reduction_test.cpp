@@ -9,6 +9,7 @@
 #include <set>
 
 #include "query_test_assemblies.hpp"
+#include "tsep/assembly.hpp"
 #include "tsep/query.hpp"
 
 namespace tsep {
@@ -85,6 +86,29 @@ TEST(DnodeReduction, SameVerdictsAsTheBasicSearch) {
       }
     }
   }
+}
+
+// Covering lookups and re-added entries found from the door's point: the complete expansion of
+// the Towers of Hanoi (bolt fixed) keeps its verdict with fewer D-nodes, and the reduced search
+// needs at most half the door tests of the basic one (the dissertation's claim for its
+// combinatorial examples; measured in bench/sequence).
+TEST(DnodeReduction, CoveredCandidatesHalveTheDoorTestsOfHanoi) {
+  const Assembly a = read_assembly_file(std::string(TSEP_EXAMPLES_DIR) + "/2d/hanoi_3.json");
+  QueryOptions o;
+  o.query = Query::kExpand;
+  o.dnode_reduction = DnodeReduction::kNone;
+  const QueryResult basic = check_assembly(a, o);
+  o.dnode_reduction = DnodeReduction::kTriples;
+  const QueryResult covered = check_assembly(a, o);
+  o.cover = false;
+  const QueryResult equal_only = check_assembly(a, o);
+  EXPECT_EQ(basic.verdict, Verdict::kNotSeparable);
+  EXPECT_EQ(covered.verdict, Verdict::kNotSeparable);
+  EXPECT_EQ(equal_only.verdict, Verdict::kNotSeparable);
+  EXPECT_GT(covered.stats.covered, 0);
+  EXPECT_EQ(equal_only.stats.covered, 0);
+  EXPECT_LT(covered.stats.cells, equal_only.stats.cells);
+  EXPECT_LE(2 * covered.stats.door_tests, basic.stats.door_tests);
 }
 
 TEST(DnodeReduction, ExpandCoversAtLeastWhatSequenceSaw) {

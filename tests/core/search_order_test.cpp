@@ -5,6 +5,7 @@
 // the trie give identical statistics.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <map>
 #include <random>
@@ -14,6 +15,7 @@
 #include "query_test_assemblies.hpp"
 #include "sequence/visited_store.hpp"
 #include "tsep/assembly.hpp"
+#include "tsep/error.hpp"
 #include "tsep/query.hpp"
 
 namespace tsep {
@@ -157,9 +159,10 @@ TEST(SearchOrder, ExpandCountsTheSameComponentWithEveryOrder) {
 // The door counts measured in docs/bench-sequence.md ("Orderings"), where an order helps; the
 // counts are deterministic (exact door tests; the simplex's vertices for the LP engine).
 TEST(SearchOrder, NearCurrentAndNearInitialNeedFewerDoorTestsWhereMeasured) {
-  const auto door_tests = [](const Assembly& a, SearchOrder o, DnodeReduction red,
-                             bool difference) {
+  const auto door_tests = [](const Assembly& a, SearchOrder o, DnodeReduction red, bool difference,
+                             bool cover = true) {
     QueryOptions opt;
+    opt.cover = cover;
     opt.query = Query::kSequence;
     opt.order = o;
     opt.dnode_reduction = red;
@@ -181,11 +184,14 @@ TEST(SearchOrder, NearCurrentAndNearInitialNeedFewerDoorTestsWhereMeasured) {
   const long c_df = door_tests(c, SearchOrder::kDepthFirst, DnodeReduction::kTriples, true);
   EXPECT_LT(door_tests(c, SearchOrder::kNearInitial, DnodeReduction::kTriples, true), c_df);
   // PARTITION {1,3,3,5,6} (Table 6.2, row S9) with the simplex's door points (the LP engine,
-  // triples): 8944 door tests depth first, 6798 with H0. (With the difference engine's door
-  // points H0 needs more, see docs/bench-sequence.md: not asserted.)
+  // triples) and equal tuples only as visited (as in the dissertation): 7635 door tests depth
+  // first, 6025 with H0. (With the difference engine's door points, or with covering lookups,
+  // H0 needs more, see docs/bench-sequence.md: not asserted.)
   const Assembly part = read_assembly_file(example("partition_13356"));
-  const long part_df = door_tests(part, SearchOrder::kDepthFirst, DnodeReduction::kAuto, false);
-  EXPECT_LT(door_tests(part, SearchOrder::kNearInitial, DnodeReduction::kAuto, false), part_df);
+  const long part_df =
+      door_tests(part, SearchOrder::kDepthFirst, DnodeReduction::kAuto, false, false);
+  EXPECT_LT(door_tests(part, SearchOrder::kNearInitial, DnodeReduction::kAuto, false, false),
+            part_df);
 }
 
 TEST(VisitedStore, HashAndTrieGiveIdenticalStatistics) {
@@ -239,6 +245,62 @@ TEST(VisitedStore, BothStoresAgreeWithAMap) {
     for (const auto& [t, id] : ref) ASSERT_EQ(store.find(t), id) << to_string(kind);
     EXPECT_GT(store.bytes(), 0u);
   }
+}
+
+// Covering lookups (reduced D-nodes): a stored tuple covers t when each of its entries is -1 or
+// t's; the trie finds one exactly when a brute force over the stored tuples does (with a budget
+// large enough), and what it returns does cover t; a small budget may miss, never err.
+TEST(VisitedStore, CoveringLookupAgreesWithABruteForce) {
+  const std::vector<int> cells{3, 2, 4, 2, 3, 2};
+  detail::VisitedTuples store(VisitedStore::kTrie, cells);
+  std::vector<std::vector<int>> stored;
+  std::mt19937 rng(11);
+  auto random_tuple = [&](int wildcard_one_in) {
+    std::vector<int> t(cells.size());
+    for (std::size_t q = 0; q < cells.size(); ++q) {
+      t[q] = rng() % wildcard_one_in == 0 ? -1 : static_cast<int>(rng() % cells[q]);
+    }
+    return t;
+  };
+  auto covers = [](const std::vector<int>& c, const std::vector<int>& t) {
+    for (std::size_t q = 0; q < t.size(); ++q) {
+      if (c[q] != -1 && c[q] != t[q]) return false;
+    }
+    return true;
+  };
+  for (int k = 0; k < 150; ++k) {
+    const std::vector<int> t = random_tuple(4);
+    if (store.find(t) < 0) {
+      store.insert(t, static_cast<int>(stored.size()));
+      stored.push_back(t);
+    }
+  }
+  int found = 0, missed = 0;
+  for (int k = 0; k < 3000; ++k) {
+    const std::vector<int> t = random_tuple(5);
+    const bool any = std::any_of(stored.begin(), stored.end(),
+                                 [&](const std::vector<int>& c) { return covers(c, t); });
+    long budget = 1L << 30;
+    const int id = store.find_covering(t, budget);
+    ASSERT_EQ(id >= 0, any);
+    if (id >= 0) {
+      ASSERT_TRUE(covers(stored[id], t));
+      ++found;
+    } else {
+      ++missed;
+    }
+    long small = 2;
+    const int quick = store.find_covering(t, small);
+    if (quick >= 0) {
+      ASSERT_TRUE(covers(stored[quick], t));
+    }
+  }
+  EXPECT_GT(found, 100);
+  EXPECT_GT(missed, 100);
+  // The hash store has no covering lookup.
+  detail::VisitedTuples hash(VisitedStore::kHash, cells);
+  long budget = 10;
+  EXPECT_THROW(hash.find_covering(std::vector<int>(cells.size(), 0), budget), InternalError);
 }
 
 }  // namespace

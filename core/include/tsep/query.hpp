@@ -50,6 +50,9 @@ struct QueryStats {
   // sequence: searches run on parts of the assembly by the decoupling of independent
   // subproblems (3.5.3); 0 when the assembly was searched as one.
   long subproblems = 0;
+  // sequence with D-node reduction: candidates counted as visited (V) because a stored reduced
+  // D-node's cell contains theirs (covering lookups), not only an equal tuple.
+  long covered = 0;
 };
 
 // D-node reduction of the sequence search (3.4.4): none (the basic algorithm of Table 3.1) or
@@ -101,6 +104,10 @@ struct QueryOptions {
   // sequence: split the search at a part that separates the others in the reduced initial
   // D-node (independent subproblems, 3.5.3); false: one search over all parts (for comparison).
   bool decouple = true;
+  // sequence with D-node reduction: a candidate whose cell a visited reduced D-node contains
+  // counts as visited (a trie lookup through the wildcards); false: equal tuples only (for
+  // comparison, bench/sequence).
+  bool cover = true;
   // sequence in 3D, parts made of boxes with integer corners (voxel puzzles): first a
   // breadth-first search over integer placements with unit axis moves of groups (BurrTools' move
   // model); a plan found there is the answer (verified exactly), otherwise the exact search runs.

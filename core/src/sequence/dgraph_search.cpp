@@ -5,7 +5,9 @@
 #include "sequence/dgraph_search.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdint>
 #include <deque>
 #include <queue>
 #include <unordered_map>
@@ -24,11 +26,14 @@ namespace {
 using Clock = std::chrono::steady_clock;
 using Tuple = std::vector<int>;  // one floorgraph node per pair
 
-struct TupleHash {
-  std::size_t operator()(const Tuple& t) const noexcept {
-    std::size_t h = 1469598103934665603ull;
-    for (int v : t) h = (h ^ static_cast<std::size_t>(v)) * 1099511628211ull;
-    return h;
+// The symbolic cache of guard tests: (entry, guard, cell of (i, g), cell of (j, g)), hashed
+// without allocating (a lookup per eliminated entry and switch).
+using TripleKey = std::array<int, 4>;
+struct TripleHash {
+  std::size_t operator()(const TripleKey& k) const noexcept {
+    std::uint64_t h = 0x9e3779b97f4a7c15ull;
+    for (int v : k) h = (h ^ static_cast<std::uint32_t>(v)) * 0xbf58476d1ce4e5b9ull;
+    return static_cast<std::size_t>(h ^ (h >> 31));
   }
 };
 
@@ -101,8 +106,24 @@ class DoorSystem {
     }
     return decide_feasible(*lp_, lp_solves, points_ ? &point_ : nullptr);
   }
-  // The witness of the last feasible answer (points only).
+  // Feasibility with an exact witness when one is derived (the graph engine always has one).
+  bool feasible_at(long& lp_solves, std::optional<QVector>& witness) {
+    witness.reset();
+    if (ds_) {
+      if (!ds_->feasible()) return false;
+      witness = ds_->witness();
+    } else if (!decide_feasible(*lp_, lp_solves, &witness)) {
+      return false;
+    }
+    if (points_ && witness) point_ = doubles(*witness);
+    return true;
+  }
+  // The witness of the last feasible answer (points only), or one set by the caller.
   const std::vector<double>& point() const { return point_; }
+  void set_point(const QVector& x) {
+    if (points_) point_ = doubles(x);
+  }
+  bool points() const { return points_; }
 
  private:
   std::optional<LinearProgram> lp_;
@@ -170,6 +191,7 @@ class Search {
                          (o.dnode_reduction == DnodeReduction::kAuto && !difference_);
     reduce_ = triples && p.reducible && p.parts >= 3 &&
               p.pairs.size() == static_cast<std::size_t>(p.parts) * (p.parts - 1) / 2;
+    if (reduce_ && o.cover) cover_.emplace(VisitedStore::kTrie, cell_counts(p));
     order_ = o.order;
     points_ = order_ == SearchOrder::kNearCurrent || order_ == SearchOrder::kNearInitial;
     if (order_ == SearchOrder::kCounters) {
@@ -391,6 +413,7 @@ class Search {
     for (int v : n.tuple) res_.stats.dnode_entries += v >= 0 ? 1 : 0;
     const auto t = store_clock();
     index_.insert(n.tuple, id);
+    if (cover_) cover_->insert(n.tuple, id);
     store_time(t);
     nodes_.push_back(std::move(n));
     edges_.emplace_back();
@@ -438,9 +461,16 @@ class Search {
   }
 
   // A candidate already in the visited store: counted (V) and remembered as a D-graph edge.
+  // With D-node reduction also a candidate whose cell a stored reduced D-node contains (its
+  // present entries a superset with the same cells): that D-node covers it (5.2, 3.5.3).
   bool seen(int s, const Tuple& t) {
     const auto t0 = store_clock();
-    const int hit = index_.find(t);
+    int hit = index_.find(t);
+    if (hit < 0 && cover_) {
+      long budget = kCoverBudget;
+      hit = cover_->find_covering(t, budget);
+      if (hit >= 0) ++res_.stats.covered;
+    }
     store_time(t0);
     if (hit < 0) return false;
     ++res_.stats.visited;
@@ -459,40 +489,119 @@ class Search {
     lp.add(door);
     ++res_.stats.door_tests;
     bool ok = true;
-    if (lp.feasible(res_.stats.lp_solves)) {
+    std::optional<QVector> w;
+    if (lp.feasible_at(res_.stats.lp_solves, w)) {
       for (int e : back) cand.guard[e] = -1;
-      ok = readd(s, cand, back, 0, lp, fresh, done);
+      ok = readd(s, cand, back, 0, lp, w, fresh, done);
     }
     lp.rollback(mark);
     return ok;
   }
 
+  // The cells of back[at], back[at + 1], ... that meet the region of lp (the door and the cells
+  // chosen so far; w: a point of it, if known), every combination a D-node. The cells of one
+  // entry that meet the region are connected in its floorgraph: the region is convex and free
+  // for the entry (it was eliminated in the current cell, which contains the door), so a segment
+  // between two of them within the region passes through cells that meet it, consecutive ones
+  // intersecting (floorgraph neighbours). So a search from the cell of w over neighbours that
+  // meet the region finds them all, with a door test for each cell it reaches instead of one for
+  // every cell of the floorgraph.
   bool readd(int s, Node& cand, const std::vector<int>& back, std::size_t at, DoorSystem& lp,
-             std::vector<int>& fresh, bool& done) {
+             const std::optional<QVector>& w, std::vector<int>& fresh, bool& done) {
     if (at == back.size()) {
       Node c = cand;
       reduce_pass(c);
       if (seen(s, c.tuple)) return true;
+      if (w) lp.set_point(*w);  // H, H0 rank the D-node by a point of its door
       return create(std::move(c), fresh, done);
     }
     const int e = back[at];
     const EmbeddedFloorgraph& g = p_.pairs[e];
-    for (int cell = 0; cell < static_cast<int>(g.cells.size()); ++cell) {
+    const int n = static_cast<int>(g.cells.size());
+    // The cells that meet the region, each with a point of it, found first; then one D-node per
+    // cell in ascending order (the order of a scan over all cells).
+    std::vector<std::pair<int, std::optional<QVector>>> meeting;
+    const int start = w ? cell_at(g, *w) : -1;
+    std::vector<char> reached(n, 0);
+    std::deque<int> queue;
+    if (start >= 0) {
+      reached[start] = 1;
+      queue.push_back(start);
+    } else {
+      for (int cell = 0; cell < n; ++cell) queue.push_back(cell);  // no point: every cell
+    }
+    while (!queue.empty()) {
+      if (over_limit()) return false;
+      const int cell = queue.front();
+      queue.pop_front();
+      std::optional<QVector> inner = w;  // w lies in the start cell
+      if (cell != start) {
+        const int mark = lp.checkpoint();
+        lp.add(g.cells[cell]);
+        ++res_.stats.door_tests;
+        // A point only where the next entry's search starts from it or the order ranks the
+        // D-node by it (exact witnesses cost).
+        const bool meets = at + 1 < back.size() || lp.points()
+                               ? lp.feasible_at(res_.stats.lp_solves, inner)
+                               : lp.feasible(res_.stats.lp_solves);
+        lp.rollback(mark);
+        if (!meets) continue;
+      }
+      meeting.emplace_back(cell, std::move(inner));
+      if (start < 0) continue;
+      for (int next : g.neighbors[cell]) {
+        if (!reached[next]) {
+          reached[next] = 1;
+          queue.push_back(next);
+        }
+      }
+    }
+    std::sort(meeting.begin(), meeting.end(),
+              [](const auto& x, const auto& y) { return x.first < y.first; });
+    for (const auto& [cell, inner] : meeting) {
       if (done) return true;
       if (over_limit()) return false;
       const int mark = lp.checkpoint();
       lp.add(g.cells[cell]);
-      ++res_.stats.door_tests;
-      bool ok = true;
-      if (lp.feasible(res_.stats.lp_solves)) {
-        cand.tuple[e] = cell;
-        ok = readd(s, cand, back, at + 1, lp, fresh, done);
-        cand.tuple[e] = -1;
-      }
+      cand.tuple[e] = cell;
+      const bool ok = readd(s, cand, back, at + 1, lp, inner, fresh, done);
+      cand.tuple[e] = -1;
       lp.rollback(mark);
       if (!ok) return false;
     }
     return true;
+  }
+
+  // A cell of the floorgraph that contains x (every row exact), or -1. Rows clearly violated in
+  // doubles are skipped without the exact test.
+  static int cell_at(const EmbeddedFloorgraph& g, const QVector& x) {
+    std::vector<double> xd(x.size());
+    for (std::size_t c = 0; c < x.size(); ++c) xd[c] = to_double(x[c]);
+    auto clearly_violated = [&](const ExactCellRow& r) {
+      double v = 0.0, scale = std::fabs(to_double(r.b));
+      for (const auto& [index, a] : r.entries) {
+        const double term = to_double(a) * xd[index];
+        v += term;
+        scale += std::fabs(term);
+      }
+      const double b = to_double(r.b), slack = 1e-9 * (1.0 + scale);
+      return r.type == RowType::kEqual ? std::fabs(v - b) > slack : v < b - slack;
+    };
+    for (int cell = 0; cell < static_cast<int>(g.cells.size()); ++cell) {
+      const auto& rows = g.cells[cell];
+      if (std::any_of(rows.begin(), rows.end(), clearly_violated)) continue;
+      if (std::all_of(rows.begin(), rows.end(),
+                      [&](const ExactCellRow& r) { return holds(r, x); })) {
+        return cell;
+      }
+    }
+    return -1;
+  }
+
+  static bool holds(const ExactCellRow& r, const QVector& x) {
+    Q v = 0;
+    for (const auto& [index, a] : r.entries) v += a * x[index];
+    return r.type == RowType::kEqual ? v == r.b : v >= r.b;
   }
 
   // A new D-node (its door is open): tested for unboundedness at once unless expanding.
@@ -555,7 +664,7 @@ class Search {
     const int a = pair_of(pe.i, g), b = pair_of(pe.j, g);
     const int ca = n.tuple[a], cb = n.tuple[b];
     if (ca < 0 || cb < 0) return false;
-    const Tuple key{e, g, ca, cb};
+    const TripleKey key{e, g, ca, cb};
     if (const auto it = triples_.find(key); it != triples_.end()) return it->second;
     ++res_.stats.guard_tests;
     const bool safe = apart(pe, g, p_.pairs[a].cells[ca], p_.pairs[b].cells[cb]);
@@ -851,7 +960,10 @@ class Search {
   std::vector<int> pair_of_;             // parts (a, b) -> pair index
   bool reduce_ = false;
   bool difference_ = false;  // every row a difference row: the graph engine (5.3)
-  std::unordered_map<Tuple, bool, TupleHash> triples_;  // (e, guard, cells) -> guarded
+  std::unordered_map<TripleKey, bool, TripleHash> triples_;  // (e, guard, cells) -> guarded
+  // With D-node reduction: every D-node's tuple in a trie too, for covering lookups (seen()).
+  std::optional<VisitedTuples> cover_;
+  static constexpr long kCoverBudget = 4096;  // trie steps per covering lookup
   DgraphResult res_;
   bool unfinished_ = false;  // an unbounded D-node was found but no plan in doubles through it
   bool expand_ = false;      // Query::kExpand: the whole component first, cell tests after
@@ -902,6 +1014,7 @@ QueryStats add_stats(QueryStats a, const QueryStats& b) {
   a.guard_tests += b.guard_tests;
   a.readded += b.readded;
   a.subproblems += b.subproblems;
+  a.covered += b.covered;
   return a;
 }
 

@@ -67,6 +67,40 @@ int VisitedTuples::find(const std::vector<int>& t) const {
   throw InternalError("visited store: a trie path without a leaf");
 }
 
+int VisitedTuples::find_covering(const std::vector<int>& t, long& budget) const {
+  if (kind_ != VisitedStore::kTrie) throw InternalError("visited store: covering needs the trie");
+  if (t.size() != length_) throw InternalError("visited store: a tuple of the wrong length");
+  if (length_ == 0) return empty_id_;
+  // Depth first over the trie, following at depth d the edge of t's entry and the wildcard's.
+  std::vector<std::pair<std::uint32_t, std::size_t>> stack{{0, 0}};
+  while (!stack.empty()) {
+    if (--budget < 0) return -1;
+    const auto [n, d] = stack.back();
+    stack.pop_back();
+    const auto own = static_cast<std::uint32_t>(t[d] + 1);
+    // t's own entry first, then the wildcard (once, when t's entry is the wildcard itself).
+    for (std::uint32_t label : {own, 0u}) {
+      const Edge* e = edge(nodes_[n], label);
+      if (e != nullptr) {
+        if (e->target >= 0) {
+          stack.emplace_back(static_cast<std::uint32_t>(e->target), d + 1);
+        } else {
+          const Leaf& leaf = leaves_[~e->target];
+          const std::uint8_t* at = suffixes_.data() + leaf.suffix;
+          bool covers = true;
+          for (std::size_t q = d + 1; q < length_ && covers; ++q) {
+            const std::uint32_t v = unpacked(at, q - d - 1);
+            covers = v == 0 || v == static_cast<std::uint32_t>(t[q] + 1);
+          }
+          if (covers) return leaf.id;
+        }
+      }
+      if (own == 0) break;
+    }
+  }
+  return -1;
+}
+
 int VisitedTuples::insert(const std::vector<int>& t, int id) {
   if (t.size() != length_) throw InternalError("visited store: a tuple of the wrong length");
   if (length_ == 0) {

@@ -28,6 +28,10 @@ class VisitedTuples {
 
   // The id stored with t, or -1.
   int find(const std::vector<int>& t) const;
+  // kTrie only: the id of a stored tuple that covers t (every entry of it is -1 or equal to t's,
+  // and -1 where t's is: its cell contains t's cell), or -1 when none is found within `budget`
+  // trie steps (decremented; a miss proves nothing then).
+  int find_covering(const std::vector<int>& t, long& budget) const;
   // Stores t with id unless t is stored already; returns the id stored with t.
   int insert(const std::vector<int>& t, int id);
 
