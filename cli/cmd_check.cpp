@@ -610,8 +610,8 @@ CLI::App* setup_check(CLI::App& app, CheckCommandOptions& options) {
       ->type_name("ORDER")
       ->capture_default_str();
   cmd->add_option("--dnode-reduction", options.dnode_reduction,
-                  "Sequence search: D-node reduction (auto, none, triples)")
-      ->check(CLI::IsMember({"auto", "none", "triples"}))
+                  "Sequence search: D-node reduction (auto, none, triples, construct)")
+      ->check(CLI::IsMember({"auto", "none", "triples", "construct"}))
       ->type_name("MODE")
       ->capture_default_str();
   cmd->add_option_function<int32_t>(
@@ -691,7 +691,9 @@ int run_check(const CheckCommandOptions& options) {
                                        kOrders.begin());
     query.dnode_reduction = options.dnode_reduction == "none"      ? TSEP_DNODE_REDUCTION_NONE
                             : options.dnode_reduction == "triples" ? TSEP_DNODE_REDUCTION_TRIPLES
-                                                                   : TSEP_DNODE_REDUCTION_AUTO;
+                            : options.dnode_reduction == "construct"
+                                ? TSEP_DNODE_REDUCTION_CONSTRUCTION
+                                : TSEP_DNODE_REDUCTION_AUTO;
     query.decouple = options.no_decouple ? 0 : 1;
     query.grid_search = options.no_grid_search ? 0 : 1;
     query.max_groups = options.max_groups;

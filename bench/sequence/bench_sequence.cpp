@@ -6,13 +6,14 @@
 // text table on stderr.
 //
 // Usage: tsep_bench_sequence [--time-limit S] [--max-cells N] [--query sequence|expand]
-//                            [--only basic|improved|auto] [--order NAME|all]
+//                            [--only basic|improved|construct|all|auto] [--order NAME|all]
 //                            [--visited hash|trie|both] [--decouple on|off|both] [--isolate]
 //                            [--simplex] [--no-cover] [--out FILE] FILE...
 // --decouple: independent subproblems searched apart (on, the library's default), or one search
 // over all parts (off; the variant's name gets "-1"), or both.
 // --max-cells: stop after N D-nodes (equal work for comparing stores on searches that a time
-// limit would cut at different points). --only auto: the library's default reduction
+// limit would cut at different points). --only construct: D-node construction (3.4.4.2) instead
+// of triples; all: basic, improved and construct. --only auto: the library's default reduction
 // (DnodeReduction::kAuto) instead of basic and improved. --order: depth_first (default), h, h0,
 // counters, active, or all of them. --visited: the library's default store unless given. --isolate:
 // each run in a child process (fork), so that its peak RSS is its own (VmHWM only grows in one
@@ -67,7 +68,7 @@ struct Run {
 
 const char* usage =
     "usage: tsep_bench_sequence [--time-limit S] [--max-cells N] [--query sequence|expand] "
-    "[--only basic|improved|auto] [--order depth_first|h|h0|counters|active|all] "
+    "[--only basic|improved|construct|all|auto] [--order depth_first|h|h0|counters|active|all] "
     "[--visited hash|trie|both] [--decouple on|off|both] [--isolate] [--simplex] [--no-cover] "
     "[--out FILE] "
     "FILE...\n";
@@ -147,6 +148,12 @@ int main(int argc, char** argv) {
   std::vector<std::pair<std::string, tsep::DnodeReduction>> variants;
   if (only == "auto") {
     variants = {{"auto", tsep::DnodeReduction::kAuto}};
+  } else if (only == "construct") {
+    variants = {{"construct", tsep::DnodeReduction::kConstruction}};
+  } else if (only == "all") {
+    variants = {{"basic", tsep::DnodeReduction::kNone},
+                {"improved", tsep::DnodeReduction::kTriples},
+                {"construct", tsep::DnodeReduction::kConstruction}};
   } else {
     if (only != "improved") variants.emplace_back("basic", tsep::DnodeReduction::kNone);
     if (only != "basic") variants.emplace_back("improved", tsep::DnodeReduction::kTriples);

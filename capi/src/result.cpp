@@ -75,7 +75,8 @@ tsep::QueryOptions query_options(const tsep_query_options& o, int32_t part_count
           "options->order is not a TSEP_ORDER_* value");
   q.order = kOrders[o.order];
   constexpr tsep::DnodeReduction kReductions[] = {
-      tsep::DnodeReduction::kAuto, tsep::DnodeReduction::kNone, tsep::DnodeReduction::kTriples};
+      tsep::DnodeReduction::kAuto, tsep::DnodeReduction::kNone, tsep::DnodeReduction::kTriples,
+      tsep::DnodeReduction::kConstruction};
   require(
       o.dnode_reduction >= 0 && o.dnode_reduction < static_cast<int32_t>(std::size(kReductions)),
       function, "options->dnode_reduction is not a TSEP_DNODE_REDUCTION_* value");

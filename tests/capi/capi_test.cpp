@@ -1102,7 +1102,7 @@ TEST(AssemblyArguments, BadValuesAreInvalidArgument) {
   bad[10].reduction = 2;
   bad[11].order = 5;
   bad[12].order = -1;
-  bad[13].dnode_reduction = 3;
+  bad[13].dnode_reduction = 4;
   bad[14].decouple = 2;
   bad[15].difference_constraints = -1;
   bad[16].dnode_reduction = -1;

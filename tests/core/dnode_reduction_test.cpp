@@ -66,6 +66,17 @@ TEST(DnodeReduction, ClosedPocketsNeedOnlyTheContainerPairs) {
   EXPECT_GT(reduced.stats.guard_tests, 0);
 }
 
+TEST(DnodeReduction, ConstructionKeepsOnlyThePairsThePlacementNeeds) {
+  // The closed pockets again, by construction (3.4.4.2): only the 4 container pairs enter the
+  // first D-node (the pockets keep every pair of boxes apart), and no switch brings one back.
+  const Assembly a = slots(4, 0.0, false);
+  const QueryResult built = run(a, Query::kSequence, DnodeReduction::kConstruction);
+  EXPECT_EQ(built.verdict, Verdict::kNotSeparable);
+  ASSERT_EQ(built.stats.cells, 1);
+  EXPECT_EQ(built.stats.dnode_entries, 4);
+  EXPECT_GT(built.stats.guard_tests, 0);
+}
+
 TEST(DnodeReduction, SameVerdictsAsTheBasicSearch) {
   for (int k : {2, 3}) {
     for (const bool open : {false, true}) {
@@ -82,6 +93,13 @@ TEST(DnodeReduction, SameVerdictsAsTheBasicSearch) {
         if (reduced.verdict == Verdict::kSeparable) {
           expect_plan_free(a, basic);
           expect_plan_free(a, reduced);
+        }
+        // Construction: an LP per eliminated entry and switch; 3 open slots expanded take 17 s
+        // (13918 D-nodes, entries that came back are not eliminated again), so k = 2 only.
+        if (k == 2) {
+          const QueryResult built = run(a, q, DnodeReduction::kConstruction);
+          EXPECT_EQ(built.verdict, basic.verdict);
+          if (built.verdict == Verdict::kSeparable) expect_plan_free(a, built);
         }
       }
     }

@@ -319,9 +319,11 @@ typedef struct tsep_query_options {
 #define TSEP_ORDER_ACTIVE 4      /* fewest active parts: switches between active parts first */
 
 /* D-node reduction of the sequence search (3.4.4). */
-#define TSEP_DNODE_REDUCTION_AUTO 0    /* triples, unless the difference engine applies */
-#define TSEP_DNODE_REDUCTION_NONE 1    /* the basic algorithm (Table 3.1) */
-#define TSEP_DNODE_REDUCTION_TRIPLES 2 /* guards by triples (3.4.4.1, Table 3.3) */
+#define TSEP_DNODE_REDUCTION_AUTO 0         /* triples, unless the difference engine applies */
+#define TSEP_DNODE_REDUCTION_NONE 1         /* the basic algorithm (Table 3.1) */
+#define TSEP_DNODE_REDUCTION_TRIPLES 2      /* guards by triples (3.4.4.1, Table 3.3) */
+#define TSEP_DNODE_REDUCTION_CONSTRUCTION 3 /* the first D-node constructed (3.4.4.2), LP checks \
+                                             */
 
 /* Fills *options with the defaults, as far as struct_size (the caller's sizeof) reaches; see
  * tsep_cell_options_init. */
@@ -340,10 +342,10 @@ typedef struct tsep_result tsep_result;
  * says which are available).
  * TSEP_ERROR_INVALID_ARGUMENT: an unknown query, a NaN or infinite tolerance or time limit, a
  * negative limit, a part index out of range, min_hands, reduction, decouple,
- * difference_constraints or grid_search neither 0 nor 1, a negative max_groups, an unknown order or dnode_reduction, a
- * precedence pair with a part out of range or twice the same part. TSEP_ERROR_STRUCT_SIZE: options
- * not initialised. TSEP_ERROR_INTERNAL: a plan failed its independent exact verification (a bug),
- * or a C++ exception left the progress callback. */
+ * difference_constraints or grid_search neither 0 nor 1, a negative max_groups, an unknown order or
+ * dnode_reduction, a precedence pair with a part out of range or twice the same part.
+ * TSEP_ERROR_STRUCT_SIZE: options not initialised. TSEP_ERROR_INTERNAL: a plan failed its
+ * independent exact verification (a bug), or a C++ exception left the progress callback. */
 TSEP_API int32_t tsep_assembly_check(tsep_result** out, const tsep_assembly* assembly,
                                      const tsep_query_options* options);
 TSEP_API void tsep_result_destroy(tsep_result* result);

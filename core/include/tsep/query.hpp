@@ -58,7 +58,16 @@ struct QueryStats {
 // D-node reduction of the sequence search (3.4.4): none (the basic algorithm of Table 3.1) or
 // triple-based guards with dynamic verification (Table 3.3, 3.4.4.1); auto: triples unless the
 // difference-constraint engine applies (measured in docs/bench-sequence.md).
-enum class DnodeReduction { kAuto, kNone, kTriples };
+enum class DnodeReduction {
+  kAuto,
+  kNone,
+  kTriples,
+  // Construction (3.4.4.2): the first D-node built around the initial placement in CH order
+  // (a pair gets its cell only when the cell built so far does not keep it apart, an exact LP
+  // over all parts); after a switch, every eliminated entry that the new cell no longer keeps
+  // apart comes back (one such LP per eliminated entry and successor).
+  kConstruction,
+};
 
 // The order in which the sequence search expands its open D-nodes (3.5.1 A). Every order
 // expands the same reachable component (each D-node created is expanded once, all its

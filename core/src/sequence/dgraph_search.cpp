@@ -189,9 +189,11 @@ class Search {
     // reduction's upkeep (and the entries it re-adds) costs more than it saves (bench/sequence).
     const bool triples = o.dnode_reduction == DnodeReduction::kTriples ||
                          (o.dnode_reduction == DnodeReduction::kAuto && !difference_);
-    reduce_ = triples && p.reducible && p.parts >= 3 &&
-              p.pairs.size() == static_cast<std::size_t>(p.parts) * (p.parts - 1) / 2;
-    if (reduce_ && o.cover) cover_.emplace(VisitedStore::kTrie, cell_counts(p));
+    const bool complete = p.reducible && p.parts >= 3 &&
+                          p.pairs.size() == static_cast<std::size_t>(p.parts) * (p.parts - 1) / 2;
+    reduce_ = triples && complete;
+    construct_ = o.dnode_reduction == DnodeReduction::kConstruction && complete;
+    if ((reduce_ || construct_) && o.cover) cover_.emplace(VisitedStore::kTrie, cell_counts(p));
     order_ = o.order;
     points_ = order_ == SearchOrder::kNearCurrent || order_ == SearchOrder::kNearInitial;
     if (order_ == SearchOrder::kCounters) {
@@ -230,6 +232,7 @@ class Search {
     }
     n0.guard.assign(n0.tuple.size(), -1);
     if (reduce_) reduce_pass(n0);
+    if (construct_) construct_initial(n0);
     add_node(std::move(n0));
     if (!expand_ && unbounded(0)) {
       if (finish(0)) return res_;
@@ -454,6 +457,16 @@ class Search {
       if (!back.empty()) return come_back(s, cand, back, sw.cells[next], lp, fresh, done);
       reduce_pass(cand);
     }
+    if (construct_) {
+      // Eliminated entries that the switched cell no longer keeps apart come back.
+      std::vector<int> back;
+      for (std::size_t e = 0; e < cand.tuple.size(); ++e) {
+        if (cand.tuple[e] < 0 && !safe_in(static_cast<int>(e), cand.tuple)) {
+          back.push_back(static_cast<int>(e));
+        }
+      }
+      if (!back.empty()) return come_back(s, cand, back, sw.cells[next], lp, fresh, done);
+    }
     if (seen(s, cand.tuple)) return true;
     ++res_.stats.door_tests;
     if (!door_open(lp, sw.cells[next])) return true;
@@ -510,7 +523,7 @@ class Search {
              const std::optional<QVector>& w, std::vector<int>& fresh, bool& done) {
     if (at == back.size()) {
       Node c = cand;
-      reduce_pass(c);
+      if (reduce_) reduce_pass(c);
       if (seen(s, c.tuple)) return true;
       if (w) lp.set_point(*w);  // H, H0 rank the D-node by a point of its door
       return create(std::move(c), fresh, done);
@@ -708,6 +721,74 @@ class Search {
     for (const std::vector<ExactCellRow>& piece : pe.obstacle) {
       const int mark = lp.checkpoint();
       for (const ExactCellRow& r : piece) add(r, true);
+      const bool meets = decide_feasible(lp, res_.stats.lp_solves);
+      lp.rollback(mark);
+      if (meets) return false;
+    }
+    return true;
+  }
+
+  // Construction (3.4.4.2) of the first D-node around the initial placement: pairs in CH order
+  // (the obstacle facet line nearest the placement first), each keeping its initial cell only
+  // when the cell of the entries kept so far does not keep its parts apart. The cell only
+  // shrinks as entries are kept, so every eliminated pair stays apart in the final cell.
+  void construct_initial(Node& n) {
+    std::vector<std::pair<double, int>> order;
+    for (std::size_t e = 0; e < p_.pairs.size(); ++e) {
+      order.emplace_back(hyperplane_distance(p_.pairs[e]), static_cast<int>(e));
+    }
+    std::stable_sort(order.begin(), order.end(),
+                     [](const auto& a, const auto& b) { return a.first < b.first; });
+    Tuple t(n.tuple.size(), -1);
+    for (const auto& [distance, e] : order) {
+      if (!safe_in(e, t)) t[e] = n.tuple[e];
+    }
+    n.tuple = std::move(t);
+  }
+
+  // CH distance of a pair at the initial placement: over its obstacle pieces, the nearest of
+  // the supporting hyperplanes of the facets that have the placement outside or on them.
+  static double hyperplane_distance(const EmbeddedFloorgraph& g) {
+    double best = HUGE_VAL;
+    for (const auto& piece : g.obstacle) {
+      double far = 0.0;  // the largest facet distance: a lower bound on the distance to the piece
+      for (const ExactCellRow& r : piece) {
+        double norm = 0.0;
+        for (const auto& [index, a] : r.entries) norm += to_double(a) * to_double(a);
+        const double b = to_double(r.b);  // row a.x >= b at x = 0: violated by b > 0
+        if (b > 0.0 && norm > 0.0) far = std::max(far, b / std::sqrt(norm));
+      }
+      best = std::min(best, far);
+    }
+    return best;
+  }
+
+  // Whether the parts of pair e cannot collide anywhere in the cell of t's present entries (and
+  // the fixed rows): per obstacle piece K, the homogenised system over (x, s, r)
+  //   C x - b s >= 0, K x - b s - r >= 0, s >= 0, r >= 1
+  // is infeasible (as in apart(), over all parts; s = 0 is impossible: K is bounded). Exact.
+  bool safe_in(int e, const Tuple& t) {
+    const EmbeddedFloorgraph& pe = p_.pairs[e];
+    if (pe.obstacle.empty()) return true;
+    // A guard whose two handcuffs are present proves it at the price of a table look-up.
+    Node n;
+    n.tuple = t;
+    if (find_guard(e, n) >= 0) return true;
+    ++res_.stats.guard_tests;
+    const int s = dimension_, r = dimension_ + 1;
+    LinearProgram lp(dimension_ + 2);
+    auto add = [&](const ExactCellRow& row, bool strict) {
+      std::vector<std::pair<int, Q>> entries = row.entries;
+      if (sgn(row.b) != 0) entries.emplace_back(s, -row.b);
+      if (strict) entries.emplace_back(r, Q(-1));
+      lp.add_row_q(entries, sense_of(row.type), Q(0));
+    };
+    for (const ExactCellRow& row : rows_of(t)) add(row, false);
+    lp.add_row_q(std::vector<std::pair<int, Q>>{{s, Q(1)}}, LpSense::kGreaterEqual, Q(0));
+    lp.add_row_q(std::vector<std::pair<int, Q>>{{r, Q(1)}}, LpSense::kGreaterEqual, Q(1));
+    for (const std::vector<ExactCellRow>& piece : pe.obstacle) {
+      const int mark = lp.checkpoint();
+      for (const ExactCellRow& row : piece) add(row, true);
       const bool meets = decide_feasible(lp, res_.stats.lp_solves);
       lp.rollback(mark);
       if (meets) return false;
@@ -959,6 +1040,7 @@ class Search {
   std::vector<std::vector<int>> edges_;  // D-graph edges found (doors tested or visited hits)
   std::vector<int> pair_of_;             // parts (a, b) -> pair index
   bool reduce_ = false;
+  bool construct_ = false;   // kConstruction (3.4.4.2)
   bool difference_ = false;  // every row a difference row: the graph engine (5.3)
   std::unordered_map<TripleKey, bool, TripleHash> triples_;  // (e, guard, cells) -> guarded
   // With D-node reduction: every D-node's tuple in a trie too, for covering lookups (seen()).
