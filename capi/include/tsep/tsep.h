@@ -319,11 +319,12 @@ typedef struct tsep_query_options {
 #define TSEP_ORDER_ACTIVE 4      /* fewest active parts: switches between active parts first */
 
 /* D-node reduction of the sequence search (3.4.4). */
-#define TSEP_DNODE_REDUCTION_AUTO 0         /* triples, unless the difference engine applies */
-#define TSEP_DNODE_REDUCTION_NONE 1         /* the basic algorithm (Table 3.1) */
-#define TSEP_DNODE_REDUCTION_TRIPLES 2      /* guards by triples (3.4.4.1, Table 3.3) */
-#define TSEP_DNODE_REDUCTION_CONSTRUCTION 3 /* the first D-node constructed (3.4.4.2), LP checks \
-                                             */
+#define TSEP_DNODE_REDUCTION_AUTO 0    /* triples, unless the difference engine applies */
+#define TSEP_DNODE_REDUCTION_NONE 1    /* the basic algorithm (Table 3.1) */
+#define TSEP_DNODE_REDUCTION_TRIPLES 2 /* guards by triples (3.4.4.1, Table 3.3) */
+#define TSEP_DNODE_REDUCTION_CONSTRUCTION                \
+  3 /* the first D-node constructed (3.4.4.2), LP checks \
+     */
 
 /* Fills *options with the defaults, as far as struct_size (the caller's sizeof) reaches; see
  * tsep_cell_options_init. */

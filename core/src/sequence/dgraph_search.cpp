@@ -685,11 +685,9 @@ class Search {
     return safe;
   }
 
-  // No x in cells A and B (rows over the parts i, j, g of pair pe and guard g) has x_i - x_j in
-  // the interior of a piece K of CO(i, j). Per piece, the homogenised system over (x, s, t)
-  //   A x - b s >= 0, B x - b s >= 0, K x - b s - t >= 0, s >= 0, t >= 1, x_g = 0
-  // is feasible iff x/s is such a point (s = 0 is impossible: K is bounded, so no direction
-  // gains on all its rows); each verdict exact.
+  // No x in cells A and B (rows over the parts i, j, g of pair pe and guard g), with x_g = 0,
+  // has x_i - x_j in the interior of a piece of CO(i, j) (meets_interior over the three parts);
+  // each verdict exact.
   bool apart(const EmbeddedFloorgraph& pe, int g, const std::vector<ExactCellRow>& ca,
              const std::vector<ExactCellRow>& cb) {
     if (pe.obstacle.empty()) return true;
@@ -701,8 +699,24 @@ class Search {
       if (part == g) return 2 * d + c;
       throw InternalError("D-node reduction: a handcuff row involves a fourth part");
     };
-    const int s = 3 * d, t = 3 * d + 1;
-    LinearProgram lp(3 * d + 2);
+    std::vector<ExactCellRow> rows = ca;
+    rows.insert(rows.end(), cb.begin(), cb.end());
+    for (int c = 0; c < d; ++c) {
+      rows.push_back({{{d * g + c, Q(1)}}, RowType::kEqual, Q(0)});  // the guard at 0
+    }
+    return !meets_interior(3 * d, rows, pe.obstacle, local);
+  }
+
+  // Whether some point of the cell `rows` (columns local(index) of n) lies in the interior of a
+  // piece of `obstacle`: per piece one exact feasibility problem over (x, s, t),
+  //   rows: a.x - b s >= 0 (= 0), piece rows: a.x - b s - t >= 0, s >= 0, t >= 1,
+  // feasible iff x/s is such a point (s = 0 is impossible: the piece is bounded, so no
+  // direction gains on all its rows).
+  template <class Local>
+  bool meets_interior(int n, const std::vector<ExactCellRow>& rows,
+                      const std::vector<std::vector<ExactCellRow>>& obstacle, Local local) {
+    const int s = n, t = n + 1;
+    LinearProgram lp(n + 2);
     auto add = [&](const ExactCellRow& r, bool strict) {
       std::vector<std::pair<int, Q>> entries;
       for (const auto& [index, v] : r.entries) entries.emplace_back(local(index), v);
@@ -710,22 +724,17 @@ class Search {
       if (strict) entries.emplace_back(t, Q(-1));
       lp.add_row_q(entries, sense_of(r.type), Q(0));
     };
-    for (const ExactCellRow& r : ca) add(r, false);
-    for (const ExactCellRow& r : cb) add(r, false);
-    for (int c = 0; c < d; ++c) {
-      const std::vector<std::pair<int, Q>> at_zero{{2 * d + c, Q(1)}};
-      lp.add_row_q(at_zero, LpSense::kEqual, Q(0));
-    }
+    for (const ExactCellRow& r : rows) add(r, false);
     lp.add_row_q(std::vector<std::pair<int, Q>>{{s, Q(1)}}, LpSense::kGreaterEqual, Q(0));
     lp.add_row_q(std::vector<std::pair<int, Q>>{{t, Q(1)}}, LpSense::kGreaterEqual, Q(1));
-    for (const std::vector<ExactCellRow>& piece : pe.obstacle) {
+    for (const std::vector<ExactCellRow>& piece : obstacle) {
       const int mark = lp.checkpoint();
       for (const ExactCellRow& r : piece) add(r, true);
       const bool meets = decide_feasible(lp, res_.stats.lp_solves);
       lp.rollback(mark);
-      if (meets) return false;
+      if (meets) return true;
     }
-    return true;
+    return false;
   }
 
   // Construction (3.4.4.2) of the first D-node around the initial placement: pairs in CH order
@@ -764,9 +773,7 @@ class Search {
   }
 
   // Whether the parts of pair e cannot collide anywhere in the cell of t's present entries (and
-  // the fixed rows): per obstacle piece K, the homogenised system over (x, s, r)
-  //   C x - b s >= 0, K x - b s - r >= 0, s >= 0, r >= 1
-  // is infeasible (as in apart(), over all parts; s = 0 is impossible: K is bounded). Exact.
+  // the fixed rows): a guard with both handcuffs present, else meets_interior over all parts.
   bool safe_in(int e, const Tuple& t) {
     const EmbeddedFloorgraph& pe = p_.pairs[e];
     if (pe.obstacle.empty()) return true;
@@ -775,25 +782,7 @@ class Search {
     n.tuple = t;
     if (find_guard(e, n) >= 0) return true;
     ++res_.stats.guard_tests;
-    const int s = dimension_, r = dimension_ + 1;
-    LinearProgram lp(dimension_ + 2);
-    auto add = [&](const ExactCellRow& row, bool strict) {
-      std::vector<std::pair<int, Q>> entries = row.entries;
-      if (sgn(row.b) != 0) entries.emplace_back(s, -row.b);
-      if (strict) entries.emplace_back(r, Q(-1));
-      lp.add_row_q(entries, sense_of(row.type), Q(0));
-    };
-    for (const ExactCellRow& row : rows_of(t)) add(row, false);
-    lp.add_row_q(std::vector<std::pair<int, Q>>{{s, Q(1)}}, LpSense::kGreaterEqual, Q(0));
-    lp.add_row_q(std::vector<std::pair<int, Q>>{{r, Q(1)}}, LpSense::kGreaterEqual, Q(1));
-    for (const std::vector<ExactCellRow>& piece : pe.obstacle) {
-      const int mark = lp.checkpoint();
-      for (const ExactCellRow& row : piece) add(row, true);
-      const bool meets = decide_feasible(lp, res_.stats.lp_solves);
-      lp.rollback(mark);
-      if (meets) return false;
-    }
-    return true;
+    return !meets_interior(dimension_, rows_of(t), pe.obstacle, [](int index) { return index; });
   }
 
   std::vector<ExactCellRow> rows_of(const Tuple& t) const {
