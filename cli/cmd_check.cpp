@@ -157,15 +157,23 @@ std::string subject(const CheckCommandOptions& options) {
 }
 
 std::string not_separable_sentence(const std::string& query, const CheckCommandOptions& options) {
+  const std::string bound =
+      options.max_groups > 0 && query != "oneshot" && query != "single"
+          ? " with at most " + std::to_string(options.max_groups) +
+                (options.max_groups == 1 ? " moving group" : " moving groups") +
+                " per step (--max-groups)"
+          : "";
   const std::string what =
-      subject(options) + (options.before.empty() ? "" : " in the order --before asks");
+      subject(options) + (options.before.empty() ? "" : " in the order --before asks") + bound;
   if (query == "single") return "no single-handed translation separates " + what;
   if (query == "oneshot" && options.max_groups > 0) {
     return "no one-shot translation with at most " + std::to_string(options.max_groups) +
            " hands (--max-groups) separates " + what;
   }
   if (query == "oneshot") return "no one-shot m-handed translation separates " + what;
-  if (query == "disassemble") return "the assembly cannot be taken apart into single parts";
+  if (query == "disassemble") {
+    return "the assembly cannot be taken apart into single parts" + bound;
+  }
   if (query == "overlap")
     return "no sequence of translations separates " + what + " without overlap";
   return "no sequence of translations separates " + what;
@@ -346,7 +354,8 @@ void node_report(const tsep_result* result, int32_t node, const std::vector<std:
 }
 
 // The report of --query disassemble: the tree, the statistics, and the verdict as the last line.
-std::string disassembly_report(const tsep_result* result, const std::vector<std::string>& names) {
+std::string disassembly_report(const tsep_result* result, const std::vector<std::string>& names,
+                               int32_t max_groups) {
   int32_t verdict = 0;
   check(tsep_result_verdict(&verdict, result));
   int32_t nodes = 0;
@@ -364,8 +373,12 @@ std::string disassembly_report(const tsep_result* result, const std::vector<std:
   } else if (verdict == TSEP_VERDICT_NOT_SEPARABLE) {
     std::string which;
     for (size_t k = 0; k < stuck.size(); ++k) which += (k > 0 ? ", " : "") + stuck[k];
-    out += "not separable: the assembly cannot be taken apart into single parts; stuck: " + which +
-           " (query disassemble)\n";
+    out += "not separable: the assembly cannot be taken apart into single parts" +
+           (max_groups > 0 ? " with at most " + std::to_string(max_groups) +
+                                 (max_groups == 1 ? " moving group" : " moving groups") +
+                                 " per step (--max-groups)"
+                           : std::string()) +
+           "; stuck: " + which + " (query disassemble)\n";
   } else {
     out += "undecided: " + reason_sentence(result_reason(result)) + " (query disassemble)\n";
   }
@@ -754,7 +767,7 @@ int run_check(const CheckCommandOptions& options) {
     const std::string out =
         options.json ? document
         : asked == "disassemble"
-            ? disassembly_report(result.get(), part_names(assembly.get()))
+            ? disassembly_report(result.get(), part_names(assembly.get()), options.max_groups)
             : human_report(result.get(), part_names(assembly.get()), asked, options);
     // The files first: when one fails, stdout is still empty, as after any other error.
     if (!options.plan_out.empty() && !write_file("--plan-out", options.plan_out, document)) {

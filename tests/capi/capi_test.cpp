@@ -2239,16 +2239,13 @@ TEST(AssemblySearchOptions, BeforeConstrainsTheOrder) {
 
 TEST(AssemblySearchOptions, MaxGroupsBoundsEveryStep) {
   ContextPtr context = make_context();
-  // two_hands: A and B must move at once; one group per step finds no plan (undecided, not a
-  // proof), two groups per step do.
+  // two_hands: A and B must move at once; with one group per step no motion can even start
+  // (not separable within the bound), with two groups per step they come apart.
   AssemblyPtr a = load_example(context.get(), "two_hands");
   tsep_query_options o = query_options(TSEP_QUERY_SEQUENCE);
   o.max_groups = 1;
   QueryResultPtr one = run_query(a.get(), o);
-  EXPECT_EQ(int_of(tsep_result_verdict, one.get()), TSEP_VERDICT_UNDECIDED);
-  EXPECT_EQ(
-      text_of([&](size_t* l, char* b, size_t c) { return tsep_result_reason(l, b, c, one.get()); }),
-      "group_bound");
+  EXPECT_EQ(int_of(tsep_result_verdict, one.get()), TSEP_VERDICT_NOT_SEPARABLE);
   EXPECT_EQ(int_of(tsep_result_step_count, one.get()), 0);
   o.max_groups = 2;
   QueryResultPtr two = run_query(a.get(), o);

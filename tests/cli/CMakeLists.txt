@@ -160,22 +160,22 @@ add_test(NAME cli.check.target_default_query
   COMMAND ${_driver} check_run ${_tsep} 0 separable "${_lock}" --target bolt)
 add_test(NAME cli.check.target_expand
   COMMAND ${_driver} check_run ${_tsep} 0 separable "${_lock}" --query expand --target bolt)
-# --max-groups: every step moves at most N groups; no plan within the bound is undecided, not a
-# proof; oneshot answers by the fewest hands.
+# --max-groups: every step moves at most N groups; stuck within the bound when no bounded motion
+# can start (the contacts at the start); oneshot answers by the fewest hands.
 set(_hanoi "${_2d}/hanoi_3_free_bolt.json")
 add_test(NAME cli.check.max_groups_sequence
   COMMAND ${_driver} check_run ${_tsep} 0 separable "${_hanoi}" --query sequence --max-groups 1)
 add_test(NAME cli.check.max_groups_disassemble
   COMMAND ${_driver} check_run ${_tsep} 0 separable "${_2d}/fig6_4c.json" --max-groups 1)
-add_test(NAME cli.check.max_groups_undecided
-  COMMAND ${_driver} check_run ${_tsep} 2 undecided "${_2d}/two_hands.json" --query sequence
+add_test(NAME cli.check.max_groups_stuck
+  COMMAND ${_driver} check_run ${_tsep} 1 not_separable "${_2d}/two_hands.json" --query sequence
           --max-groups 1)
 add_test(NAME cli.check.max_groups_oneshot
   COMMAND ${_driver} check_run ${_tsep} 1 not_separable "${_2d}/fig2_2_three_hands.json"
           --query oneshot --max-groups 2)
-add_test(NAME cli.check.human.max_groups_undecided
-  COMMAND ${_driver} check_human ${_tsep} 2
-          "undecided: the parts come apart, but no plan with at most --max-groups moving groups per step was found (query sequence)"
+add_test(NAME cli.check.human.max_groups_stuck
+  COMMAND ${_driver} check_human ${_tsep} 1
+          "not separable: no sequence of translations separates the assembly with at most 1 moving group per step (--max-groups) (query sequence)"
           "${_2d}/two_hands.json" --query sequence --max-groups 1)
 add_test(NAME cli.check.max_groups_zero
   COMMAND ${_driver} error ${_tsep} 64 "--max-groups" check "${_2d}/two_hands.json"

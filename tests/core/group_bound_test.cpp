@@ -1,11 +1,13 @@
 // The bound on moving groups per plan step (QueryOptions::max_groups): rewritten plans move at
 // most that many groups per step and still end where the search's plan ended; a bound no
-// staircase meets gives undecided "group_bound", never not_separable; not_separable stays the
-// search's proof; oneshot answers by the fewest hands.
+// staircase meets is not_separable only when the contacts at the start admit no bounded step,
+// else undecided "group_bound"; not_separable of the search stays a proof; oneshot answers by
+// the fewest hands.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <map>
 #include <set>
 #include <stdexcept>
@@ -173,20 +175,70 @@ TEST(GroupBound, BoxesCheckedByTheTestsOwnBoxSweep) {
   }
 }
 
-TEST(GroupBound, ASimultaneousMotionIsUndecidedNotStuck) {
-  // two_hands: A and B must move at once (each alone runs into the notch). With one group per
-  // step no plan is found; that is no proof, so the verdict is undecided.
+TEST(GroupBound, ASimultaneousMotionIsProvenStuckWithinTheBound) {
+  // two_hands: A and B must move at once (each alone runs into the notch). No staircase exists,
+  // and the contacts at the start admit no single-group motion at all (the single query on the
+  // touching pieces): not separable with one group per step, a proof.
   const Assembly a = read_assembly_file(example("two_hands"));
   const QueryResult one = run(a, Query::kSequence, 1);
-  EXPECT_EQ(one.verdict, Verdict::kUndecided);
-  EXPECT_EQ(one.reason, "group_bound");
+  EXPECT_EQ(one.verdict, Verdict::kNotSeparable);
   EXPECT_TRUE(one.plan.steps.empty());
   const QueryResult two = run(a, Query::kSequence, 2);
   ASSERT_EQ(two.verdict, Verdict::kSeparable);
   EXPECT_EQ(most_groups(two.plan), 2);
+  // fig2_2_three_hands and fig6_1_four_hands: the fewest hands of a motion that can start are
+  // proven 3 and 4, so fewer groups per step cannot start either; that many can.
+  const Assembly three = read_assembly_file(example("fig2_2_three_hands"));
+  EXPECT_EQ(run(three, Query::kSequence, 2).verdict, Verdict::kNotSeparable);
+  EXPECT_EQ(run(three, Query::kSequence, 3).verdict, Verdict::kSeparable);
+  const Assembly four = read_assembly_file(example("fig6_1_four_hands"));
+  EXPECT_EQ(run(four, Query::kSequence, 3).verdict, Verdict::kNotSeparable);
+  const QueryResult four_ok = run(four, Query::kSequence, 4);
+  ASSERT_EQ(four_ok.verdict, Verdict::kSeparable);
+  EXPECT_LE(most_groups(four_ok.plan), 4);
   // A stuck assembly stays stuck: the search's proof holds for every bound.
   EXPECT_EQ(run(read_assembly_file(example("hanoi_2")), Query::kSequence, 1).verdict,
             Verdict::kNotSeparable);
+}
+
+TEST(GroupBound, NoStaircaseAndNoProofIsUndecided) {
+  // apply_group_bound on a plan whose steps cannot be cut (nothing free): undecided,
+  // "group_bound", unless the contacts prove that no bounded step can start.
+  detail::GroupBoundGeometry g;
+  g.parts = 3;
+  g.dim = 2;
+  g.segment_free = [](const detail::QVector&, const detail::QVector&) { return false; };
+  g.apart_scale = [](const detail::QVector&, const detail::QVector&) { return 1.0; };
+  g.verify = [](const QueryResult&) { return std::string(); };
+  QueryResult r;
+  r.verdict = Verdict::kSeparable;
+  PlanStep both;
+  both.moves = {{1, {1.0, 0.0}}, {2, {0.0, 1.0}}};
+  r.plan.steps = {both};
+  r.groups = {{0}, {1}, {2}};
+  QueryOptions o;
+  o.max_groups = 1;
+  QueryResult undecided = r;
+  detail::apply_group_bound(undecided, o, g, std::chrono::steady_clock::now());
+  EXPECT_EQ(undecided.verdict, Verdict::kUndecided);
+  EXPECT_EQ(undecided.reason, "group_bound");
+  EXPECT_TRUE(undecided.plan.steps.empty());
+  g.locked = [](int) { return true; };
+  QueryResult stuck = r;
+  detail::apply_group_bound(stuck, o, g, std::chrono::steady_clock::now());
+  EXPECT_EQ(stuck.verdict, Verdict::kNotSeparable);
+  EXPECT_EQ(stuck.reason, "");
+  // locked_by_contacts: not separable, or the fewest hands proven above the bound.
+  QueryResult local;
+  local.verdict = Verdict::kSeparable;
+  local.hands = 3;
+  local.hands_minimal = 1;
+  EXPECT_TRUE(detail::locked_by_contacts(local, 2));
+  EXPECT_FALSE(detail::locked_by_contacts(local, 3));
+  local.hands_minimal = 0;  // not proven minimal
+  EXPECT_FALSE(detail::locked_by_contacts(local, 2));
+  local.verdict = Verdict::kNotSeparable;
+  EXPECT_TRUE(detail::locked_by_contacts(local, 1));
 }
 
 TEST(GroupBound, OneshotByTheFewestHands) {

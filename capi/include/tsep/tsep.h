@@ -306,7 +306,8 @@ typedef struct tsep_query_options {
   int32_t grid_search;
   /* At most this many moving groups (distinct non-zero translations) in every plan step of
    * sequence, disassemble and expand, and hands of oneshot; 0 (default): no bound, else >= 1.
-   * A plan that cannot be rewritten within the bound gives undecided, reason "group_bound";
+   * A plan that cannot be rewritten within the bound gives not_separable when no motion within
+   * the bound can start (the contacts at the start), else undecided, reason "group_bound";
    * not_separable stays a proof (docs/sequence.md). Added in 0.2. */
   int32_t max_groups;
 } tsep_query_options;

@@ -124,9 +124,10 @@ struct QueryOptions {
   bool grid_search = true;
   // sequence, disassemble, expand, oneshot: at most this many moving groups (distinct non-zero
   // translations) in every plan step; 0 = no bound. sequence plans are rewritten as staircases
-  // of chunks of groups (sound, not complete: undecided "group_bound" when none is found;
-  // not_separable stays a proof, the search is unchanged); oneshot asks for the fewest hands
-  // and is not_separable when they exceed the bound (docs/sequence.md).
+  // of chunks of groups; when none is found, not_separable if no motion within the bound can
+  // start (the contacts at the initial placement), else undecided "group_bound"; the search's
+  // not_separable stays a proof; oneshot asks for the fewest hands and is not_separable when
+  // they exceed the bound (docs/sequence.md).
   int max_groups = 0;
   bool branch_and_bound = true;  // oneshot: false = test every cell of the disjunctive normal
                                  // form (the naive approach, for benchmarks only)

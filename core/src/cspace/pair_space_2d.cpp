@@ -458,7 +458,8 @@ ObstaclePiece2 obstacle_piece_2d(const ConvexPolygon2& a, const ConvexPolygon2& 
 }
 
 PairSpace2 build_pair_space_2d(int i, int j, const std::vector<ConvexPolygon2>& pieces_i,
-                               const std::vector<ConvexPolygon2>& pieces_j, double tol) {
+                               const std::vector<ConvexPolygon2>& pieces_j, double tol,
+                               bool touching_only) {
   if (!(tol >= 0.0) || !std::isfinite(tol)) throw BadInputError("tolerance must be >= 0");
   PairSpace2 out;
   out.i = i;
@@ -483,6 +484,11 @@ PairSpace2 build_pair_space_2d(int i, int j, const std::vector<ConvexPolygon2>& 
       out.obstacle.push_back(minkowski(a, b, &built));
       const ObstaclePiece2& piece = out.obstacle.back();
       const std::size_t n = piece.vertices.size();
+      if (touching_only && std::any_of(piece.offsets.begin(), piece.offsets.end(),
+                                       [](const Q& c) { return sgn(c) < 0; })) {
+        out.obstacle.pop_back();  // the origin lies outside: no small motion meets it
+        continue;
+      }
       s.resize(n);
       bool inside = true;
       for (std::size_t k = 0; k < n; ++k) {

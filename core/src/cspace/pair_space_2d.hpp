@@ -75,8 +75,12 @@ ObstaclePiece2 obstacle_piece_2d(const ConvexPolygon2& a, const ConvexPolygon2& 
 // CO(i,j) and separate(i,j) for parts i, j with convex pieces given. Tolerance tol >= 0
 // relaxes every obstacle constraint a.x <= c to a.x <= c - tol * |a|_up (|a|_up: the Euclidean
 // norm rounded up to a double, so the relaxed model stays rational and exact).
+// touching_only: only the pieces whose closure contains the origin (the parts' pieces that touch
+// at the placement), as for motions that only start: a piece the origin lies outside blocks no
+// small motion, and a ray from a point of a convex piece meets its interior at once or never.
 PairSpace2 build_pair_space_2d(int i, int j, const std::vector<ConvexPolygon2>& pieces_i,
-                               const std::vector<ConvexPolygon2>& pieces_j, double tol);
+                               const std::vector<ConvexPolygon2>& pieces_j, double tol,
+                               bool touching_only = false);
 
 // Whether direction u lies in the closed set separate (exact). u must be non-zero (the zero
 // vector is no direction: false).

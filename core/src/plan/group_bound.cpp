@@ -266,6 +266,13 @@ class Rewriter {
 
 }  // namespace
 
+bool locked_by_contacts(const QueryResult& local, int max_groups) {
+  if (local.verdict == Verdict::kNotSeparable) return true;
+  // The fewest hands, proven, above the bound (a single-handed motion has one hand).
+  return local.verdict == Verdict::kSeparable && local.hands_minimal == 1 &&
+         local.hands > max_groups;
+}
+
 int moving_groups(const PlanStep& step) {
   std::vector<std::vector<double>> seen;
   for (const Move& m : step.moves) {
@@ -326,8 +333,13 @@ void apply_group_bound(QueryResult& result, const QueryOptions& options,
   };
   const GroupBound outcome = bound_moving_groups(result, options.max_groups, geometry);
   if (outcome == GroupBound::kHolds || outcome == GroupBound::kRewritten) return;
-  result.verdict = Verdict::kUndecided;
-  result.reason = outcome == GroupBound::kStopped ? reason : "group_bound";
+  if (outcome == GroupBound::kNotFound && geometry.locked && geometry.locked(options.max_groups)) {
+    result.verdict = Verdict::kNotSeparable;  // no bounded step can start: a proof
+    result.reason.clear();
+  } else {
+    result.verdict = Verdict::kUndecided;
+    result.reason = outcome == GroupBound::kStopped ? reason : "group_bound";
+  }
   result.plan.steps.clear();
   result.groups.clear();
 }

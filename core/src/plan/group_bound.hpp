@@ -28,7 +28,16 @@ struct GroupBoundGeometry {
   std::function<std::string(const QueryResult& result)> verify;
   // True when the query must stop (time limit, cancel).
   std::function<bool()> stop;
+  // Exact, optional: no step with at most max_groups groups can even start from the initial
+  // placement (the one-shot query on the pieces that touch there: single-handed for one group,
+  // the fewest hands for more). Then no plan within the bound exists at all.
+  std::function<bool(int max_groups)> locked;
 };
+
+// The pieces the parts touch at the initial placement decide which motions can start; the
+// single query (one group) or the fewest hands (oneshot) on them, for GroupBoundGeometry::locked.
+// `local`: the one-shot result on a scene of the touching pieces only.
+bool locked_by_contacts(const QueryResult& local, int max_groups);
 
 // The number of moving groups of a step: its distinct non-zero translation vectors.
 int moving_groups(const PlanStep& step);
@@ -52,7 +61,8 @@ GroupBound bound_moving_groups(QueryResult& result, int max_groups,
                                const GroupBoundGeometry& geometry);
 
 // QueryOptions::max_groups applied to a query's result (sequence and expand): a separable
-// result whose plan cannot be rewritten within the bound becomes undecided with the reason
+// result whose plan cannot be rewritten within the bound becomes not_separable when
+// geometry.locked proves that no bounded step can start, else undecided with the reason
 // "group_bound" (no plan within the bound was found, none is excluded either); the query's time
 // limit and progress callback stop the rewriting ("time_limit", "cancelled"). geometry.stop is
 // set here. Without a bound, or for other verdicts, nothing changes.

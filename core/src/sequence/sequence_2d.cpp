@@ -197,6 +197,21 @@ QueryResult sequence_2d(const Assembly& assembly, const Scene2& sc, const QueryO
       return apart_scale_2d(sc, from, v);
     };
     g.verify = [&sc](const QueryResult& r) { return verify_plan_2d(sc, r); };
+    g.locked = [&](int m) {
+      if (sc.tolerance != 0.0) return false;  // the contacts of a dilated model: not modelled
+      Scene2 local = sc;
+      for (PairSpace2& pr : local.pairs) {
+        pr = build_pair_space_2d(pr.i, pr.j, sc.pieces[pr.i], sc.pieces[pr.j], 0.0, true);
+      }
+      QueryOptions o = opt;
+      o.query = m == 1 ? Query::kSingle : Query::kOneshot;
+      o.min_hands = m > 1;
+      o.target = -1;
+      o.before.clear();
+      o.max_groups = 0;
+      const QueryResult r = m == 1 ? single_2d(assembly, local, o) : oneshot_2d(assembly, local, o);
+      return locked_by_contacts(r, m);
+    };
     apply_group_bound(res, opt, std::move(g), t0);
   }
   res.stats.seconds = std::chrono::duration<double>(Clock::now() - t0).count();

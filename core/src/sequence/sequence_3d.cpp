@@ -2,6 +2,7 @@
 // pairs' 3D floorgraphs embedded in composite space, the D-graph search of the 2D query
 // unchanged, the plan threaded through the door cells and out along the last cell's unbounded
 // direction; and the complete disassembly on top of it.
+#include <algorithm>
 #include <chrono>
 #include <string>
 
@@ -148,6 +149,31 @@ void bound_groups_3d(const Scene3& sc, QueryResult& res, const QueryOptions& opt
     return apart_scale_3d(sc, from, v);
   };
   g.verify = [&sc](const QueryResult& r) { return verify_plan_3d(sc, r); };
+  g.locked = [&](int m) {
+    ensure_pair_spaces_3d(sc);
+    Scene3 local = sc;
+    // Only the pieces whose closure holds the origin (every offset >= 0) block a motion that
+    // starts; a ray from a point of a convex piece meets its interior at once or never.
+    for (PairSpace3& pr : local.pairs) {
+      std::vector<ObstaclePiece3> touching;
+      for (ObstaclePiece3& piece : pr.obstacle) {
+        if (std::none_of(piece.offsets.begin(), piece.offsets.end(),
+                         [](const Q& c) { return sgn(c) < 0; })) {
+          touching.push_back(std::move(piece));
+        }
+      }
+      pr.obstacle = std::move(touching);
+    }
+    QueryOptions o = opt;
+    o.query = m == 1 ? Query::kSingle : Query::kOneshot;
+    o.min_hands = m > 1;
+    o.target = -1;
+    o.before.clear();
+    o.max_groups = 0;
+    const Assembly none;
+    const QueryResult r = m == 1 ? single_3d(none, local, o) : oneshot_3d(none, local, o);
+    return locked_by_contacts(r, m);
+  };
   apply_group_bound(res, opt, std::move(g), t0);
 }
 
