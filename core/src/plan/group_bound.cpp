@@ -273,6 +273,16 @@ bool locked_by_contacts(const QueryResult& local, int max_groups) {
          local.hands > max_groups;
 }
 
+QueryOptions contact_query_options(const QueryOptions& options, int max_groups) {
+  QueryOptions o = options;
+  o.query = max_groups == 1 ? Query::kSingle : Query::kOneshot;
+  o.min_hands = max_groups > 1;
+  o.target = -1;
+  o.before.clear();
+  o.max_groups = 0;
+  return o;
+}
+
 int moving_groups(const PlanStep& step) {
   std::vector<std::vector<double>> seen;
   for (const Move& m : step.moves) {

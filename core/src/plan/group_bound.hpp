@@ -38,6 +38,9 @@ struct GroupBoundGeometry {
 // single query (one group) or the fewest hands (oneshot) on them, for GroupBoundGeometry::locked.
 // `local`: the one-shot result on a scene of the touching pieces only.
 bool locked_by_contacts(const QueryResult& local, int max_groups);
+// The options of that one-shot query: single for one group, oneshot with the fewest hands for
+// more; no target, precedence or bound (a motion that cannot start serves no goal).
+QueryOptions contact_query_options(const QueryOptions& options, int max_groups);
 
 // The number of moving groups of a step: its distinct non-zero translation vectors.
 int moving_groups(const PlanStep& step);

@@ -203,12 +203,7 @@ QueryResult sequence_2d(const Assembly& assembly, const Scene2& sc, const QueryO
       for (PairSpace2& pr : local.pairs) {
         pr = build_pair_space_2d(pr.i, pr.j, sc.pieces[pr.i], sc.pieces[pr.j], 0.0, true);
       }
-      QueryOptions o = opt;
-      o.query = m == 1 ? Query::kSingle : Query::kOneshot;
-      o.min_hands = m > 1;
-      o.target = -1;
-      o.before.clear();
-      o.max_groups = 0;
+      const QueryOptions o = contact_query_options(opt, m);
       const QueryResult r = m == 1 ? single_2d(assembly, local, o) : oneshot_2d(assembly, local, o);
       return locked_by_contacts(r, m);
     };

@@ -164,12 +164,7 @@ void bound_groups_3d(const Scene3& sc, QueryResult& res, const QueryOptions& opt
       }
       pr.obstacle = std::move(touching);
     }
-    QueryOptions o = opt;
-    o.query = m == 1 ? Query::kSingle : Query::kOneshot;
-    o.min_hands = m > 1;
-    o.target = -1;
-    o.before.clear();
-    o.max_groups = 0;
+    const QueryOptions o = contact_query_options(opt, m);
     const Assembly none;
     const QueryResult r = m == 1 ? single_3d(none, local, o) : oneshot_3d(none, local, o);
     return locked_by_contacts(r, m);
