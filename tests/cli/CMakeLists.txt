@@ -177,6 +177,15 @@ add_test(NAME cli.check.human.max_groups_stuck
   COMMAND ${_driver} check_human ${_tsep} 1
           "not separable: no sequence of translations separates the assembly with at most 1 moving group per step (--max-groups) (query sequence)"
           "${_2d}/two_hands.json" --query sequence --max-groups 1)
+add_test(NAME cli.check.max_groups_3d_stuck
+  COMMAND ${_driver} check_run ${_tsep} 1 not_separable "${_data}/two_hands_3d.json"
+          --query sequence --max-groups 1)
+add_test(NAME cli.check.max_groups_3d
+  COMMAND ${_driver} check_run ${_tsep} 0 separable "${_data}/two_hands_3d.json"
+          --query sequence --max-groups 2)
+add_test(NAME cli.check.max_groups_3d_single
+  COMMAND ${_driver} check_run ${_tsep} 1 not_separable "${_data}/two_hands_3d.json"
+          --query single)
 add_test(NAME cli.check.max_groups_zero
   COMMAND ${_driver} error ${_tsep} 64 "--max-groups" check "${_2d}/two_hands.json"
           --max-groups 0)
