@@ -42,9 +42,12 @@ void bound_oneshot_hands(QueryResult& r, const QueryOptions& options) {
   if (r.hands_minimal == 1) {
     r.verdict = Verdict::kNotSeparable;
   } else {
+    // The proof of the minimum stopped at a limit: which one, from the statistics (the
+    // limits are time, cell tests, as oneshot counts them, and a cancel, nothing else).
     r.verdict = Verdict::kUndecided;
     const bool timed = options.time_limit > 0.0 && r.stats.seconds >= options.time_limit;
-    r.reason = !r.reason.empty() ? r.reason : timed ? "time_limit" : "cell_limit";
+    const bool cells = options.max_cells > 0 && r.stats.unboundedness_tests >= options.max_cells;
+    if (r.reason.empty()) r.reason = timed ? "time_limit" : cells ? "cell_limit" : "cancelled";
   }
   r.plan.steps.clear();
   r.groups.clear();

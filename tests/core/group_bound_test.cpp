@@ -65,15 +65,22 @@ std::map<int, std::array<mpq_class, 2>> ends(const Plan& plan, std::size_t n) {
   return e;
 }
 
+// A plane of `parts` parts where every motion is `free` or none is, every plan verifies, and
+// the last step is apart once scaled by `scale`: the rewriting's mechanics alone.
+detail::GroupBoundGeometry plane(int parts, bool free, double scale) {
+  detail::GroupBoundGeometry g;
+  g.parts = parts;
+  g.dim = 2;
+  g.segment_free = [free](const detail::QVector&, const detail::QVector&) { return free; };
+  g.apart_scale = [scale](const detail::QVector&, const detail::QVector&) { return scale; };
+  g.verify = [](const QueryResult&) { return std::string(); };
+  return g;
+}
+
 TEST(GroupBound, RewritesAStepIntoChunksThatEndWhereItEnded) {
   // Four parts on a free plane: the first step moves two groups, the last three; with every
   // motion free, the first order tried is taken: one group per step, the same end placement.
-  detail::GroupBoundGeometry g;
-  g.parts = 4;
-  g.dim = 2;
-  g.segment_free = [](const detail::QVector&, const detail::QVector&) { return true; };
-  g.apart_scale = [](const detail::QVector&, const detail::QVector&) { return 4.0; };
-  g.verify = [](const QueryResult&) { return std::string(); };
+  detail::GroupBoundGeometry g = plane(4, true, 4.0);
   QueryResult r;
   r.verdict = Verdict::kSeparable;
   PlanStep first;
@@ -204,12 +211,7 @@ TEST(GroupBound, ASimultaneousMotionIsProvenStuckWithinTheBound) {
 TEST(GroupBound, NoStaircaseAndNoProofIsUndecided) {
   // apply_group_bound on a plan whose steps cannot be cut (nothing free): undecided,
   // "group_bound", unless the contacts prove that no bounded step can start.
-  detail::GroupBoundGeometry g;
-  g.parts = 3;
-  g.dim = 2;
-  g.segment_free = [](const detail::QVector&, const detail::QVector&) { return false; };
-  g.apart_scale = [](const detail::QVector&, const detail::QVector&) { return 1.0; };
-  g.verify = [](const QueryResult&) { return std::string(); };
+  detail::GroupBoundGeometry g = plane(3, false, 1.0);
   QueryResult r;
   r.verdict = Verdict::kSeparable;
   PlanStep both;

@@ -460,8 +460,9 @@ class Search {
     if (construct_) {
       // Eliminated entries that the switched cell no longer keeps apart come back.
       std::vector<int> back;
+      const std::vector<ExactCellRow> rows = rows_of(cand.tuple);
       for (std::size_t e = 0; e < cand.tuple.size(); ++e) {
-        if (cand.tuple[e] < 0 && !safe_in(static_cast<int>(e), cand.tuple)) {
+        if (cand.tuple[e] < 0 && !safe_in(static_cast<int>(e), cand.tuple, rows)) {
           back.push_back(static_cast<int>(e));
         }
       }
@@ -750,7 +751,7 @@ class Search {
                      [](const auto& a, const auto& b) { return a.first < b.first; });
     Tuple t(n.tuple.size(), -1);
     for (const auto& [distance, e] : order) {
-      if (!safe_in(e, t)) t[e] = n.tuple[e];
+      if (!safe_in(e, t, rows_of(t))) t[e] = n.tuple[e];
     }
     n.tuple = std::move(t);
   }
@@ -773,8 +774,9 @@ class Search {
   }
 
   // Whether the parts of pair e cannot collide anywhere in the cell of t's present entries (and
-  // the fixed rows): a guard with both handcuffs present, else meets_interior over all parts.
-  bool safe_in(int e, const Tuple& t) {
+  // the fixed rows; `rows` = rows_of(t)): a guard with both handcuffs present, else
+  // meets_interior over all parts.
+  bool safe_in(int e, const Tuple& t, const std::vector<ExactCellRow>& rows) {
     const EmbeddedFloorgraph& pe = p_.pairs[e];
     if (pe.obstacle.empty()) return true;
     // A guard whose two handcuffs are present proves it at the price of a table look-up.
@@ -782,7 +784,7 @@ class Search {
     n.tuple = t;
     if (find_guard(e, n) >= 0) return true;
     ++res_.stats.guard_tests;
-    return !meets_interior(dimension_, rows_of(t), pe.obstacle, [](int index) { return index; });
+    return !meets_interior(dimension_, rows, pe.obstacle, [](int index) { return index; });
   }
 
   std::vector<ExactCellRow> rows_of(const Tuple& t) const {

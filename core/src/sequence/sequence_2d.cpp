@@ -2,6 +2,7 @@
 // floorgraphs embedded in composite space, the D-graph search, and the plan threaded through the
 // door cells and out along the last cell's unbounded direction.
 #include <chrono>
+#include <functional>
 #include <string>
 
 #include "cspace/floorgraph_2d.hpp"
@@ -54,6 +55,16 @@ QPoint2 relative(const QVector& x, int i, int j) {
   return {x[2 * i] - x[2 * j], x[2 * i + 1] - x[2 * j + 1]};
 }
 
+// apart_scale_2d for composite placements (part p's coordinates at 2p, 2p + 1).
+double composite_apart_scale(const Scene2& sc, const QVector& at, const QVector& dir) {
+  std::vector<QPoint2> start(sc.k), vel(sc.k);
+  for (int p = 0; p < sc.k; ++p) {
+    start[p] = {at[2 * p], at[2 * p + 1]};
+    vel[p] = {dir[2 * p], dir[2 * p + 1]};
+  }
+  return apart_scale_2d(sc, start, vel);
+}
+
 // The exact motion checks of the decoupling, on the pairs of the parts in `among`.
 SubproblemGeometry subproblem_geometry(const Scene2& sc) {
   SubproblemGeometry g;
@@ -70,17 +81,38 @@ SubproblemGeometry subproblem_geometry(const Scene2& sc) {
   // Beyond T (apart_scale_2d) every pair with distinct velocities is past its obstacle; pairs
   // with equal ones keep their relative position: the segment to T decides the whole ray.
   g.ray_free = [g, &sc](const QVector& from, const QVector& dir, const std::vector<char>& among) {
-    std::vector<QPoint2> start(sc.k), vel(sc.k);
-    for (int p = 0; p < sc.k; ++p) {
-      start[p] = {from[2 * p], from[2 * p + 1]};
-      vel[p] = {dir[2 * p], dir[2 * p + 1]};
-    }
-    const Q scale = to_rational(apart_scale_2d(sc, start, vel));
+    const Q scale = to_rational(composite_apart_scale(sc, from, dir));
     QVector to = from;
     for (std::size_t c = 0; c < to.size(); ++c) to[c] += scale * dir[c];
     return g.segment_free(from, to, among);
   };
   return g;
+}
+
+// QueryOptions::max_groups on a separable result (apply_group_bound).
+void bound_groups_2d(const Assembly& assembly, const Scene2& sc,
+                     const std::function<bool(const QVector&, const QVector&)>& segment_free,
+                     QueryResult& res, const QueryOptions& opt, Clock::time_point t0) {
+  if (opt.max_groups <= 0 || res.verdict != Verdict::kSeparable) return;
+  GroupBoundGeometry g;
+  g.parts = sc.k;
+  g.dim = 2;
+  g.segment_free = segment_free;
+  g.apart_scale = [&sc](const QVector& at, const QVector& dir) {
+    return composite_apart_scale(sc, at, dir);
+  };
+  g.verify = [&sc](const QueryResult& r) { return verify_plan_2d(sc, r); };
+  g.locked = [&](int m) {
+    if (sc.tolerance != 0.0) return false;  // the contacts of a dilated model: not modelled
+    Scene2 local = sc;
+    for (PairSpace2& pr : local.pairs) {
+      pr = build_pair_space_2d(pr.i, pr.j, sc.pieces[pr.i], sc.pieces[pr.j], 0.0, true);
+    }
+    const QueryOptions o = contact_query_options(opt, m);
+    const QueryResult r = m == 1 ? single_2d(assembly, local, o) : oneshot_2d(assembly, local, o);
+    return locked_by_contacts(r, m);
+  };
+  apply_group_bound(res, opt, std::move(g), t0);
 }
 
 }  // namespace
@@ -183,32 +215,7 @@ QueryResult sequence_2d(const Assembly& assembly, const Scene2& sc, const QueryO
   // Groups: parts with equal components of u leave together; the resting parts first.
   res.groups = groups_by_velocity(vel);
   res.verdict = Verdict::kSeparable;
-  if (opt.max_groups > 0) {
-    GroupBoundGeometry g;
-    g.parts = sc.k;
-    g.dim = 2;
-    g.segment_free = problem.segment_free;
-    g.apart_scale = [&sc, part_point](const QVector& at, const QVector& dir) {
-      std::vector<QPoint2> from(sc.k), v(sc.k);
-      for (int p = 0; p < sc.k; ++p) {
-        from[p] = part_point(at, p);
-        v[p] = part_point(dir, p);
-      }
-      return apart_scale_2d(sc, from, v);
-    };
-    g.verify = [&sc](const QueryResult& r) { return verify_plan_2d(sc, r); };
-    g.locked = [&](int m) {
-      if (sc.tolerance != 0.0) return false;  // the contacts of a dilated model: not modelled
-      Scene2 local = sc;
-      for (PairSpace2& pr : local.pairs) {
-        pr = build_pair_space_2d(pr.i, pr.j, sc.pieces[pr.i], sc.pieces[pr.j], 0.0, true);
-      }
-      const QueryOptions o = contact_query_options(opt, m);
-      const QueryResult r = m == 1 ? single_2d(assembly, local, o) : oneshot_2d(assembly, local, o);
-      return locked_by_contacts(r, m);
-    };
-    apply_group_bound(res, opt, std::move(g), t0);
-  }
+  bound_groups_2d(assembly, sc, problem.segment_free, res, opt, t0);
   res.stats.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
   return res;
 }

@@ -76,6 +76,16 @@ bool segment_free_among(const Scene3& sc, const QVector& from, const QVector& to
   return true;
 }
 
+// apart_scale_3d for composite placements (part p's coordinates at 3p ... 3p + 2).
+double composite_apart_scale(const Scene3& sc, const QVector& at, const QVector& dir) {
+  std::vector<QPoint3> start(sc.k), vel(sc.k);
+  for (int p = 0; p < sc.k; ++p) {
+    start[p] = part_point(at, p);
+    vel[p] = part_point(dir, p);
+  }
+  return apart_scale_3d(sc, start, vel);
+}
+
 // The exact motion checks of the decoupling, on the pairs of the parts in `among`.
 SubproblemGeometry subproblem_geometry(const Scene3& sc) {
   SubproblemGeometry g;
@@ -85,12 +95,7 @@ SubproblemGeometry subproblem_geometry(const Scene3& sc) {
   // Beyond T (apart_scale_3d) every pair with distinct velocities is past its obstacle; pairs
   // with equal ones keep their relative position: the segment to T decides the whole ray.
   g.ray_free = [&sc](const QVector& from, const QVector& dir, const std::vector<char>& among) {
-    std::vector<QPoint3> start(sc.k), vel(sc.k);
-    for (int p = 0; p < sc.k; ++p) {
-      start[p] = part_point(from, p);
-      vel[p] = part_point(dir, p);
-    }
-    const Q scale = to_rational(apart_scale_3d(sc, start, vel));
+    const Q scale = to_rational(composite_apart_scale(sc, from, dir));
     QVector to = from;
     for (std::size_t c = 0; c < to.size(); ++c) to[c] += scale * dir[c];
     return segment_free_among(sc, from, to, &among);
@@ -141,12 +146,7 @@ void bound_groups_3d(const Scene3& sc, QueryResult& res, const QueryOptions& opt
   };
   g.apart_scale = [&sc](const QVector& at, const QVector& dir) {
     ensure_pair_spaces_3d(sc);
-    std::vector<QPoint3> from(sc.k), v(sc.k);
-    for (int p = 0; p < sc.k; ++p) {
-      from[p] = part_point(at, p);
-      v[p] = part_point(dir, p);
-    }
-    return apart_scale_3d(sc, from, v);
+    return composite_apart_scale(sc, at, dir);
   };
   g.verify = [&sc](const QueryResult& r) { return verify_plan_3d(sc, r); };
   g.locked = [&](int m) {
