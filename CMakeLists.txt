@@ -2,7 +2,7 @@ cmake_minimum_required(VERSION 3.20)
 project(tsep VERSION 0.1.0 DESCRIPTION "Exact separability of assemblies by translations"
         LANGUAGES C CXX)
 
-option(TSEP_BUILD_OCCT "Build the OpenCASCADE adapter (STEP/BREP input)" OFF)
+option(TSEP_BUILD_OCCT "Build the OpenCASCADE adapter libtsep_occt (STEP/BREP input)" ON)
 option(TSEP_BUILD_CLI "Build the tsep command" ON)
 option(TSEP_BUILD_TESTS "Build the tests" ON)
 option(TSEP_BUILD_BENCH "Build the benchmarks" ON)
@@ -35,6 +35,9 @@ find_package(CGAL 5.5 REQUIRED)
 configure_file(cmake/version.hpp.in "${CMAKE_CURRENT_BINARY_DIR}/generated/tsep/version.hpp" @ONLY)
 
 add_subdirectory(core)
+if(TSEP_BUILD_OCCT)
+  add_subdirectory(occt_adapter)
+endif()
 add_subdirectory(capi)
 if(TSEP_BUILD_CLI)
   find_package(CLI11 2.1 REQUIRED CONFIG)

@@ -1,0 +1,20 @@
+# ctest script: fails unless the dynamic symbol table of LIBRARY defines exactly one symbol,
+# the plugin entry point tsep_occt_plugin_v1.
+cmake_minimum_required(VERSION 3.20)
+find_program(NM nm REQUIRED)
+execute_process(COMMAND "${NM}" -D --defined-only "${LIBRARY}"
+  OUTPUT_VARIABLE out RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "nm failed on ${LIBRARY}")
+endif()
+string(REPLACE "\n" ";" lines "${out}")
+set(exported "")
+foreach(line IN LISTS lines)
+  if(line MATCHES "^[0-9a-fA-F]* +[A-Za-z] +([^ ]+)$")
+    list(APPEND exported "${CMAKE_MATCH_1}")
+  endif()
+endforeach()
+if(NOT exported STREQUAL "tsep_occt_plugin_v1")
+  message(FATAL_ERROR "libtsep_occt must export only tsep_occt_plugin_v1, exports: ${exported}")
+endif()
+message(STATUS "libtsep_occt exports tsep_occt_plugin_v1 only")
