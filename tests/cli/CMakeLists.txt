@@ -404,6 +404,27 @@ add_test(NAME cli.check.three_d.oneshot
 add_test(NAME cli.bad_input.assembly_3d_overlap
   COMMAND ${_driver} error ${_tsep} 65 "\"table\" and \"sunken_block\" by 0.5" check
           "${_data}/assembly_3d_overlap.json")
+# A contact tolerance in 3D (docs/cspace-3d.md, "Tolerance"): within it the sunken block only
+# touches the table (the box fast path); a peg 2^-10 too wide for a hole of convex pieces is
+# bad input without one and leaves along its axis with tol = 2^-10 (touching exactly); the
+# octagonal peg in a hole rotated by 22.5 degrees leaves with the file's tolerance just above
+# the sagitta. Plans checked by the independent 3D checker with the same tolerance.
+add_test(NAME cli.check.tolerance_3d.box_contact
+  COMMAND ${_driver} check_run_3d ${_tsep} 0 separable "${_data}/assembly_3d_overlap.json"
+          --query sequence --tolerance 0.5)
+add_test(NAME cli.check.tolerance_3d.peg_overlaps
+  COMMAND ${_driver} error ${_tsep} 65 "\"frame\" and \"peg\" by 0.000976562" check
+          "${_data}/peg_too_wide_3d.json")
+foreach(_q single oneshot sequence)
+  add_test(NAME cli.check.tolerance_3d.peg_${_q}
+    COMMAND ${_driver} check_run_3d ${_tsep} 0 separable "${_data}/peg_too_wide_3d.json"
+            --query ${_q} --tolerance 0.0009765625)
+endforeach()
+foreach(_q single oneshot)
+  add_test(NAME cli.check.tolerance_3d.octagon_${_q}
+    COMMAND ${_driver} check_run_3d ${_tsep} 0 separable "${_data}/octagon_peg_3d.json"
+            --query ${_q})
+endforeach()
 add_test(NAME cli.bad_input.assembly_3d_open_mesh
   COMMAND ${_driver} error ${_tsep} 65 "part \"lid\": the mesh is not closed: edge (" check
           "${_data}/assembly_3d_open_mesh.json")

@@ -24,6 +24,10 @@
       GOLDEN once the timings are zeroed (TSEP_UPDATE_GOLDEN=1 rewrites GOLDEN).
   cli_test.py check_run TSEP EXIT VERDICT ARGS...
       `tsep check ARGS... --json`: exit code, one document with that verdict, plan checked.
+  cli_test.py check_run_3d TSEP EXIT VERDICT ARGS...
+      as check_run on a 3D assembly (single, oneshot, sequence), and a separable plan also
+      checked by the independent 3D plan checker, with the tolerance of --tolerance if given
+      (else the file's).
   cli_test.py check_human TSEP EXIT LINES ARGS...
       `tsep check ARGS...` without --json: exit code, nothing on stderr, and every line of
       LINES (separated by "|") is a line of stdout.
@@ -552,6 +556,21 @@ def cmd_check_run(tsep, exit_code, verdict, *args):
         # Sequences: the target ends alone, apart from every other part (the plan was checked).
         expect([target[0]] in doc["groups"],
                f"the target {target[0]!r} is not a group of its own: {doc['groups']}")
+    return doc
+
+
+def cmd_check_run_3d(tsep, exit_code, verdict, *args):
+    doc = cmd_check_run(tsep, exit_code, verdict, *args)
+    expect(doc["dimension"] == 3, f"dimension {doc['dimension']}")
+    if doc["verdict"] != "separable":
+        return
+    tolerance = option_values(list(args), "--tolerance")
+    with open(args[0], encoding="utf-8") as f:
+        assembly = json.load(f)
+    problem = plan_check_3d.check_plan(assembly, doc,
+                                       Fraction(float(tolerance[0])) if tolerance else None,
+                                       option_values(list(args), "--fixed"))
+    expect(problem is None, f"the independent 3D plan check fails: {problem}")
 
 
 def check_group_bound(doc, bound):
@@ -779,6 +798,7 @@ def main(argv):
     commands = {"golden": cmd_golden, "error": cmd_error, "human": cmd_human,
                 "version": cmd_version, "full_stdout": cmd_full_stdout, "schema": cmd_schema,
                 "check_golden": cmd_check_golden, "check_run": cmd_check_run,
+                "check_run_3d": cmd_check_run_3d,
                 "check_human": cmd_check_human, "result_schema": cmd_result_schema,
                 "progress_pty": cmd_progress_pty, "interrupt": cmd_interrupt,
                 "check_puzzle": cmd_check_puzzle, "check_moves": cmd_check_moves,

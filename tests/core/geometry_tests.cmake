@@ -4,4 +4,5 @@ target_sources(tsep_core_tests PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/pair_space_2d_test.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/floorgraph_2d_test.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/pair_space_3d_test.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/pair_space_3d_tolerance_test.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/floorgraph_3d_test.cpp)

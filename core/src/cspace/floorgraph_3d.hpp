@@ -42,7 +42,8 @@ struct Floorgraph3Options {
   bool prune = true;
 };
 
-// Builds the floorgraph of a pair space (tolerance 0: its pieces as given). The partition:
+// Builds the floorgraph of a pair space (its pieces as given: relaxed by the pair's tolerance,
+// the cells cover the relaxed model's free placements exactly). The partition:
 // a region R with no piece whose interior meets R is a cell; otherwise R is split by the facet
 // plane of such a piece that cuts R and straddles the fewest of them, both closed halves in
 // turn; when no facet plane of those pieces cuts R, R lies inside each of them, and its free

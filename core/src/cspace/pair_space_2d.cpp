@@ -20,6 +20,7 @@
 #include <utility>
 
 #include "cspace/segment_clip.hpp"
+#include "exact/rounding.hpp"
 #include "tsep/error.hpp"
 
 namespace tsep::detail {
@@ -428,17 +429,10 @@ std::vector<DirectionArc> free_arcs(const std::vector<Sector>& sectors) {
 }  // namespace
 
 double norm_up(const QPoint2& a) {
-  const Q n2 = a.x * a.x + a.y * a.y;
-  double s = std::hypot(to_double(a.x), to_double(a.y));
+  const double s = std::hypot(to_double(a.x), to_double(a.y));
   if (!std::isfinite(s)) throw std::overflow_error("norm_up: norm exceeds the double range");
-  auto covers = [&n2](double v) {
-    const Q q(v);
-    return q * q >= n2;
-  };
-  // hypot is within an ulp or so; step to the smallest double whose square is >= |a|^2.
-  while (!covers(s)) s = std::nextafter(s, std::numeric_limits<double>::infinity());
-  while (s > 0.0 && covers(std::nextafter(s, 0.0))) s = std::nextafter(s, 0.0);
-  return s;
+  // hypot is within an ulp or so; sqrt_up steps to the smallest double whose square is >= |a|^2.
+  return sqrt_up(a.x * a.x + a.y * a.y, s);
 }
 
 Q relaxed_offset(const QPoint2& a, const Q& c, double tol) {

@@ -4,16 +4,28 @@
 // pieces A of P_j and B of P_i; for convex polytopes A (+) (-B) = conv{a - b : a, b vertices},
 // whose exact hull comes from geometry/convex_pieces_3d.cpp (the CGAL unit), so this file
 // includes no CGAL. As in 2D, the forbidden placements are the union of the open pieces.
+//
+// A contact tolerance relaxes each piece on its own, a.x <= c - tol |a|_up (docs/cspace-3d.md,
+// "Tolerance"). Its vertices are recomputed exactly through the polar dual: with p strictly
+// inside the relaxed piece, the constraints are a_k.(x - p) <= d_k with d_k > 0, the hull of the
+// points a_k / d_k has one facet m.y <= e per vertex p + m / e of the relaxed piece and one
+// vertex per constraint that is still a facet; convex_hull_3d (the CGAL unit) computes it, so
+// this file still includes no CGAL.
 #include "cspace/pair_space_3d.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <optional>
 #include <sstream>
+#include <stdexcept>
 #include <utility>
 
 #include "cspace/segment_clip.hpp"
+#include "exact/exact_simplex.hpp"
+#include "exact/rounding.hpp"
 #include "tsep/error.hpp"
 
 namespace tsep::detail {
@@ -87,31 +99,192 @@ ObstaclePiece3 obstacle_piece_3d(const ConvexPolyhedron3& a, const ConvexPolyhed
   return {std::move(hull->vertices), std::move(hull->normals), std::move(hull->offsets)};
 }
 
+double norm_up_3d(const QPoint3& a) {
+  const double s = std::hypot(to_double(a.x), to_double(a.y), to_double(a.z));
+  if (!std::isfinite(s)) throw std::overflow_error("norm_up: norm exceeds the double range");
+  return sqrt_up(dot3(a, a), s);
+}
+
+namespace {
+
+// The largest double <= |a| (exact), for an upper bound of c / |a|.
+double norm_down_3d(const QPoint3& a) {
+  const double s = std::hypot(to_double(a.x), to_double(a.y), to_double(a.z));
+  if (!std::isfinite(s)) throw std::overflow_error("norm_down: norm exceeds the double range");
+  return sqrt_down(dot3(a, a), s);
+}
+
+// The depth of the origin in a piece that contains it strictly (every c_k > 0): the distance to
+// the nearest facet plane, min_k c_k / |a_k|, rounded up (so that depth <= tol proves that the
+// origin is not strictly inside the relaxed piece: c_k <= tol |a_k| <= tol |a_k|_up for some k).
+double depth_up(const ObstaclePiece3& piece) {
+  double depth = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k < piece.normals.size(); ++k) {
+    const double down = norm_down_3d(piece.normals[k]);  // >= 1: a non-zero integer normal
+    depth = std::min(depth, to_double_up(piece.offsets[k] / to_rational(down)));
+  }
+  return depth;
+}
+
+// A piece whose normals are the six +-e_a (boxes and their differences): per axis the facet
+// indices of -e_a (lo_k) and +e_a (hi_k).
+struct AxisBox {
+  std::array<int, 3> lo_k{}, hi_k{};
+};
+std::optional<AxisBox> axis_box(const ObstaclePiece3& p) {
+  if (p.normals.size() != 6) return std::nullopt;
+  AxisBox b;
+  std::array<bool, 6> seen{};
+  for (std::size_t k = 0; k < 6; ++k) {
+    const QPoint3& n = p.normals[k];
+    const Q* c[3] = {&n.x, &n.y, &n.z};
+    int axis = -1;
+    for (int a = 0; a < 3; ++a) {
+      if (sgn(*c[a]) == 0) continue;
+      if (axis >= 0) return std::nullopt;
+      axis = a;
+    }
+    if (axis < 0 || abs(*c[axis]) != 1) return std::nullopt;
+    const bool up = sgn(*c[axis]) > 0;
+    const int slot = axis + (up ? 3 : 0);
+    if (seen[slot]) return std::nullopt;
+    seen[slot] = true;
+    (up ? b.hi_k : b.lo_k)[axis] = static_cast<int>(k);
+  }
+  return b;
+}
+
+// A point strictly inside {x : a_k.x < c_k}, or nullopt when that open set is empty. First the
+// centroid of the unrelaxed vertices (inside unless the piece is thin for the tolerance); else
+// the exact simplex on the homogenised system a_k.y - c_k t <= -1, t >= 1 (strictly feasible
+// (x, 1) scaled up has a margin of 1; conversely x = y / t has a_k.x < c_k).
+std::optional<QPoint3> interior_point(const ObstaclePiece3& piece, const std::vector<Q>& c) {
+  const std::size_t n = piece.normals.size();
+  QPoint3 mid{Q(0), Q(0), Q(0)};
+  for (const QPoint3& v : piece.vertices) {
+    mid.x += v.x;
+    mid.y += v.y;
+    mid.z += v.z;
+  }
+  const Q count(static_cast<long>(piece.vertices.size()));
+  mid = {mid.x / count, mid.y / count, mid.z / count};
+  bool inside = true;
+  for (std::size_t k = 0; k < n && inside; ++k) inside = dot3(piece.normals[k], mid) < c[k];
+  if (inside) return mid;
+  std::vector<ExactRow> rows(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const QPoint3& a = piece.normals[k];
+    rows[k].entries = {{0, a.x}, {1, a.y}, {2, a.z}, {3, -c[k]}};
+    rows[k].sense = ExactSense::kLessEqual;
+    rows[k].rhs = -1;
+  }
+  std::vector<ExactBounds> bounds(4);
+  bounds[3].lower = Q(1);
+  const std::optional<QVector> y = exact_feasible_point(4, rows, bounds);
+  if (!y) return std::nullopt;
+  const Q& t = (*y)[3];
+  return QPoint3{(*y)[0] / t, (*y)[1] / t, (*y)[2] / t};
+}
+
+bool lex_less(const QPoint3& a, const QPoint3& b) {
+  if (a.x != b.x) return a.x < b.x;
+  if (a.y != b.y) return a.y < b.y;
+  return a.z < b.z;
+}
+
+}  // namespace
+
+std::optional<ObstaclePiece3> relax_obstacle_piece_3d(const ObstaclePiece3& piece, double tol) {
+  if (!(tol >= 0.0) || !std::isfinite(tol)) throw BadInputError("tolerance must be >= 0");
+  if (tol == 0.0) return piece;
+  const Q q_tol = to_rational(tol);
+  const std::size_t n = piece.normals.size();
+  std::vector<Q> c(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    c[k] = piece.offsets[k] - q_tol * to_rational(norm_up_3d(piece.normals[k]));
+  }
+  if (const auto box = axis_box(piece)) {
+    // Boxes (voxels, furniture) stay boxes: |e_a|_up = 1, every facet moves in by tol; empty or
+    // flat when some axis has hi <= lo.
+    std::array<Q, 3> lo, hi;
+    for (int a = 0; a < 3; ++a) {
+      lo[a] = -c[box->lo_k[a]];
+      hi[a] = c[box->hi_k[a]];
+      if (hi[a] <= lo[a]) return std::nullopt;
+    }
+    ObstaclePiece3 out;
+    for (const Q& x : {lo[0], hi[0]})
+      for (const Q& y : {lo[1], hi[1]})
+        for (const Q& z : {lo[2], hi[2]}) out.vertices.push_back({x, y, z});
+    out.normals = piece.normals;
+    out.offsets = std::move(c);
+    return out;
+  }
+  const std::optional<QPoint3> p = interior_point(piece, c);
+  if (!p) return std::nullopt;  // relaxed away: no interior, blocks nothing
+  // The polar dual about p: q_k = a_k / d_k, d_k = c'_k - a_k.p > 0.
+  std::vector<QPoint3> dual(n);
+  std::map<std::array<Q, 3>, std::size_t> constraint_of;
+  for (std::size_t k = 0; k < n; ++k) {
+    const QPoint3& a = piece.normals[k];
+    const Q d = c[k] - dot3(a, *p);
+    dual[k] = {a.x / d, a.y / d, a.z / d};
+    // Distinct primitive normals are never positive multiples of each other: distinct points.
+    constraint_of.emplace(std::array<Q, 3>{dual[k].x, dual[k].y, dual[k].z}, k);
+  }
+  // The relaxed piece is bounded (inside the piece) with p inside: the dual has the origin
+  // strictly inside, so it has volume.
+  const std::optional<ConvexPolyhedron3> hull = convex_hull_3d(dual);
+  if (!hull) throw InternalError("relax_obstacle_piece_3d: the polar dual has no volume");
+  std::vector<char> facet(n, 0);
+  for (const QPoint3& v : hull->vertices) {
+    const auto it = constraint_of.find({v.x, v.y, v.z});
+    if (it == constraint_of.end()) throw InternalError("relax_obstacle_piece_3d: a foreign vertex");
+    facet[it->second] = 1;
+  }
+  ObstaclePiece3 out;
+  for (std::size_t f = 0; f < hull->normals.size(); ++f) {
+    const QPoint3& m = hull->normals[f];
+    const Q& e = hull->offsets[f];
+    if (sgn(e) <= 0) throw InternalError("relax_obstacle_piece_3d: the dual misses its centre");
+    out.vertices.push_back({p->x + m.x / e, p->y + m.y / e, p->z + m.z / e});
+  }
+  std::sort(out.vertices.begin(), out.vertices.end(), lex_less);
+  for (std::size_t k = 0; k < n; ++k) {
+    if (!facet[k]) continue;
+    out.normals.push_back(piece.normals[k]);
+    out.offsets.push_back(std::move(c[k]));
+  }
+  return out;
+}
+
 PairSpace3 build_pair_space_3d(int i, int j, const std::vector<ConvexPolyhedron3>& pieces_i,
-                               const std::vector<ConvexPolyhedron3>& pieces_j) {
+                               const std::vector<ConvexPolyhedron3>& pieces_j, double tol) {
+  if (!(tol >= 0.0) || !std::isfinite(tol)) throw BadInputError("tolerance must be >= 0");
   PairSpace3 out;
   out.i = i;
   out.j = j;
   out.pieces_i = static_cast<int>(pieces_i.size());
   out.pieces_j = static_cast<int>(pieces_j.size());
+  out.tolerance = tol;
   out.obstacle.reserve(pieces_i.size() * pieces_j.size());
+  auto inside = [](const ObstaclePiece3& piece) {
+    // The origin (x = 0: the initial placement) strictly inside: a_k . 0 = 0 < c_k for all k.
+    return std::all_of(piece.offsets.begin(), piece.offsets.end(),
+                       [](const Q& c) { return sgn(c) > 0; });
+  };
   for (const ConvexPolyhedron3& a : pieces_j) {
     for (const ConvexPolyhedron3& b : pieces_i) {
-      out.obstacle.push_back(obstacle_piece_3d(a, b));
-      const ObstaclePiece3& piece = out.obstacle.back();
-      // The origin (x = 0: the initial placement) strictly inside: a_k . 0 = 0 < c_k for all k.
-      const bool inside = std::all_of(piece.offsets.begin(), piece.offsets.end(),
-                                      [](const Q& c) { return sgn(c) > 0; });
-      if (!inside) continue;
-      out.overlapping = true;
-      // Depth: the distance from the origin to the nearest facet plane, min c_k / |a_k|.
-      double depth = std::numeric_limits<double>::infinity();
-      for (std::size_t k = 0; k < piece.normals.size(); ++k) {
-        const QPoint3& n = piece.normals[k];
-        const double norm = std::hypot(to_double(n.x), to_double(n.y), to_double(n.z));
-        depth = std::min(depth, to_double(piece.offsets[k]) / norm);
+      ObstaclePiece3 piece = obstacle_piece_3d(a, b);
+      // The depth is that of the unrelaxed piece, reported in units.
+      if (inside(piece)) out.overlap_depth = std::max(out.overlap_depth, depth_up(piece));
+      if (tol > 0.0) {
+        std::optional<ObstaclePiece3> relaxed = relax_obstacle_piece_3d(piece, tol);
+        if (!relaxed) continue;  // no interior left: blocks nothing
+        piece = std::move(*relaxed);
       }
-      out.overlap_depth = std::max(out.overlap_depth, depth);
+      out.overlapping = out.overlapping || inside(piece);
+      out.obstacle.push_back(std::move(piece));
     }
   }
   return out;
@@ -139,7 +312,8 @@ void throw_if_overlapping_3d(const Assembly& a, const std::vector<PairSpace3>& p
   std::ostringstream overlaps;
   int n_overlap = 0;
   for (const PairSpace3& pr : pairs) {
-    if (!pr.overlapping || pr.overlap_depth <= tolerance) continue;
+    // Exact: the origin strictly inside a relaxed piece (overlap_depth > tolerance then).
+    if (!pr.overlapping) continue;
     if (n_overlap++ < 10) {
       overlaps << (n_overlap > 1 ? "; " : "") << '"' << a.parts[pr.i].name << "\" and \""
                << a.parts[pr.j].name << "\" by " << pr.overlap_depth << ' ' << a.units;
@@ -161,7 +335,7 @@ void check_assembly_3d(const Assembly& a) {
   const int k = static_cast<int>(a.parts.size());
   for (int i = 0; i < k; ++i) {
     for (int j = i + 1; j < k; ++j)
-      pairs.push_back(build_pair_space_3d(i, j, pieces[i], pieces[j]));
+      pairs.push_back(build_pair_space_3d(i, j, pieces[i], pieces[j], a.tolerance));
   }
   throw_if_overlapping_3d(a, pairs, a.tolerance);
 }

@@ -1,5 +1,6 @@
 // Independent verification of 3D plans: shares nothing with the search but the obstacle pieces
-// of the pairs (their H-representation) and the exact arithmetic.
+// of the pairs (their H-representation, relaxed by the scene's contact tolerance: parts may
+// overlap by up to the tolerance per pair of convex pieces) and the exact arithmetic.
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -43,7 +44,7 @@ std::vector<const PairSpace3*> moving_pairs(const Scene3& sc, const QueryResult&
   if (!sc.pairs_built) {
     built.reserve(wanted.size());  // no reallocation: the pointers below stay valid
     for (const auto& [i, j] : wanted) {
-      built.push_back(build_pair_space_3d(i, j, sc.pieces[i], sc.pieces[j]));
+      built.push_back(build_pair_space_3d(i, j, sc.pieces[i], sc.pieces[j], sc.tolerance));
     }
     for (const PairSpace3& pr : built) out.push_back(&pr);
   } else {

@@ -4,6 +4,13 @@
 // for ever. A plan found this way proves separability (it is verified exactly, like every plan);
 // running out of placements proves nothing (a diagonal escape or a fractional shift may exist),
 // and the exact search of Chapter 3 runs instead.
+//
+// A contact tolerance is not modelled here: the search moves the unrelaxed boxes. That is sound
+// with a tolerance too, since every relaxed obstacle piece lies inside its unrelaxed one: a
+// motion that avoids the unrelaxed interiors avoids the relaxed ones, and a group beyond the
+// unrelaxed obstacle is beyond the relaxed one. Pairs that overlap within the tolerance at the
+// start are blocked in every direction here, so they stay in one group; plans the tolerance
+// would allow beyond that are left to the exact search.
 #pragma once
 
 #include <functional>

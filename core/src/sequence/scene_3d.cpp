@@ -7,6 +7,7 @@
 #include <optional>
 #include <stdexcept>
 
+#include "exact/rounding.hpp"
 #include "plan/motion.hpp"
 #include "tsep/error.hpp"
 
@@ -53,7 +54,7 @@ void ensure_pair_spaces_3d(const Scene3& sc) {
   sc.pairs.clear();
   for (int i = 0; i < sc.k; ++i) {
     for (int j = i + 1; j < sc.k; ++j) {
-      sc.pairs.push_back(build_pair_space_3d(i, j, sc.pieces[i], sc.pieces[j]));
+      sc.pairs.push_back(build_pair_space_3d(i, j, sc.pieces[i], sc.pieces[j], sc.tolerance));
     }
   }
   sc.pairs_built = true;
@@ -102,10 +103,13 @@ bool open_boxes_meet(const DBox& a, const DBox& b) {
 }
 
 // The overlapping pairs of parts made of boxes, as throw_if_overlapping_3d reports them from the
-// pair spaces (the same depth: the origin's distance to the nearest face of the obstacle box),
-// without building the pair spaces: only parts whose bounding boxes meet are compared.
+// pair spaces (the same depth: the origin's distance to the nearest face of the obstacle box,
+// exact and rounded up; overlapping iff it exceeds the tolerance, exactly, as the origin is then
+// strictly inside the obstacle box relaxed by tol on every face), without building the pair
+// spaces: only parts whose bounding boxes meet are compared.
 void throw_if_boxes_overlap_3d(const Assembly& a, const std::vector<std::vector<DBox>>& boxes,
                                double tolerance) {
+  const Q tol = to_rational(tolerance);
   const int k = static_cast<int>(boxes.size());
   std::vector<DBox> bound(k);
   for (int p = 0; p < k; ++p) {
@@ -122,22 +126,28 @@ void throw_if_boxes_overlap_3d(const Assembly& a, const std::vector<std::vector<
     for (int j = i + 1; j < k; ++j) {
       if (!open_boxes_meet(bound[i], bound[j])) continue;
       double depth = 0.0;
+      bool overlapping = false;
       for (const DBox& bi : boxes[i]) {
         for (const DBox& bj : boxes[j]) {
           if (!open_boxes_meet(bi, bj)) continue;
-          double d = HUGE_VAL;
+          // Differences of doubles are not doubles: the depth in Q.
+          Q d = to_rational(bj[1][0]) - to_rational(bi[0][0]);
           for (int c = 0; c < 3; ++c) {
-            d = std::min({d, bj[1][c] - bi[0][c], bi[1][c] - bj[0][c]});
+            const Q up = to_rational(bj[1][c]) - to_rational(bi[0][c]);
+            const Q down = to_rational(bi[1][c]) - to_rational(bj[0][c]);
+            d = std::min({d, up, down});
           }
-          depth = std::max(depth, d);
+          overlapping = overlapping || d > tol;
+          depth = std::max(depth, to_double_up(d));
         }
       }
-      if (depth > 0.0) {
+      if (overlapping) {
         PairSpace3 pr;
         pr.i = i;
         pr.j = j;
         pr.overlapping = true;
         pr.overlap_depth = depth;
+        pr.tolerance = tolerance;
         report.push_back(std::move(pr));
       }
     }
@@ -149,7 +159,9 @@ void throw_if_boxes_overlap_3d(const Assembly& a, const std::vector<std::vector<
 
 Scene3 build_scene_3d(const Assembly& a, const QueryOptions& opt) {
   const double tol = opt.tolerance >= 0.0 ? opt.tolerance : a.tolerance;
+  if (!(tol >= 0.0) || !std::isfinite(tol)) throw BadInputError("tolerance must be >= 0");
   Scene3 sc;
+  sc.tolerance = tol;
   sc.k = static_cast<int>(a.parts.size());
   sc.fixed.assign(sc.k, 0);
   for (int i = 0; i < sc.k; ++i) sc.fixed[i] = a.parts[i].fixed;
@@ -165,9 +177,11 @@ Scene3 build_scene_3d(const Assembly& a, const QueryOptions& opt) {
   sc.cache = std::make_shared<FloorgraphCache>();
   sc.cache->k = sc.k;
   sc.cache->pairs.resize(static_cast<std::size_t>(sc.k) * (sc.k - 1) / 2);
-  // Overlaps beyond the tolerance are bad input whatever is asked; within it, the queries
-  // cannot run yet. Parts made of boxes are checked box by box, and their pair spaces wait
-  // until a query needs them (the grid search of voxel puzzles does not).
+  // Overlaps beyond the tolerance are bad input whatever is asked; within it, the pieces
+  // relaxed by the tolerance touch or miss each other, and every query runs on them. Parts
+  // made of boxes are checked box by box (with the same exact test), and their pair spaces wait
+  // until a query needs them (the grid search of voxel puzzles does not; it moves the unrelaxed
+  // boxes, whose plans are valid for the relaxed ones too: grid_search_3d.hpp).
   hold_first_if_none_fixed_3d(sc);
   if (const auto boxes = boxes_of(sc)) {
     sc.pairs_built = false;
@@ -175,12 +189,6 @@ Scene3 build_scene_3d(const Assembly& a, const QueryOptions& opt) {
   } else {
     add_pair_spaces_3d(sc);
     throw_if_overlapping_3d(a, sc.pairs, tol);
-  }
-  if (tol > 0.0) {
-    throw UnsupportedError(
-        "a contact tolerance is not available with 3D assemblies yet (the file or --tolerance "
-        "gives " +
-        std::to_string(tol) + "); 3D parts may touch exactly without one");
   }
   return sc;
 }

@@ -35,6 +35,8 @@ struct Scene3 {
   std::vector<int> root;
   std::vector<QPoint3> offset;
   std::shared_ptr<FloorgraphCache> cache;
+  // The contact tolerance every pair space is relaxed by (the query's, else the assembly's).
+  double tolerance = 0.0;
 
   int pair_index(int i, int j) const { return i * k - i * (i + 1) / 2 + (j - i - 1); }
   const PairSpace3& pair(int i, int j) const { return pairs[pair_index(i, j)]; }
@@ -64,9 +66,10 @@ void hold_first_if_none_fixed_3d(Scene3& sc);
 void ensure_pair_spaces_3d(const Scene3& sc);
 
 // Pieces and pair spaces of a normalized 3D assembly (its fixed parts and options.extra_fixed
-// held still). BadInputError for bad geometry (convex_pieces_3d) and for every pair whose
-// interiors overlap initially; UnsupportedError for a contact tolerance (not available in 3D
-// yet: it would change what "not separable" means).
+// held still), with the contact tolerance of the options (>= 0), else the assembly's: every
+// obstacle piece relaxed by it (build_pair_space_3d). BadInputError for bad geometry
+// (convex_pieces_3d) and for every pair that overlaps initially beyond the tolerance (the
+// origin strictly inside a relaxed piece).
 Scene3 build_scene_3d(const Assembly& assembly, const QueryOptions& options);
 
 // The floorgraph of pair (i, j) of the scene: the root pair's (built on first use) translated

@@ -109,6 +109,7 @@ Scene3 group_scene_3d(const Scene3& root, const std::vector<char>& user_fixed,
   Scene3 sc;
   sc.k = static_cast<int>(parts.size());
   sc.cache = root.cache;
+  sc.tolerance = root.tolerance;
   for (int p : parts) {
     sc.fixed.push_back(user_fixed[p]);
     sc.root.push_back(root.root[p]);
@@ -126,7 +127,7 @@ Scene3 group_scene_3d(const Scene3& root, const std::vector<char>& user_fixed,
   }
   // The pair spaces only when a query needs them: the grid search and the verification of its
   // plans do without (a deep tree would otherwise build k^3 / 6 of them). The placement came
-  // from a verified plan: no pair overlaps.
+  // from a verified plan: no pair overlaps beyond the tolerance.
   hold_first_if_none_fixed_3d(sc);
   sc.pairs_built = false;
   return sc;
