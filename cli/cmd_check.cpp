@@ -10,6 +10,7 @@
 #include <csignal>
 #include <cstdint>
 #include <cstdio>
+#include <sstream>
 #include <string>
 #include <system_error>
 #include <utility>
@@ -59,6 +60,21 @@ const CLI::Validator kFiniteNonNegative(
     },
     "");  // the option's type name says it (SECONDS, T): no second label in --help
 
+// --deflection: a finite number > 0.
+const CLI::Validator kFinitePositive(
+    [](std::string& text) -> std::string {
+      const char* begin = text.data() + (!text.empty() && text[0] == '+' ? 1 : 0);
+      const char* end = text.data() + text.size();
+      double v = 0.0;
+      const auto res = std::from_chars(begin, end, v);
+      if (begin == end || res.ec != std::errc() || res.ptr != end || !std::isfinite(v) ||
+          !(v > 0.0)) {
+        return "must be a finite number > 0 (got " + text + ")";
+      }
+      return std::string();
+    },
+    "");
+
 // --problem, --solution: a whole number >= 0 that fits the C ABI's int32_t.
 const CLI::Validator kIndex(
     [](std::string& text) -> std::string {
@@ -95,6 +111,19 @@ std::string vector_text(const std::vector<double>& v) {
     s += number(v[i]);
   }
   return s + ")";
+}
+
+// Four significant digits: a measured or derived figure, not a value of the plan.
+std::string short_number(double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.4g", v);
+  return buf;
+}
+
+std::string secs(double seconds) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.2f s", seconds);
+  return buf;
 }
 
 std::string ms(double seconds) {
@@ -547,16 +576,40 @@ bool write_file(const char* option, const std::string& path, const std::string& 
   return ok;
 }
 
+// The first lines of the report on a STEP or BREP file: what was read, at which tessellation
+// and tolerance, and the time of each phase before the query.
+std::string cad_report(const tsep_assembly* assembly, int32_t file_format) {
+  tsep_cad_info info{};
+  info.struct_size = sizeof info;
+  check(tsep_assembly_cad_info(&info, assembly));
+  int32_t parts = 0;
+  check(tsep_assembly_part_count(&parts, assembly));
+  const std::string units = fetch_text([&](size_t* length, char* buffer, size_t capacity) {
+    return tsep_assembly_file_units(length, buffer, capacity, assembly);
+  });
+  std::ostringstream o;
+  o << (file_format == TSEP_FILE_FORMAT_STEP ? "STEP" : "BREP") << " file: " << parts
+    << (parts == 1 ? " part" : " parts")
+    << (info.rigid_subassemblies != 0 ? " (top-level sub-assemblies rigid)" : "");
+  if (!units.empty() && units != "mm") o << ", file units " << units << " (converted to mm)";
+  o << "\n"
+    << "tessellation: deflection " << short_number(info.deflection) << " mm; contact tolerance "
+    << short_number(info.tolerance) << " mm (read " << secs(info.seconds_read) << ", tessellate "
+    << secs(info.seconds_tessellate) << ", overlap check " << secs(info.seconds_overlaps) << ")\n";
+  return o.str();
+}
+
 }  // namespace
 
 CLI::App* setup_check(CLI::App& app, CheckCommandOptions& options) {
   CLI::App* cmd = app.add_subcommand(
       "check",
-      "Decide whether the parts of an assembly (tsep-assembly JSON or a voxel puzzle) can be "
-      "separated");
+      "Decide whether the parts of an assembly (tsep-assembly JSON, STEP, BREP or a voxel "
+      "puzzle) can be separated");
   // No ExistingFile check: a missing file is exit 66 (no input), not a usage error.
   cmd->add_option("FILE", options.file,
-                  "tsep-assembly JSON file, BurrTools .xmpuzzle or DESIA .puz voxel puzzle")
+                  "tsep-assembly JSON file, STEP (.step/.stp) or OpenCASCADE BREP file, BurrTools "
+                  ".xmpuzzle or DESIA .puz voxel puzzle (chosen by content)")
       ->required()
       ->type_name("FILE");
   std::vector<std::string> names;
@@ -652,6 +705,23 @@ CLI::App* setup_check(CLI::App& app, CheckCommandOptions& options) {
   cmd->add_flag("--no-grid-search", options.no_grid_search,
                 "Sequence search on 3D integer boxes (voxel puzzles): the exact search only, "
                 "without the search over unit axis moves of groups first (for comparison)");
+  cmd->add_option_function<double>(
+         "--deflection",
+         [&options](double d) {
+           options.deflection = d;
+           options.has_deflection = true;
+         },
+         "STEP/BREP: linear deflection of the tessellation in mm, > 0 (default: 0.001 x the "
+         "model's diagonal, within [0.001, 1] mm); the contact tolerance is twice it plus 2^-9 mm")
+      ->check(kFinitePositive)
+      ->type_name("MM");
+  cmd->add_flag("--rigid-subassemblies", options.rigid_subassemblies,
+                "STEP: every top-level sub-assembly is one rigid part (default: every solid is a "
+                "part)");
+  cmd->add_option("--explode", options.explode,
+                  "STEP/BREP: also write the assembly as STEP with every part moved where the "
+                  "plan takes it (disassemble: the whole tree), an exploded view")
+      ->type_name("OUT.step");
   cmd->add_option("--max-groups", options.max_groups,
                   "At most N groups move in any plan step, each with its own translation "
                   "(sequence, disassemble, expand, oneshot; 1: one group at a time)")
@@ -668,6 +738,8 @@ int run_check(const CheckCommandOptions& options) {
     check(tsep_load_options_init(&load, sizeof load));
     load.problem = options.problem;
     load.solution = options.solution;
+    load.deflection = options.deflection;
+    load.rigid_subassemblies = options.rigid_subassemblies ? 1 : 0;
     tsep_assembly* raw_assembly = nullptr;
     check(tsep_assembly_load_file_v2(&raw_assembly, context.get(), options.file.c_str(), &load));
     AssemblyPtr assembly(raw_assembly);
@@ -682,6 +754,17 @@ int run_check(const CheckCommandOptions& options) {
                          (format == TSEP_FILE_FORMAT_DESIA ? " is a DESIA .puz grid"
                                                            : " is a tsep-assembly document")};
       }
+    }
+    int32_t file_format = TSEP_FILE_FORMAT_NONE;
+    check(tsep_assembly_file_format(&file_format, assembly.get()));
+    const bool cad = file_format == TSEP_FILE_FORMAT_STEP || file_format == TSEP_FILE_FORMAT_BREP;
+    // The CAD options mean nothing for other files; a user who gave one should learn that.
+    if (!cad &&
+        (options.has_deflection || options.rigid_subassemblies || !options.explode.empty())) {
+      throw UsageError{
+          "--deflection, --rigid-subassemblies and --explode apply to STEP and BREP "
+          "files only; " +
+          options.file + " is not one"};
     }
     // Refused before the query runs, which may take long.
     int32_t dimension = 0;
@@ -764,14 +847,24 @@ int run_check(const CheckCommandOptions& options) {
     // With --target, disassemble asks for the sequence that frees the target.
     const std::string asked =
         options.has_target && options.query == "disassemble" ? "sequence" : options.query;
-    const std::string out =
-        options.json ? document
-        : asked == "disassemble"
+    const std::string report =
+        asked == "disassemble"
             ? disassembly_report(result.get(), part_names(assembly.get()), options.max_groups)
             : human_report(result.get(), part_names(assembly.get()), asked, options);
+    const std::string out =
+        options.json ? document : (cad ? cad_report(assembly.get(), file_format) : "") + report;
     // The files first: when one fails, stdout is still empty, as after any other error.
     if (!options.plan_out.empty() && !write_file("--plan-out", options.plan_out, document)) {
       return kNoInput;
+    }
+    if (!options.explode.empty()) {
+      const int32_t written =
+          tsep_result_write_exploded_step(result.get(), options.explode.c_str());
+      if (written == TSEP_ERROR_IO) {
+        print_error("--explode: " + std::string(tsep_last_error_message()));
+        return kNoInput;
+      }
+      check(written);
     }
     if (!options.svg.empty()) {
       const std::string svg = fetch_text([&](size_t* length, char* buffer, size_t capacity) {

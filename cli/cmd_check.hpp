@@ -36,6 +36,11 @@ struct CheckCommandOptions {
   int32_t solution = 0;
   bool has_problem = false;
   bool has_solution = false;
+  // STEP and BREP files (docs/step.md): tessellation, parts, exploded output.
+  double deflection = 0.0;  // mm; 0: derived from the model size
+  bool has_deflection = false;
+  bool rigid_subassemblies = false;
+  std::string explode;  // write the exploded STEP file here
 };
 
 // Registers the subcommand on app; the parsed values land in options.

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "capi_internal.hpp"
+#include "tsep/cad.hpp"
 #include "tsep/error.hpp"
 
 namespace {
@@ -37,6 +38,10 @@ int32_t file_format_code(tsep::FileFormat format) {
       return TSEP_FILE_FORMAT_BURRTOOLS;
     case tsep::FileFormat::kDesia:
       return TSEP_FILE_FORMAT_DESIA;
+    case tsep::FileFormat::kStep:
+      return TSEP_FILE_FORMAT_STEP;
+    case tsep::FileFormat::kBrep:
+      return TSEP_FILE_FORMAT_BREP;
     case tsep::FileFormat::kTsepAssembly:
       break;
   }
@@ -106,6 +111,8 @@ int32_t tsep_load_options_init(tsep_load_options* options, size_t struct_size) {
     defaults.struct_size = struct_size;
     defaults.problem = 0;
     defaults.solution = 0;
+    defaults.deflection = 0.0;
+    defaults.rigid_subassemblies = 0;
     std::memcpy(options, &defaults, std::min(struct_size, sizeof(tsep_load_options)));
     return TSEP_OK;
   });
@@ -133,6 +140,16 @@ int32_t tsep_assembly_load_file_v2(tsep_assembly** out, tsep_context* context, c
       require(options->solution >= 0, kFn, "options->solution is negative");
       read.problem = options->problem;
       read.solution = options->solution;
+      // Fields of 0.2, read when the caller's struct has them.
+      if (options->struct_size >= TSEP_FIELD_END(tsep_load_options, deflection)) {
+        require(std::isfinite(options->deflection), kFn, "options->deflection is not finite");
+        read.deflection = options->deflection;
+      }
+      if (options->struct_size >= TSEP_FIELD_END(tsep_load_options, rigid_subassemblies)) {
+        require(options->rigid_subassemblies == 0 || options->rigid_subassemblies == 1, kFn,
+                "options->rigid_subassemblies is neither 0 nor 1");
+        read.rigid_subassemblies = options->rigid_subassemblies == 1;
+      }
     }
     return load_file(out, context, path, read);
   });
@@ -298,6 +315,69 @@ int32_t tsep_assembly_part_name(size_t* length, char* buffer, size_t capacity,
     const auto& parts = assembly->assembly.parts;
     require(i >= 0 && static_cast<size_t>(i) < parts.size(), kFn, "i is outside [0, part count)");
     return tsep::capi::copy_text(length, buffer, capacity, parts[static_cast<size_t>(i)].name, kFn);
+  });
+}
+
+int32_t tsep_cad_support(int32_t* available, size_t* length, char* buffer, size_t capacity) {
+  return guard([&] {
+    constexpr const char* kFn = "tsep_cad_support";
+    require(available != nullptr, kFn, "available is NULL");
+    require(length != nullptr, kFn, "length is NULL");
+    bool ok = false;
+    const std::string text = tsep::cad_adapter_status(&ok);
+    *available = ok ? 1 : 0;
+    return tsep::capi::copy_text(length, buffer, capacity, text, kFn);
+  });
+}
+
+int32_t tsep_assembly_cad_info(tsep_cad_info* out, const tsep_assembly* assembly) {
+  return guard([&] {
+    constexpr const char* kFn = "tsep_assembly_cad_info";
+    require(out != nullptr, kFn, "out is NULL");
+    require(assembly != nullptr, kFn, "assembly is NULL");
+    if (out->struct_size < TSEP_FIELD_END(tsep_cad_info, struct_size)) {
+      return fail(TSEP_ERROR_STRUCT_SIZE, std::string(kFn) + ": out->struct_size is " +
+                                              std::to_string(out->struct_size) +
+                                              "; set it to sizeof(tsep_cad_info)");
+    }
+    const auto& cad = assembly->assembly.cad;
+    require(cad.has_value(), kFn, "the assembly was not read from a STEP or BREP file");
+    tsep_cad_info info{};
+    info.struct_size = out->struct_size;
+    info.deflection = cad->deflection;
+    info.angular_deflection = cad->angular_deflection;
+    info.tolerance = assembly->assembly.tolerance;
+    info.rigid_subassemblies = cad->rigid_subassemblies ? 1 : 0;
+    info.seconds_read = cad->seconds_read;
+    info.seconds_tessellate = cad->seconds_tessellate;
+    info.seconds_overlaps = cad->seconds_overlaps;
+    std::memcpy(out, &info, std::min(out->struct_size, sizeof info));
+    return TSEP_OK;
+  });
+}
+
+int32_t tsep_assembly_file_units(size_t* length, char* buffer, size_t capacity,
+                                 const tsep_assembly* assembly) {
+  return guard([&] {
+    constexpr const char* kFn = "tsep_assembly_file_units";
+    require(length != nullptr, kFn, "length is NULL");
+    require(assembly != nullptr, kFn, "assembly is NULL");
+    const auto& cad = assembly->assembly.cad;
+    return tsep::capi::copy_text(length, buffer, capacity, cad ? cad->file_units : "", kFn);
+  });
+}
+
+int32_t tsep_assembly_part_path(size_t* length, char* buffer, size_t capacity,
+                                const tsep_assembly* assembly, int32_t i) {
+  return guard([&] {
+    constexpr const char* kFn = "tsep_assembly_part_path";
+    require(length != nullptr, kFn, "length is NULL");
+    require(assembly != nullptr, kFn, "assembly is NULL");
+    const auto& a = assembly->assembly;
+    require(i >= 0 && static_cast<size_t>(i) < a.parts.size(), kFn, "i is outside [0, part count)");
+    const auto k = static_cast<size_t>(i);
+    const std::string& text = a.cad && k < a.cad->paths.size() ? a.cad->paths[k] : a.parts[k].name;
+    return tsep::capi::copy_text(length, buffer, capacity, text, kFn);
   });
 }
 

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "capi_internal.hpp"
+#include "tsep/cad.hpp"
 
 namespace {
 
@@ -622,6 +623,22 @@ int32_t tsep_result_svg(size_t* length, char* buffer, size_t capacity, const tse
     }
     const std::string svg = tsep::plan_svg_2d(result->assembly, result->result);
     return tsep::capi::copy_text(length, buffer, capacity, svg, kFn);
+  });
+}
+
+int32_t tsep_result_write_exploded_step(const tsep_result* result, const char* path) {
+  return guard([&] {
+    constexpr const char* kFn = "tsep_result_write_exploded_step";
+    require(result != nullptr, kFn, "result is NULL");
+    require(path != nullptr, kFn, "path is NULL");
+    if (!result->assembly.cad) {
+      return fail(TSEP_ERROR_UNSUPPORTED, std::string(kFn) +
+                                              ": the assembly was not read from a STEP or BREP "
+                                              "file, so there is no CAD model to write");
+    }
+    const std::vector<tsep::Vec3> offsets = tsep::plan_offsets(result->result, result->part_count);
+    tsep::write_exploded_cad(result->assembly, offsets, path);
+    return TSEP_OK;
   });
 }
 

@@ -6,6 +6,12 @@ target_link_libraries(tsep_capi_tests PRIVATE tsep::tsep GTest::gtest_main Threa
 target_compile_definitions(tsep_capi_tests PRIVATE
   TSEP_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples"
   TSEP_PUZZLES_DIR="${PROJECT_SOURCE_DIR}/tests/data/puzzles")
+if(TSEP_BUILD_OCCT)
+  # STEP and BREP through libtsep_occt, loaded by libtsep at run time (docs/step.md).
+  target_compile_definitions(tsep_capi_tests PRIVATE
+    TSEP_CAD_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data/cad")
+  add_dependencies(tsep_capi_tests tsep_occt)
+endif()
 tsep_set_warnings(tsep_capi_tests)
 gtest_discover_tests(tsep_capi_tests TEST_PREFIX "capi." DISCOVERY_TIMEOUT 60)
 

@@ -2448,3 +2448,99 @@ TEST(AssemblyLoadOptions, OtherFormatsHaveOneConfiguration) {
 }
 
 }  // namespace
+
+// ---- STEP and BREP files through libtsep_occt (docs/step.md) ------------------------------
+
+#ifdef TSEP_CAD_DATA_DIR
+TEST(CadFiles, As1ThroughTheAdapter) {
+  int32_t available = -1;
+  size_t length = 0;
+  ASSERT_EQ(tsep_cad_support(&available, &length, nullptr, 0), TSEP_OK);
+  std::string text(length, '\0');
+  ASSERT_EQ(tsep_cad_support(&available, &length, text.data(), length + 1), TSEP_OK);
+  ASSERT_EQ(available, 1) << text;
+  EXPECT_EQ(text.rfind("OpenCASCADE ", 0), 0U) << text;
+
+  ContextPtr context = make_context();
+  tsep_load_options options = load_options(0, 0);
+  EXPECT_EQ(options.deflection, 0.0);
+  EXPECT_EQ(options.rigid_subassemblies, 0);
+  const std::string path = std::string(TSEP_CAD_DATA_DIR) + "/as1-tu-203.stp";
+  AssemblyPtr a = load_v2(context.get(), path, &options);
+  ASSERT_TRUE(a);
+  EXPECT_EQ(file_format_of(a.get()), TSEP_FILE_FORMAT_STEP);
+  int32_t parts = 0, dimension = 0;
+  ASSERT_EQ(tsep_assembly_part_count(&parts, a.get()), TSEP_OK);
+  ASSERT_EQ(tsep_assembly_dimension(&dimension, a.get()), TSEP_OK);
+  EXPECT_EQ(parts, 18);
+  EXPECT_EQ(dimension, 3);
+  tsep_cad_info info{};
+  info.struct_size = sizeof info;
+  ASSERT_EQ(tsep_assembly_cad_info(&info, a.get()), TSEP_OK) << tsep_last_error_message();
+  EXPECT_GT(info.deflection, 0.0);
+  EXPECT_EQ(info.tolerance, 2.0 * info.deflection + std::ldexp(1.0, -9));
+  EXPECT_EQ(info.rigid_subassemblies, 0);
+  // Every part has an instance path through the tree; its last component ends the name.
+  for (int32_t i = 0; i < parts; ++i) {
+    ASSERT_EQ(tsep_assembly_part_path(&length, nullptr, 0, a.get(), i), TSEP_OK);
+    std::string p(length, '\0');
+    ASSERT_EQ(tsep_assembly_part_path(&length, p.data(), length + 1, a.get(), i), TSEP_OK);
+    EXPECT_NE(p.find('/'), std::string::npos) << p;
+  }
+  ASSERT_EQ(tsep_assembly_file_units(&length, nullptr, 0, a.get()), TSEP_OK);
+  std::string units(length, '\0');
+  ASSERT_EQ(tsep_assembly_file_units(&length, units.data(), length + 1, a.get()), TSEP_OK);
+  EXPECT_EQ(units, "mm");
+
+  // Rigid sub-assemblies: fewer parts, and the flag is reported.
+  options.rigid_subassemblies = 1;
+  AssemblyPtr rigid = load_v2(context.get(), path, &options);
+  ASSERT_TRUE(rigid);
+  int32_t rigid_parts = 0;
+  ASSERT_EQ(tsep_assembly_part_count(&rigid_parts, rigid.get()), TSEP_OK);
+  EXPECT_LT(rigid_parts, parts);
+  ASSERT_EQ(tsep_assembly_cad_info(&info, rigid.get()), TSEP_OK);
+  EXPECT_EQ(info.rigid_subassemblies, 1);
+
+  // Misuse.
+  tsep_assembly* raw = nullptr;
+  options.rigid_subassemblies = 2;
+  EXPECT_INVALID(tsep_assembly_load_file_v2(&raw, context.get(), path.c_str(), &options));
+  options.rigid_subassemblies = 0;
+  options.deflection = std::nan("");
+  EXPECT_INVALID(tsep_assembly_load_file_v2(&raw, context.get(), path.c_str(), &options));
+  info.struct_size = 1;
+  EXPECT_EQ(tsep_assembly_cad_info(&info, a.get()), TSEP_ERROR_STRUCT_SIZE);
+}
+
+TEST(CadFiles, OverlapsAreBadInputAndOtherAssembliesHaveNoCadModel) {
+  ContextPtr context = make_context();
+  tsep_assembly* raw = nullptr;
+  const std::string motor = std::string(TSEP_CAD_DATA_DIR) + "/Motor-c.brep";
+  EXPECT_EQ(tsep_assembly_load_file(&raw, context.get(), motor.c_str()), TSEP_ERROR_BAD_INPUT);
+  EXPECT_EQ(raw, nullptr);
+  const std::string message = tsep_last_error_message();
+  EXPECT_NE(message.find("\"solid5\" and \"solid14\""), std::string::npos) << message;
+
+  const std::string json = std::string(TSEP_EXAMPLES_DIR) + "/2d/block_on_table.json";
+  AssemblyPtr a = load_v2(context.get(), json, nullptr);
+  tsep_cad_info info{};
+  info.struct_size = sizeof info;
+  EXPECT_INVALID(tsep_assembly_cad_info(&info, a.get()));
+  size_t length = 0;
+  ASSERT_EQ(tsep_assembly_part_path(&length, nullptr, 0, a.get(), 0), TSEP_OK);
+  std::string p(length, '\0');
+  ASSERT_EQ(tsep_assembly_part_path(&length, p.data(), length + 1, a.get(), 0), TSEP_OK);
+  EXPECT_EQ(p, "table");
+  tsep_query_options q;
+  ASSERT_EQ(tsep_query_options_init(&q, sizeof q), TSEP_OK);
+  q.query = TSEP_QUERY_SINGLE;
+  tsep_result* r = nullptr;
+  ASSERT_EQ(tsep_assembly_check(&r, a.get(), &q), TSEP_OK) << tsep_last_error_message();
+  QueryResultPtr result(r);
+  EXPECT_EQ(tsep_result_write_exploded_step(result.get(), "/tmp/never.step"),
+            TSEP_ERROR_UNSUPPORTED);
+  EXPECT_INVALID(tsep_result_write_exploded_step(nullptr, "/tmp/never.step"));
+  EXPECT_INVALID(tsep_result_write_exploded_step(result.get(), nullptr));
+}
+#endif

@@ -315,10 +315,26 @@ foreach(entry IN LISTS _bad_assemblies)
               --query ${query} --json)
   endforeach()
 endforeach()
-# A STEP file is recognised by its content and refused as not available yet (exit 64).
-add_test(NAME cli.check.step_not_yet
-  COMMAND ${_driver} error ${_tsep} 64 "STEP input is not available yet" check
-          "${_data}/step_header.stp" --query single)
+# A STEP file is recognised by its content: a malformed one is bad input from the adapter, and
+# without the adapter it is refused as not available (exit 64).
+if(TSEP_BUILD_OCCT)
+  add_test(NAME cli.check.step_malformed
+    COMMAND ${_driver} error ${_tsep} 65 "step_header.stp" check
+            "${_data}/step_header.stp" --query single)
+  # STEP and BREP files made at test time with OpenCASCADE (tests/occt/make_cad_fixture.cpp).
+  set(_step_driver "${Python3_EXECUTABLE}" -B "${CMAKE_CURRENT_SOURCE_DIR}/step_test.py")
+  foreach(mode IN ITEMS peg_through_plate rivet overlap inches explode brep no_adapter)
+    add_test(NAME cli.step.${mode}
+      COMMAND ${_step_driver} ${mode} ${_tsep} $<TARGET_FILE:tsep_make_cad_fixture>)
+  endforeach()
+  add_test(NAME cli.step.motor
+    COMMAND ${_step_driver} motor ${_tsep} $<TARGET_FILE:tsep_make_cad_fixture>
+            "${PROJECT_SOURCE_DIR}/tests/data/cad")
+else()
+  add_test(NAME cli.check.step_without_adapter
+    COMMAND ${_driver} error ${_tsep} 64 "needs the OpenCASCADE adapter" check
+            "${_data}/step_header.stp" --query single)
+endif()
 # Voxel puzzles are recognised by content too (docs/puzzles.md); reading errors come before any
 # query: a BurrTools file without a stored solution is bad input, a non-cube grid not available.
 set(_puzzles "${PROJECT_SOURCE_DIR}/tests/data/puzzles")

@@ -149,7 +149,9 @@ bool expect_relaxation_matches(const ObstaclePiece3& piece, double tol, const st
   for (std::size_t k = 0; k < r->normals.size(); ++k) {
     const auto it = std::find_if(b.rows.begin(), b.rows.end(),
                                  [&](const auto& row) { return row.first == key(r->normals[k]); });
-    if (it != b.rows.end()) EXPECT_EQ(r->offsets[k], it->second) << what;
+    if (it != b.rows.end()) {
+      EXPECT_EQ(r->offsets[k], it->second) << what;
+    }
   }
   // The normals keep the piece's order (a subsequence).
   std::size_t at = 0;

@@ -26,3 +26,8 @@ gtest_discover_tests(tsep_occt_plugin_tests TEST_PREFIX "occt." DISCOVERY_TIMEOU
 add_test(NAME occt.exported_symbols
   COMMAND "${CMAKE_COMMAND}" -DLIBRARY=$<TARGET_FILE:tsep_occt>
           -P "${CMAKE_CURRENT_SOURCE_DIR}/check_occt_exports.cmake")
+
+# The fixtures as files, for the command-line tests (tests/cli).
+add_executable(tsep_make_cad_fixture make_cad_fixture.cpp cad_fixtures.cpp)
+target_link_libraries(tsep_make_cad_fixture PRIVATE tsep_occt_objects)
+tsep_set_warnings(tsep_make_cad_fixture)

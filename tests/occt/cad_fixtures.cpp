@@ -2,6 +2,7 @@
 #include "cad_fixtures.hpp"
 
 #include <BRepAlgoAPI_Cut.hxx>
+#include <BRepAlgoAPI_Fuse.hxx>
 #include <BRepBuilderAPI_MakeSolid.hxx>
 #include <BRepBuilderAPI_Sewing.hxx>
 #include <BRepPrimAPI_MakeBox.hxx>
@@ -118,6 +119,19 @@ void write_peg_through_plate(const std::string& path) {
   const TDF_Label peg = b.part("peg", cylinder(20, 20, 4, -10, 15));
   b.place(top, plate, gp_Trsf(), "plate");
   b.place(top, peg, gp_Trsf(), "peg");
+  b.write(path);
+}
+
+void write_rivet_in_plate(const std::string& path) {
+  StepBuilder b;
+  const TDF_Label top = b.assembly("RivetInPlate");
+  const TDF_Label plate = b.part("plate", cut(box(0, 0, 0, 40, 40, 5), cylinder(20, 20, 4, -1, 6)));
+  // Shaft r=4 through the hole (z -2..7), heads r=7 below and above the plate, touching it.
+  TopoDS_Shape rivet = BRepAlgoAPI_Fuse(cylinder(20, 20, 4, -2, 7), cylinder(20, 20, 7, -2, 0));
+  rivet = BRepAlgoAPI_Fuse(rivet, cylinder(20, 20, 7, 5, 7));
+  const TDF_Label r = b.part("rivet", rivet);
+  b.place(top, plate, gp_Trsf(), "plate");
+  b.place(top, r, gp_Trsf(), "rivet");
   b.write(path);
 }
 

@@ -178,6 +178,12 @@ typedef struct tsep_load_options {
   size_t struct_size; /* the caller's sizeof(tsep_load_options), set by tsep_load_options_init */
   int32_t problem;    /* BurrTools problem, from 0 in file order (default 0) */
   int32_t solution;   /* stored solution of that problem, from 0 in file order (default 0) */
+  /* STEP and BREP files (added in 0.2; docs/step.md): the linear deflection of the
+   * tessellation in mm, finite; <= 0 (the default 0): derived from the model size. */
+  double deflection;
+  /* 1: every top-level sub-assembly instance of a STEP file is one rigid part; 0 (default):
+   * every solid is a part. */
+  int32_t rigid_subassemblies;
 } tsep_load_options;
 
 /* Fills *options with the defaults, as far as struct_size (the caller's sizeof) reaches; see
@@ -197,6 +203,8 @@ TSEP_API int32_t tsep_assembly_load_file_v2(tsep_assembly** out, tsep_context* c
 #define TSEP_FILE_FORMAT_TSEP_ASSEMBLY 1 /* a tsep-assembly JSON document (file or text) */
 #define TSEP_FILE_FORMAT_BURRTOOLS 2     /* a BurrTools puzzle (.xmpuzzle, gzip or plain XML) */
 #define TSEP_FILE_FORMAT_DESIA 3         /* a DESIA .puz voxel grid */
+#define TSEP_FILE_FORMAT_STEP 4          /* a STEP file (ISO 10303-21), added in 0.2 */
+#define TSEP_FILE_FORMAT_BREP 5          /* an OpenCASCADE BREP file, added in 0.2 */
 
 /* The TSEP_FILE_FORMAT_* the assembly was read from (chosen by content, not by suffix). Added in
  * 0.2. */
@@ -237,6 +245,42 @@ TSEP_API int32_t tsep_assembly_part_name(size_t* length, char* buffer, size_t ca
 /* Index of the part with that name in *out, or -1 when there is none (not an error). */
 TSEP_API int32_t tsep_assembly_find_part(int32_t* out, const tsep_assembly* assembly,
                                          const char* name);
+
+/* ---- CAD files: STEP and BREP (added in 0.2; docs/step.md) ----------------------------- */
+
+/* STEP and BREP files are read by libtsep_occt, a separate library that libtsep loads when the
+ * first such file is opened (TSEP_OCCT_LIBRARY may name its full path; else it is looked for next
+ * to libtsep and in the install directory), so that a client passing meshes or JSON never loads
+ * OpenCASCADE. *available is 1 when it can be loaded, else 0; the text is its OpenCASCADE version
+ * ("OpenCASCADE 7.6.3") or why it cannot be loaded, count-then-fill on bytes. Without it, loading
+ * a STEP or BREP file fails with TSEP_ERROR_UNSUPPORTED and that reason. */
+TSEP_API int32_t tsep_cad_support(int32_t* available, size_t* length, char* buffer,
+                                  size_t capacity);
+
+/* What a CAD file was read with. Fields are only appended; the library fills what fits in the
+ * caller's struct_size. */
+typedef struct tsep_cad_info {
+  size_t struct_size;        /* set by the caller to sizeof(tsep_cad_info) */
+  double deflection;         /* linear deflection of the tessellation used, mm */
+  double angular_deflection; /* radians */
+  double tolerance;          /* the assembly's contact tolerance, mm (derived, or as set) */
+  int32_t rigid_subassemblies;
+  double seconds_read;       /* reading and the CAD tree */
+  double seconds_tessellate; /* meshing */
+  double seconds_overlaps;   /* the overlap check on the exact B-rep */
+} tsep_cad_info;
+
+/* Fills *out for an assembly read from a STEP or BREP file; TSEP_ERROR_INVALID_ARGUMENT for
+ * other assemblies (tsep_assembly_file_format tells them apart). */
+TSEP_API int32_t tsep_assembly_cad_info(tsep_cad_info* out, const tsep_assembly* assembly);
+/* The length unit the CAD file declares ("mm", "inch", ...; geometry is always converted to
+ * mm), count-then-fill on bytes; "" for other assemblies. */
+TSEP_API int32_t tsep_assembly_file_units(size_t* length, char* buffer, size_t capacity,
+                                          const tsep_assembly* assembly);
+/* The instance path of part i in the CAD tree ("as1/BOLT-ASSEMBLY#2/BOLT"), count-then-fill on
+ * bytes; for assemblies not read from a CAD file, the part's name. */
+TSEP_API int32_t tsep_assembly_part_path(size_t* length, char* buffer, size_t capacity,
+                                         const tsep_assembly* assembly, int32_t i);
 
 /* ---- Queries (CONTRACT.md sections 3 and 4) ------------------------------------------- */
 
@@ -340,8 +384,7 @@ typedef struct tsep_result tsep_result;
  * (NULL: the defaults). The verdict is in the result, never in the status.
  * TSEP_ERROR_BAD_INPUT: invalid geometry or an overlapping initial placement (the message
  * names every overlapping pair and by how much). TSEP_ERROR_UNSUPPORTED: a query or dimension
- * this version cannot answer yet (overlap; a contact tolerance on a 3D assembly; the message
- * says which are available).
+ * this version cannot answer yet (overlap; the message says which are available).
  * TSEP_ERROR_INVALID_ARGUMENT: an unknown query, a NaN or infinite tolerance or time limit, a
  * negative limit, a part index out of range, min_hands, reduction, decouple,
  * difference_constraints or grid_search neither 0 nor 1, a negative max_groups, an unknown order or
@@ -473,6 +516,13 @@ TSEP_API int32_t tsep_result_json(size_t* length, char* buffer, size_t capacity,
  * TSEP_ERROR_UNSUPPORTED for 3D results. */
 TSEP_API int32_t tsep_result_svg(size_t* length, char* buffer, size_t capacity,
                                  const tsep_result* result);
+/* Writes the CAD file of the checked assembly again as STEP (AP214, mm) with every part moved
+ * by its total translation in the result's plan (disassemble: the sum over the tree, so every
+ * part stands where the complete disassembly leaves it): an exploded view any CAD system opens.
+ * Names and the tree are kept. TSEP_ERROR_UNSUPPORTED when the assembly was not read from a STEP
+ * or BREP file or libtsep_occt is missing; TSEP_ERROR_IO when the file cannot be written. Added
+ * in 0.3. */
+TSEP_API int32_t tsep_result_write_exploded_step(const tsep_result* result, const char* path);
 
 #ifdef __cplusplus
 }

@@ -3,6 +3,8 @@
 #pragma once
 
 #include <array>
+#include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -51,11 +53,29 @@ struct Part {
   std::vector<ConvexPiece3> convex_pieces;
 };
 
+// Where an assembly read from a CAD file (STEP, OCCT BREP) came from, through libtsep_occt
+// (docs/step.md): what the report shows, and what exploded STEP output needs to write the file
+// again with the parts moved.
+struct CadSource {
+  std::string path;                 // the file read
+  std::string format;               // "step" or "brep"
+  std::string file_units;           // the length unit the file declares; geometry is in mm
+  double deflection = 0.0;          // linear deflection of the tessellation used, mm
+  double angular_deflection = 0.0;  // radians
+  bool rigid_subassemblies = false;
+  std::vector<std::string> paths;  // the instance path in the CAD tree of each part
+  std::vector<int> faces;          // B-rep faces of each part
+  double seconds_read = 0.0, seconds_tessellate = 0.0, seconds_overlaps = 0.0;
+  std::string occt_version;           // of the adapter library that read it
+  std::shared_ptr<const void> model;  // the adapter's model (its B-rep shapes), opaque
+};
+
 struct Assembly {
   int dimension = 2;
   std::string units = "mm";
   double tolerance = 0.0;  // contact tolerance, in units
   std::vector<Part> parts;
+  std::optional<CadSource> cad;  // set when read from a CAD file
 };
 
 // Parses a tsep-assembly JSON document (format, version 1, dimension 2 or 3, units, tolerance,
@@ -69,11 +89,17 @@ Assembly parse_assembly_json(const std::string& text);
 struct ReadOptions {
   int problem = 0;
   int solution = 0;
+  // CAD files (STEP, BREP): the linear deflection of the tessellation in mm (<= 0: derived from
+  // the model size, docs/step.md), and whether every top-level sub-assembly is one rigid part.
+  double deflection = 0.0;
+  bool rigid_subassemblies = false;
 };
 
 // Reads and parses a file; IoError when it cannot be read. The reader is chosen by content
 // (docs/puzzles.md): gzip data or XML are a BurrTools puzzle, a text starting with three integers
-// a DESIA .puz voxel grid, otherwise a tsep-assembly JSON document. Voxel puzzles become 3D
+// a DESIA .puz voxel grid, "ISO-10303-21" a STEP file and an OCCT BREP header a BREP file (both
+// read by libtsep_occt, loaded at run time: docs/step.md; UnsupportedError when it is not
+// installed), otherwise a tsep-assembly JSON document. Voxel puzzles become 3D
 // assemblies of unit boxes (units "unit"). BadInputError names the file and the problem;
 // UnsupportedError for formats or BurrTools grids this version does not read.
 Assembly read_assembly_file(const std::string& path);
@@ -81,7 +107,7 @@ Assembly read_assembly_file(const std::string& path, const ReadOptions& options)
 
 // The kind of file read_assembly_file found (by content): only a BurrTools puzzle has more than
 // one configuration to choose from with ReadOptions.
-enum class FileFormat { kTsepAssembly, kBurrTools, kDesia };
+enum class FileFormat { kTsepAssembly, kBurrTools, kDesia, kStep, kBrep };
 
 // The same, and *format (when not null) receives the format the file was read as.
 Assembly read_assembly_file(const std::string& path, const ReadOptions& options,

@@ -12,6 +12,7 @@
 #include <utility>
 #include <vector>
 
+#include "tsep/cad.hpp"
 #include "io/io_util.hpp"
 #include "io/json_util.hpp"
 #include "io/puzzle_io.hpp"
@@ -528,8 +529,13 @@ Assembly read_assembly_file(const std::string& path, const ReadOptions& options,
     }
   }
   if (const char* other = recognised_other_format(text)) {
+    const std::string_view kind(other);
+    if (kind == "STEP" || kind == "BREP") {
+      if (format != nullptr) *format = kind == "STEP" ? FileFormat::kStep : FileFormat::kBrep;
+      return read_cad_assembly(path, other, options);
+    }
     throw UnsupportedError(path + ": " + other +
-                           " input is not available yet (tsep-assembly JSON is)");
+                           " input is not available yet (tsep-assembly JSON, STEP and BREP are)");
   }
   try {
     return parse_assembly_json(text);

@@ -1,0 +1,173 @@
+#!/usr/bin/env python3
+"""STEP and BREP input through the tsep command (docs/step.md).
+
+Usage: step_test.py MODE TSEP FIXTURE_TOOL [ARGS...]
+
+The CAD files are made at test time by FIXTURE_TOOL (tests/occt/make_cad_fixture.cpp, written
+with OpenCASCADE itself) in a temporary directory; the real files come from tests/data/cad.
+Each mode runs the command and checks what a user relies on: the verdict, and the plan's moves
+as the geometry dictates them (the plan itself is re-verified exactly inside tsep: "verified").
+"""
+import json
+import os
+import subprocess
+import sys
+import tempfile
+
+
+def fail(message):
+    print("FAIL: " + message)
+    sys.exit(1)
+
+
+def expect(condition, message):
+    if not condition:
+        fail(message)
+
+
+def run(argv, env=None):
+    p = subprocess.run(argv, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                       env=env)
+    return p.returncode, p.stdout, p.stderr
+
+
+def fixture(tool, name, directory, suffix=".step"):
+    path = os.path.join(directory, name + suffix)
+    rc, _, err = run([tool, name, path])
+    expect(rc == 0, f"fixture {name}: exit {rc}: {err}")
+    return path
+
+
+def check_json(tsep, path, exit_code, *args):
+    rc, out, err = run([tsep, "check", path, "--json", *args])
+    expect(rc == exit_code, f"exit {rc}, expected {exit_code}; stderr: {err}")
+    doc = json.loads(out)
+    expect(doc["dimension"] == 3, f"dimension {doc['dimension']}")
+    if doc["verdict"] == "separable":
+        expect(doc["verified"] is True, "the plan is not marked verified")
+    return doc
+
+
+def moves(doc):
+    return [m for s in doc["plan"]["steps"] for m in s["moves"]]
+
+
+def mode_peg_through_plate(tsep, tool, tmp):
+    # The peg fits the hole with zero clearance (tessellated chords absorbed by the derived
+    # tolerance); only the axis frees it, the plate held still.
+    path = fixture(tool, "peg_through_plate", tmp)
+    doc = check_json(tsep, path, 0, "--query", "single")
+    expect(doc["parts"] == ["plate", "peg"], f"parts {doc['parts']}")
+    expect(doc["verdict"] == "separable", f"verdict {doc['verdict']}")
+    ms = moves(doc)
+    expect(len(ms) == 1 and ms[0]["part"] == "peg", f"moves {ms}")
+    t = ms[0]["translation"]
+    expect(t[0] == 0 and t[1] == 0 and t[2] != 0, f"the peg leaves off the axis: {t}")
+    # The human report says what was read.
+    rc, out, err = run([tsep, "check", path, "--query", "single"])
+    expect(rc == 0, f"exit {rc}: {err}")
+    expect(out.startswith("STEP file: 2 parts\n"), f"report head: {out[:80]!r}")
+    expect("contact tolerance" in out.splitlines()[1], f"no tolerance line: {out!r}")
+
+
+def mode_rivet(tsep, tool, tmp):
+    # A rivet whose two heads touch the plate: no single translation frees either part.
+    path = fixture(tool, "rivet_in_plate", tmp)
+    doc = check_json(tsep, path, 1, "--query", "single")
+    expect(doc["verdict"] == "not_separable", f"verdict {doc['verdict']}")
+    expect(doc["plan"] is None or not doc["plan"]["steps"], "a plan for a stuck rivet")
+
+
+def mode_overlap(tsep, tool, tmp):
+    path = fixture(tool, "overlapping_pair", tmp)
+    rc, out, err = run([tsep, "check", path, "--query", "single"])
+    expect(rc == 65, f"exit {rc}, expected 65; {err}")
+    expect(out == "", f"stdout not empty: {out!r}")
+    expect('"left" and "right" by 200' in err, f"message: {err}")
+
+
+def mode_inches(tsep, tool, tmp):
+    # Nested sub-assemblies with repeated instances, in inches: the names of the CAD tree, made
+    # unique by the instance path; the report names the unit.
+    path = fixture(tool, "nested_rack_in_inches", tmp)
+    rc, out, err = run([tsep, "check", path, "--query", "single", "--time-limit", "60"])
+    expect(rc in (0, 1, 2), f"exit {rc}: {err}")
+    expect("file units inch (converted to mm)" in out.splitlines()[0], f"head: {out[:120]!r}")
+    doc = check_json(tsep, path, rc, "--query", "single", "--time-limit", "60")
+    parts = doc["parts"]
+    expect(len(parts) == 11, f"{len(parts)} parts: {parts}")
+    expect(len(set(parts)) == 11, f"names repeat: {parts}")
+    expect("base" in parts, f"no base: {parts}")
+    expect(sum(1 for p in parts if p.endswith("/Bolt#2") or "Bolt#2" in p) == 2,
+           f"the second bolt of each shelf is not named by its path: {parts}")
+
+
+def mode_explode(tsep, tool, tmp):
+    # The one-step plan of single: the exploded view reads back with the same parts.
+    path = fixture(tool, "peg_through_plate", tmp)
+    out_path = os.path.join(tmp, "exploded.step")
+    doc = check_json(tsep, path, 0, "--query", "single", "--explode", out_path)
+    expect(doc["verdict"] == "separable", f"verdict {doc['verdict']}")
+    expect(os.path.getsize(out_path) > 0, "no exploded file")
+    again = check_json(tsep, out_path, 0, "--query", "single")
+    expect(again["parts"] == ["plate", "peg"], f"parts {again['parts']}")
+    # The disassembly tree of two touching boxes, BREP in and STEP out: it reads back with the
+    # same names (the moved positions are checked by the adapter's tests, tests/occt).
+    brep = fixture(tool, "brep_pair", tmp, ".brep")
+    out2 = os.path.join(tmp, "exploded_pair.step")
+    doc = check_json(tsep, brep, 0, "--explode", out2)
+    expect(doc["verdict"] == "separable", f"verdict {doc['verdict']}")
+    again = check_json(tsep, out2, 0, "--query", "oneshot")
+    expect(again["parts"] == ["solid1", "solid2"], f"parts {again['parts']}")
+    # --explode on a JSON assembly is a usage error.
+    data = os.path.join(os.path.dirname(os.path.abspath(__file__)), "data", "peg_too_wide_3d.json")
+    rc, _, err = run([tsep, "check", data, "--explode", out_path])
+    expect(rc == 64 and "apply to STEP and BREP files only" in err, f"exit {rc}: {err}")
+
+
+def mode_brep(tsep, tool, tmp):
+    path = fixture(tool, "brep_pair", tmp, ".brep")
+    doc = check_json(tsep, path, 0, "--query", "single")
+    expect(doc["parts"] == ["solid1", "solid2"], f"parts {doc['parts']}")
+
+
+def mode_motor(tsep, tool, tmp, data_dir):
+    # Two overlapping solid pairs in a real file: bad input naming both, never analysed.
+    rc, out, err = run([tsep, "check", os.path.join(data_dir, "Motor-c.brep")])
+    expect(rc == 65, f"exit {rc}, expected 65: {err}")
+    expect('"solid5" and "solid14"' in err and '"solid8" and "solid15"' in err, err)
+
+
+def mode_no_adapter(tsep, tool, tmp):
+    path = fixture(tool, "peg_through_plate", tmp)
+    env = dict(os.environ, TSEP_OCCT_LIBRARY=os.path.join(tmp, "missing", "libtsep_occt.so.1"))
+    rc, out, err = run([tsep, "check", path], env=env)
+    expect(rc == 64, f"exit {rc}, expected 64: {err}")
+    expect("needs the OpenCASCADE adapter libtsep_occt" in err, err)
+
+
+def main(argv):
+    if len(argv) < 4:
+        fail(__doc__)
+    mode, tsep, tool = argv[1], argv[2], argv[3]
+    modes = {
+        "peg_through_plate": mode_peg_through_plate,
+        "rivet": mode_rivet,
+        "overlap": mode_overlap,
+        "inches": mode_inches,
+        "explode": mode_explode,
+        "brep": mode_brep,
+        "no_adapter": mode_no_adapter,
+    }
+    with tempfile.TemporaryDirectory() as tmp:
+        if mode == "motor":
+            mode_motor(tsep, tool, tmp, argv[4])
+        elif mode in modes:
+            modes[mode](tsep, tool, tmp)
+        else:
+            fail("unknown mode " + mode)
+    print("ok")
+
+
+if __name__ == "__main__":
+    main(sys.argv)
