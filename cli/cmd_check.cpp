@@ -45,35 +45,26 @@ int32_t query_code(const std::string& name) {
 }
 
 // CLI::NonNegativeNumber names its range with DBL_MAX printed in full, and lets "inf" through,
-// which the library refuses as an invalid argument (exit 70): this one says what is wanted.
-const CLI::Validator kFiniteNonNegative(
-    [](std::string& text) -> std::string {
-      // from_chars takes no leading '+', which a person may well type.
-      const char* begin = text.data() + (!text.empty() && text[0] == '+' ? 1 : 0);
-      const char* end = text.data() + text.size();
-      double v = 0.0;
-      const auto res = std::from_chars(begin, end, v);
-      if (begin == end || res.ec != std::errc() || res.ptr != end || !std::isfinite(v) || v < 0.0) {
-        return "must be a finite number >= 0 (got " + text + ")";
-      }
-      return std::string();
-    },
-    "");  // the option's type name says it (SECONDS, T): no second label in --help
-
-// --deflection: a finite number > 0.
-const CLI::Validator kFinitePositive(
-    [](std::string& text) -> std::string {
-      const char* begin = text.data() + (!text.empty() && text[0] == '+' ? 1 : 0);
-      const char* end = text.data() + text.size();
-      double v = 0.0;
-      const auto res = std::from_chars(begin, end, v);
-      if (begin == end || res.ec != std::errc() || res.ptr != end || !std::isfinite(v) ||
-          !(v > 0.0)) {
-        return "must be a finite number > 0 (got " + text + ")";
-      }
-      return std::string();
-    },
-    "");
+// which the library refuses as an invalid argument (exit 70): these say what is wanted.
+CLI::Validator finite_number(bool positive) {
+  return CLI::Validator(
+      [positive](std::string& text) -> std::string {
+        // from_chars takes no leading '+', which a person may well type.
+        const char* begin = text.data() + (!text.empty() && text[0] == '+' ? 1 : 0);
+        const char* end = text.data() + text.size();
+        double v = 0.0;
+        const auto res = std::from_chars(begin, end, v);
+        if (begin == end || res.ec != std::errc() || res.ptr != end || !std::isfinite(v) ||
+            v < 0.0 || (positive && v == 0.0)) {
+          return std::string("must be a finite number ") + (positive ? "> 0" : ">= 0") + " (got " +
+                 text + ")";
+        }
+        return std::string();
+      },
+      "");  // the option's type name says it (SECONDS, T): no second label in --help
+}
+const CLI::Validator kFiniteNonNegative = finite_number(false);
+const CLI::Validator kFinitePositive = finite_number(true);  // --deflection
 
 // --problem, --solution: a whole number >= 0 that fits the C ABI's int32_t.
 const CLI::Validator kIndex(

@@ -1,6 +1,7 @@
 # ctest script: fails unless the dynamic symbol table of LIBRARY defines tsep_* symbols only,
+# including every function declared in tsep.h; with -DONLY=a;b, exactly the symbols listed
+# (libtsep_occt: its plugin entry point).
 cmake_minimum_required(VERSION 3.20)
-# including every function declared in tsep.h.
 find_program(NM nm REQUIRED)
 execute_process(COMMAND "${NM}" -D --defined-only "${LIBRARY}"
   OUTPUT_VARIABLE out RESULT_VARIABLE rc)
@@ -13,11 +14,18 @@ foreach(line IN LISTS lines)
   if(line MATCHES "^[0-9a-fA-F]* +[A-Za-z] +([^ ]+)$")
     set(sym "${CMAKE_MATCH_1}")
     if(NOT sym MATCHES "^tsep_")
-      message(FATAL_ERROR "libtsep exports a symbol outside the C ABI: ${sym}")
+      message(FATAL_ERROR "${LIBRARY} exports a symbol outside the C ABI: ${sym}")
     endif()
     list(APPEND exported "${sym}")
   endif()
 endforeach()
+if(DEFINED ONLY)
+  if(NOT exported STREQUAL ONLY)
+    message(FATAL_ERROR "${LIBRARY} must export only ${ONLY}, exports: ${exported}")
+  endif()
+  message(STATUS "${LIBRARY} exports ${ONLY} only")
+  return()
+endif()
 file(STRINGS "${CMAKE_CURRENT_LIST_DIR}/../../capi/include/tsep/tsep.h" decls REGEX "TSEP_API")
 foreach(decl IN LISTS decls)
   if(decl MATCHES "(tsep_[a-z0-9_]+)\\(")

@@ -24,8 +24,8 @@ tsep_set_warnings(tsep_occt_plugin_tests)
 gtest_discover_tests(tsep_occt_plugin_tests TEST_PREFIX "occt." DISCOVERY_TIMEOUT 60)
 
 add_test(NAME occt.exported_symbols
-  COMMAND "${CMAKE_COMMAND}" -DLIBRARY=$<TARGET_FILE:tsep_occt>
-          -P "${CMAKE_CURRENT_SOURCE_DIR}/check_occt_exports.cmake")
+  COMMAND "${CMAKE_COMMAND}" -DLIBRARY=$<TARGET_FILE:tsep_occt> -DONLY=tsep_occt_plugin_v1
+          -P "${PROJECT_SOURCE_DIR}/tests/capi/check_exports.cmake")
 
 # The fixtures as files, for the command-line tests (tests/cli).
 add_executable(tsep_make_cad_fixture make_cad_fixture.cpp cad_fixtures.cpp)

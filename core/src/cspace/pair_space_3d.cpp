@@ -37,6 +37,18 @@ Q dot3(const QPoint3& a, const QPoint3& b) { return a.x * b.x + a.y * b.y + a.z 
 
 namespace {
 
+// The one coordinate axis a normal lies along (its only non-zero entry), or -1.
+int single_axis(const QPoint3& n) {
+  const Q* c[3] = {&n.x, &n.y, &n.z};
+  int axis = -1;
+  for (int a = 0; a < 3; ++a) {
+    if (sgn(*c[a]) == 0) continue;
+    if (axis >= 0) return -1;
+    axis = a;
+  }
+  return axis;
+}
+
 // The corners of an axis-parallel box piece (6 facets with normals +-e_a), or nullopt.
 std::optional<std::pair<QPoint3, QPoint3>> box_of(const ConvexPolyhedron3& p) {
   if (p.normals.size() != 6 || p.vertices.size() != 8) return std::nullopt;
@@ -45,12 +57,7 @@ std::optional<std::pair<QPoint3, QPoint3>> box_of(const ConvexPolyhedron3& p) {
   for (std::size_t k = 0; k < 6; ++k) {
     const QPoint3& n = p.normals[k];
     const Q* c[3] = {&n.x, &n.y, &n.z};
-    int axis = -1;
-    for (int a = 0; a < 3; ++a) {
-      if (sgn(*c[a]) == 0) continue;
-      if (axis >= 0) return std::nullopt;
-      axis = a;
-    }
+    const int axis = single_axis(n);
     if (axis < 0) return std::nullopt;
     if (*c[axis] == 1) {
       hi[axis] = p.offsets[k];
@@ -138,12 +145,7 @@ std::optional<AxisBox> axis_box(const ObstaclePiece3& p) {
   for (std::size_t k = 0; k < 6; ++k) {
     const QPoint3& n = p.normals[k];
     const Q* c[3] = {&n.x, &n.y, &n.z};
-    int axis = -1;
-    for (int a = 0; a < 3; ++a) {
-      if (sgn(*c[a]) == 0) continue;
-      if (axis >= 0) return std::nullopt;
-      axis = a;
-    }
+    const int axis = single_axis(n);
     if (axis < 0 || abs(*c[axis]) != 1) return std::nullopt;
     const bool up = sgn(*c[axis]) > 0;
     const int slot = axis + (up ? 3 : 0);

@@ -12,11 +12,11 @@
 #include <utility>
 #include <vector>
 
-#include "tsep/cad.hpp"
 #include "io/io_util.hpp"
 #include "io/json_util.hpp"
 #include "io/puzzle_io.hpp"
 #include "tsep/assembly.hpp"
+#include "tsep/cad.hpp"
 #include "tsep/error.hpp"
 
 namespace tsep {
