@@ -62,10 +62,8 @@ Loaded load() {
     // A bare name goes through the linker's search path; a path that does not exist is skipped
     // quietly (only the last reason is reported).
     const bool bare = path.find('/') == std::string::npos;
-    if (!bare && !std::filesystem::exists(path)) {
-      tried += (tried.empty() ? "" : ", ") + path;
-      continue;
-    }
+    tried += (tried.empty() ? "" : ", ") + path;
+    if (!bare && !std::filesystem::exists(path)) continue;
     void* handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
     if (handle == nullptr) {
       const char* why = dlerror();
@@ -84,7 +82,7 @@ Loaded load() {
     l.plugin = plugin;  // never unloaded: CadModels may hold its shapes
     return l;
   }
-  if (l.error.empty()) l.error = "not found (looked for " + tried + ", libtsep_occt.so.1)";
+  if (l.error.empty()) l.error = "not found (looked for " + tried + ")";
   return l;
 }
 
