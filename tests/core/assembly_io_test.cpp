@@ -287,20 +287,38 @@ namespace tsep {
 namespace {
 
 TEST(AssemblyIo, OtherFormatsAreRecognisedAndRefusedClearly) {
-  const std::string path = ::testing::TempDir() + "/tsep_step_header.stp";
-  {
+  // By content, whatever the suffix: a STEP text goes to the CAD reader (docs/step.md), which
+  // rejects a header without data as malformed STEP, or, without libtsep_occt, says that STEP
+  // needs it; never a JSON syntax error. STL is recognised and not read yet.
+  auto write = [](const std::string& name, const char* text) {
+    const std::string path = ::testing::TempDir() + name;
     std::FILE* f = std::fopen(path.c_str(), "w");
-    ASSERT_NE(f, nullptr);
-    std::fputs("ISO-10303-21;\nHEADER;\nENDSEC;\n", f);
-    std::fclose(f);
-  }
+    EXPECT_NE(f, nullptr);
+    if (f != nullptr) {
+      std::fputs(text, f);
+      std::fclose(f);
+    }
+    return path;
+  };
+  const std::string step = write("tsep_step_header.json", "ISO-10303-21;\nHEADER;\nENDSEC;\n");
   try {
-    read_assembly_file(path);
-    ADD_FAILURE() << "a STEP file was read as an assembly";
+    read_assembly_file(step);
+    ADD_FAILURE() << "a STEP header was read as an assembly";
+  } catch (const BadInputError& e) {
+    EXPECT_NE(std::string(e.what()).find("malformed STEP"), std::string::npos) << e.what();
   } catch (const UnsupportedError& e) {
-    EXPECT_NE(std::string(e.what()).find("STEP"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("STEP input needs"), std::string::npos) << e.what();
   }
-  std::remove(path.c_str());
+  const std::string stl = write("tsep_solid.json", "solid cube\nendsolid cube\n");
+  try {
+    read_assembly_file(stl);
+    ADD_FAILURE() << "an STL file was read as an assembly";
+  } catch (const UnsupportedError& e) {
+    EXPECT_NE(std::string(e.what()).find("STL input is not available yet"), std::string::npos)
+        << e.what();
+  }
+  std::remove(step.c_str());
+  std::remove(stl.c_str());
 }
 
 }  // namespace
