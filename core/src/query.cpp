@@ -55,7 +55,7 @@ void bound_oneshot_hands(QueryResult& r, const QueryOptions& options) {
   r.hands = -1;
 }
 
-QueryResult check_3d(const Assembly& a, const QueryOptions& options) {
+QueryResult check_3d_limited(const Assembly& a, const QueryOptions& options) {
   // The geometry and the placement are validated first, whatever is asked.
   const detail::Scene3 scene = detail::build_scene_3d(a, options);
   check_oneshot_options(options);
@@ -95,6 +95,19 @@ QueryResult check_3d(const Assembly& a, const QueryOptions& options) {
     r.verified = true;
   }
   return r;
+}
+
+QueryResult check_3d(const Assembly& a, const QueryOptions& options) {
+  try {
+    return check_3d_limited(a, options);
+  } catch (const detail::BuildStopped& stopped) {
+    // The pair spaces were not finished within the limits: no verdict, and no plan.
+    QueryResult r;
+    r.query = options.query;
+    r.verdict = Verdict::kUndecided;
+    r.reason = stopped.reason;
+    return r;
+  }
 }
 
 }  // namespace

@@ -327,9 +327,11 @@ if(TSEP_BUILD_OCCT)
     add_test(NAME cli.step.${mode}
       COMMAND ${_step_driver} ${mode} ${_tsep} $<TARGET_FILE:tsep_make_cad_fixture>)
   endforeach()
-  add_test(NAME cli.step.motor
-    COMMAND ${_step_driver} motor ${_tsep} $<TARGET_FILE:tsep_make_cad_fixture>
-            "${PROJECT_SOURCE_DIR}/tests/data/cad")
+  foreach(mode IN ITEMS motor as1_limit)
+    add_test(NAME cli.step.${mode}
+      COMMAND ${_step_driver} ${mode} ${_tsep} $<TARGET_FILE:tsep_make_cad_fixture>
+              "${PROJECT_SOURCE_DIR}/tests/data/cad")
+  endforeach()
 else()
   add_test(NAME cli.check.step_without_adapter
     COMMAND ${_driver} error ${_tsep} 64 "needs the OpenCASCADE adapter" check

@@ -138,6 +138,17 @@ def mode_motor(tsep, tool, tmp, data_dir):
     expect('"solid5" and "solid14"' in err and '"solid8" and "solid15"' in err, err)
 
 
+def mode_as1_limit(tsep, tool, tmp, data_dir):
+    # AS1 (18 solids, tessellated cylinders): its pair spaces take far longer than the limit, so
+    # the limit ends their building too, with no verdict (never a guessed one).
+    path = os.path.join(data_dir, "as1-tu-203.stp")
+    doc = check_json(tsep, path, 2, "--query", "single", "--time-limit", "1")
+    expect(doc["verdict"] == "undecided", f"verdict {doc['verdict']}")
+    expect(doc["reason"] == "time_limit", f"reason {doc['reason']}")
+    expect(not doc["plan"] or not doc["plan"]["steps"], "a plan without a verdict")
+    expect(len(doc["parts"]) == 18, f"{len(doc['parts'])} parts")
+
+
 def mode_no_adapter(tsep, tool, tmp):
     path = fixture(tool, "peg_through_plate", tmp)
     env = dict(os.environ, TSEP_OCCT_LIBRARY=os.path.join(tmp, "missing", "libtsep_occt.so.1"))
@@ -162,6 +173,8 @@ def main(argv):
     with tempfile.TemporaryDirectory() as tmp:
         if mode == "motor":
             mode_motor(tsep, tool, tmp, argv[4])
+        elif mode == "as1_limit":
+            mode_as1_limit(tsep, tool, tmp, argv[4])
         elif mode in modes:
             modes[mode](tsep, tool, tmp)
         else:

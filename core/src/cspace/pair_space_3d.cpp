@@ -261,7 +261,8 @@ std::optional<ObstaclePiece3> relax_obstacle_piece_3d(const ObstaclePiece3& piec
 }
 
 PairSpace3 build_pair_space_3d(int i, int j, const std::vector<ConvexPolyhedron3>& pieces_i,
-                               const std::vector<ConvexPolyhedron3>& pieces_j, double tol) {
+                               const std::vector<ConvexPolyhedron3>& pieces_j, double tol,
+                               const std::function<void()>& tick) {
   if (!(tol >= 0.0) || !std::isfinite(tol)) throw BadInputError("tolerance must be >= 0");
   PairSpace3 out;
   out.i = i;
@@ -287,6 +288,7 @@ PairSpace3 build_pair_space_3d(int i, int j, const std::vector<ConvexPolyhedron3
       }
       out.overlapping = out.overlapping || inside(piece);
       out.obstacle.push_back(std::move(piece));
+      if (tick) tick();
     }
   }
   return out;

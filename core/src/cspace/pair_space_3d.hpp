@@ -3,6 +3,7 @@
 // (separating directions: separate_3d.hpp).
 #pragma once
 
+#include <functional>
 #include <optional>
 #include <vector>
 
@@ -59,8 +60,10 @@ std::optional<ObstaclePiece3> relax_obstacle_piece_3d(const ObstaclePiece3& piec
 // tol >= 0 on its own (relax_obstacle_piece_3d; BadInputError for a negative or non-finite tol).
 // As in 2D, parts may then overlap by up to tol per pair of convex pieces; an overlap spread
 // over several pieces can be deeper in the union.
+// `tick`, when set, is called after every pair of pieces: it may throw to stop a long build.
 PairSpace3 build_pair_space_3d(int i, int j, const std::vector<ConvexPolyhedron3>& pieces_i,
-                               const std::vector<ConvexPolyhedron3>& pieces_j, double tol = 0.0);
+                               const std::vector<ConvexPolyhedron3>& pieces_j, double tol = 0.0,
+                               const std::function<void()>& tick = {});
 
 // Whether the segment {start + t (end - start) : 0 <= t <= 1} of relative motion avoids the
 // interior {x : a_k.x < c_k for every k} of every obstacle piece, exactly (touching a facet,

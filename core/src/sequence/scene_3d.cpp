@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <cmath>
 #include <optional>
 #include <stdexcept>
@@ -54,7 +55,8 @@ void ensure_pair_spaces_3d(const Scene3& sc) {
   sc.pairs.clear();
   for (int i = 0; i < sc.k; ++i) {
     for (int j = i + 1; j < sc.k; ++j) {
-      sc.pairs.push_back(build_pair_space_3d(i, j, sc.pieces[i], sc.pieces[j], sc.tolerance));
+      sc.pairs.push_back(
+          build_pair_space_3d(i, j, sc.pieces[i], sc.pieces[j], sc.tolerance, sc.build_tick));
     }
   }
   sc.pairs_built = true;
@@ -162,6 +164,26 @@ Scene3 build_scene_3d(const Assembly& a, const QueryOptions& opt) {
   if (!(tol >= 0.0) || !std::isfinite(tol)) throw BadInputError("tolerance must be >= 0");
   Scene3 sc;
   sc.tolerance = tol;
+  if (opt.time_limit > 0.0 || opt.progress) {
+    // Checked about every 0.2 s of building, as the searches report progress.
+    const auto start = std::chrono::steady_clock::now();
+    auto last = std::make_shared<std::chrono::steady_clock::time_point>(start);
+    const double limit = opt.time_limit;
+    const auto progress = opt.progress;
+    sc.build_tick = [start, last, limit, progress] {
+      const auto now = std::chrono::steady_clock::now();
+      if (now - *last < std::chrono::milliseconds(200)) return;
+      *last = now;
+      if (limit > 0.0 && std::chrono::duration<double>(now - start).count() > limit) {
+        throw BuildStopped{"time_limit"};
+      }
+      if (progress) {
+        QueryStats s;
+        s.seconds = std::chrono::duration<double>(now - start).count();
+        if (!progress(s)) throw BuildStopped{"cancelled"};
+      }
+    };
+  }
   sc.k = static_cast<int>(a.parts.size());
   sc.fixed.assign(sc.k, 0);
   for (int i = 0; i < sc.k; ++i) sc.fixed[i] = a.parts[i].fixed;

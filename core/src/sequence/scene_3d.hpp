@@ -2,6 +2,7 @@
 // the configuration obstacle of every pair (2.2.7), the counterpart of oneshot/scene_2d.hpp.
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -21,6 +22,11 @@ struct FloorgraphCache {
   std::vector<std::optional<Floorgraph3>> pairs;
 };
 
+// A limit hit while the pair spaces were built; check_3d answers undecided with the reason.
+struct BuildStopped {
+  std::string reason;  // time_limit or cancelled
+};
+
 struct Scene3 {
   int k = 0;                                           // parts
   std::vector<std::vector<ConvexPolyhedron3>> pieces;  // per part
@@ -37,6 +43,10 @@ struct Scene3 {
   std::shared_ptr<FloorgraphCache> cache;
   // The contact tolerance every pair space is relaxed by (the query's, else the assembly's).
   double tolerance = 0.0;
+  // Called while pair spaces are built (ensure_pair_spaces_3d): throws BuildStopped when the
+  // query's time limit passes or its progress callback cancels, so that a model too large to
+  // prepare ends undecided instead of running on. Empty: no limit.
+  std::function<void()> build_tick;
 
   int pair_index(int i, int j) const { return i * k - i * (i + 1) / 2 + (j - i - 1); }
   const PairSpace3& pair(int i, int j) const { return pairs[pair_index(i, j)]; }
