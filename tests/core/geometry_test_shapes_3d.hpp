@@ -11,6 +11,15 @@
 
 namespace tsep::detail::test {
 
+// A part that is the union of the hulls of the given vertex sets.
+inline Part pieces_part(std::vector<ConvexPiece3> pieces, std::string name = "p") {
+  Part p;
+  p.name = std::move(name);
+  p.kind = GeometryKind::kConvexPieces;
+  p.convex_pieces = std::move(pieces);
+  return p;
+}
+
 inline Part box_part(std::vector<Box3> boxes, std::string name = "p") {
   Part p;
   p.name = std::move(name);

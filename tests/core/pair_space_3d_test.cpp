@@ -20,14 +20,7 @@ using test::box;
 using test::box_part;
 using test::dot3;
 using test::pair_of;
-
-Part pieces_part(std::vector<ConvexPiece3> pieces, std::string name = "p") {
-  Part p;
-  p.name = std::move(name);
-  p.kind = GeometryKind::kConvexPieces;
-  p.convex_pieces = std::move(pieces);
-  return p;
-}
+using test::pieces_part;
 
 const ConvexPiece3 kTetra{{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}}};
 

@@ -26,6 +26,7 @@ namespace {
 using test::box;
 using test::box_part;
 using test::dot3;
+using test::pieces_part;
 
 using Key = std::array<Q, 3>;
 Key key(const QPoint3& p) { return {p.x, p.y, p.z}; }
@@ -37,14 +38,6 @@ QPoint3 cross(const QPoint3& a, const QPoint3& b) {
   return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
 }
 bool is_zero(const QPoint3& a) { return sgn(a.x) == 0 && sgn(a.y) == 0 && sgn(a.z) == 0; }
-
-Part pieces_part(std::vector<ConvexPiece3> pieces, std::string name = "p") {
-  Part p;
-  p.name = std::move(name);
-  p.kind = GeometryKind::kConvexPieces;
-  p.convex_pieces = std::move(pieces);
-  return p;
-}
 
 // A prism over a polygon (any order: the hull sorts it out), z in [z0, z1].
 ConvexPiece3 prism(const std::vector<std::array<double, 2>>& poly, double z0, double z1) {
