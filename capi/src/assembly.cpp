@@ -265,6 +265,37 @@ int32_t tsep_assembly_add_boxes_part(tsep_assembly* assembly, const char* name, 
   });
 }
 
+int32_t tsep_assembly_add_mesh_part(tsep_assembly* assembly, const char* name, int32_t fixed,
+                                    int32_t vertex_count, const double* xyz, int32_t triangle_count,
+                                    const int32_t* triangles) {
+  return guard([&] {
+    constexpr const char* kFn = "tsep_assembly_add_mesh_part";
+    require(assembly != nullptr, kFn, "assembly is NULL");
+    require(name != nullptr, kFn, "name is NULL");
+    require(assembly->assembly.dimension == 3, kFn, "the assembly is not 3D");
+    require(vertex_count >= 0, kFn, "vertex_count is negative");
+    require(triangle_count >= 0, kFn, "triangle_count is negative");
+    require(vertex_count == 0 || xyz != nullptr, kFn, "xyz is NULL");
+    require(triangle_count == 0 || triangles != nullptr, kFn, "triangles is NULL");
+    tsep::Part part;
+    part.name = name;
+    part.fixed = fixed_flag(fixed, kFn);
+    part.kind = tsep::GeometryKind::kMesh;
+    part.mesh.vertices.resize(static_cast<size_t>(vertex_count));
+    for (size_t v = 0; v < part.mesh.vertices.size(); ++v) {
+      part.mesh.vertices[v] = {xyz[3 * v], xyz[3 * v + 1], xyz[3 * v + 2]};
+    }
+    part.mesh.triangles.resize(static_cast<size_t>(triangle_count));
+    for (size_t t = 0; t < part.mesh.triangles.size(); ++t) {
+      part.mesh.triangles[t] = {triangles[3 * t], triangles[3 * t + 1], triangles[3 * t + 2]};
+    }
+    // Sizes, indices and finite coordinates as the file reader checks them; closedness and
+    // orientation with the 3D geometry (tsep_assembly_check), as for a file.
+    append_part(assembly, std::move(part), kFn);
+    return TSEP_OK;
+  });
+}
+
 int32_t tsep_assembly_set_tolerance(tsep_assembly* assembly, double tolerance) {
   return guard([&] {
     constexpr const char* kFn = "tsep_assembly_set_tolerance";

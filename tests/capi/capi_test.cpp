@@ -2544,3 +2544,76 @@ TEST(CadFiles, OverlapsAreBadInputAndOtherAssembliesHaveNoCadModel) {
   EXPECT_INVALID(tsep_result_write_exploded_step(result.get(), nullptr));
 }
 #endif
+
+// ---- 3D mesh parts built through the C ABI ---------------------------------------------------
+
+// The 8 corners and 12 outward triangles of the box [x0, x0 + 1] x [0, 1] x [0, 1].
+void add_cube(tsep_assembly* a, const char* name, double x0, int32_t expect = TSEP_OK) {
+  std::vector<double> xyz;
+  for (int v = 0; v < 8; ++v) {
+    xyz.push_back(x0 + (v & 1));
+    xyz.push_back((v >> 1) & 1);
+    xyz.push_back((v >> 2) & 1);
+  }
+  const std::vector<int32_t> tri = {0, 2, 1, 1, 2, 3, 4, 5, 6, 5, 7, 6, 0, 1, 4, 1, 5, 4,
+                                    2, 6, 3, 3, 6, 7, 0, 4, 2, 2, 4, 6, 1, 3, 5, 3, 7, 5};
+  EXPECT_EQ(tsep_assembly_add_mesh_part(a, name, 0, 8, xyz.data(), 12, tri.data()), expect)
+      << tsep_last_error_message();
+}
+
+TEST(MeshParts, TwoTouchingCubesComeApartAwayFromTheirCommonFace) {
+  ContextPtr context = make_context();
+  tsep_assembly* raw = nullptr;
+  ASSERT_EQ(tsep_assembly_create(&raw, context.get(), 3), TSEP_OK);
+  AssemblyPtr a(raw);
+  add_cube(a.get(), "left", 0.0);
+  add_cube(a.get(), "right", 1.0);
+  tsep_query_options q;
+  ASSERT_EQ(tsep_query_options_init(&q, sizeof q), TSEP_OK);
+  q.query = TSEP_QUERY_SINGLE;
+  tsep_result* r = nullptr;
+  ASSERT_EQ(tsep_assembly_check(&r, a.get(), &q), TSEP_OK) << tsep_last_error_message();
+  QueryResultPtr result(r);
+  int32_t verdict = -1, verified = 0, moves = 0;
+  ASSERT_EQ(tsep_result_verdict(&verdict, r), TSEP_OK);
+  ASSERT_EQ(tsep_result_verified(&verified, r), TSEP_OK);
+  EXPECT_EQ(verdict, TSEP_VERDICT_SEPARABLE);
+  EXPECT_EQ(verified, 1);
+  ASSERT_EQ(tsep_result_step_move_count(&moves, r, 0), TSEP_OK);
+  ASSERT_EQ(moves, 1);
+  int32_t part = -1;
+  double t[3] = {0, 0, 0};
+  ASSERT_EQ(tsep_result_step_move(&part, t, 3, r, 0, 0), TSEP_OK);
+  // The first part is held still; the other leaves without entering it: x never decreases.
+  EXPECT_EQ(part, 1);
+  EXPECT_GE(t[0], 0.0);
+  EXPECT_GT(t[0] * t[0] + t[1] * t[1] + t[2] * t[2], 0.0);
+}
+
+TEST(MeshParts, ArgumentsAndGeometryAreChecked) {
+  ContextPtr context = make_context();
+  tsep_assembly* raw = nullptr;
+  ASSERT_EQ(tsep_assembly_create(&raw, context.get(), 3), TSEP_OK);
+  AssemblyPtr a(raw);
+  const double xyz[12] = {0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1};
+  const int32_t tri[12] = {0, 2, 1, 0, 1, 3, 0, 3, 2, 1, 2, 3};
+  const int32_t bad[12] = {0, 2, 1, 0, 1, 3, 0, 3, 2, 1, 2, 4};
+  EXPECT_INVALID(tsep_assembly_add_mesh_part(a.get(), "t", 0, 4, nullptr, 4, tri));
+  EXPECT_INVALID(tsep_assembly_add_mesh_part(a.get(), "t", 0, 4, xyz, 4, nullptr));
+  EXPECT_INVALID(tsep_assembly_add_mesh_part(a.get(), "t", 0, -1, xyz, 4, tri));
+  EXPECT_INVALID(tsep_assembly_add_mesh_part(a.get(), "t", 2, 4, xyz, 4, tri));
+  EXPECT_EQ(tsep_assembly_add_mesh_part(a.get(), "t", 0, 4, xyz, 4, bad), TSEP_ERROR_BAD_INPUT);
+  EXPECT_NE(std::string(tsep_last_error_message()).find("\"t\""), std::string::npos)
+      << tsep_last_error_message();
+  const double nan_xyz[12] = {0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, std::nan("")};
+  EXPECT_EQ(tsep_assembly_add_mesh_part(a.get(), "t", 0, 4, nan_xyz, 4, tri), TSEP_ERROR_BAD_INPUT);
+  int32_t parts = -1;
+  ASSERT_EQ(tsep_assembly_part_count(&parts, a.get()), TSEP_OK);
+  EXPECT_EQ(parts, 0);  // rejected parts leave the assembly as it was
+  EXPECT_EQ(tsep_assembly_add_mesh_part(a.get(), "t", 0, 4, xyz, 4, tri), TSEP_OK)
+      << tsep_last_error_message();
+  tsep_assembly* flat = nullptr;
+  ASSERT_EQ(tsep_assembly_create(&flat, context.get(), 2), TSEP_OK);
+  AssemblyPtr plane(flat);
+  EXPECT_INVALID(tsep_assembly_add_mesh_part(plane.get(), "t", 0, 4, xyz, 4, tri));
+}

@@ -235,6 +235,17 @@ TSEP_API int32_t tsep_assembly_add_polygon_part(tsep_assembly* assembly, const c
 TSEP_API int32_t tsep_assembly_add_boxes_part(tsep_assembly* assembly, const char* name,
                                               int32_t fixed, int32_t box_count,
                                               const double* coords);
+/* Appends a 3D part bounded by a closed triangle mesh (added in 0.2): vertex_count vertices,
+ * xyz holding x0, y0, z0, x1, ... (3 * vertex_count doubles), and triangle_count triangles, each
+ * three vertex indices from 0 in triangles (3 * triangle_count int32_t), oriented with outward
+ * normals (counterclockwise seen from outside). The data are copied. TSEP_ERROR_INVALID_ARGUMENT:
+ * NULL pointers, a 2D assembly, negative counts. TSEP_ERROR_BAD_INPUT: an empty or already used
+ * name, non-finite coordinates, an index out of range, fewer than 4 vertices or triangles.
+ * Closedness, orientation and self-intersection are checked by tsep_assembly_check, as for a
+ * mesh in a file. */
+TSEP_API int32_t tsep_assembly_add_mesh_part(tsep_assembly* assembly, const char* name,
+                                             int32_t fixed, int32_t vertex_count, const double* xyz,
+                                             int32_t triangle_count, const int32_t* triangles);
 /* Contact tolerance in the assembly's units: finite and >= 0 (else INVALID_ARGUMENT). */
 TSEP_API int32_t tsep_assembly_set_tolerance(tsep_assembly* assembly, double tolerance);
 TSEP_API int32_t tsep_assembly_dimension(int32_t* out, const tsep_assembly* assembly);
