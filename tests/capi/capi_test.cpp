@@ -2452,12 +2452,15 @@ TEST(AssemblyLoadOptions, OtherFormatsHaveOneConfiguration) {
 // ---- STEP and BREP files through libtsep_occt (docs/step.md) ------------------------------
 
 #ifdef TSEP_CAD_DATA_DIR
+std::string part_path_of(const tsep_assembly* a, int32_t i) {
+  return text_of(
+      [&](size_t* l, char* b, size_t c) { return tsep_assembly_part_path(l, b, c, a, i); });
+}
+
 TEST(CadFiles, As1ThroughTheAdapter) {
   int32_t available = -1;
-  size_t length = 0;
-  ASSERT_EQ(tsep_cad_support(&available, &length, nullptr, 0), TSEP_OK);
-  std::string text(length, '\0');
-  ASSERT_EQ(tsep_cad_support(&available, &length, text.data(), length + 1), TSEP_OK);
+  const std::string text =
+      text_of([&](size_t* l, char* b, size_t c) { return tsep_cad_support(&available, l, b, c); });
   ASSERT_EQ(available, 1) << text;
   EXPECT_EQ(text.rfind("OpenCASCADE ", 0), 0U) << text;
 
@@ -2482,15 +2485,13 @@ TEST(CadFiles, As1ThroughTheAdapter) {
   EXPECT_EQ(info.rigid_subassemblies, 0);
   // Every part has an instance path through the tree; its last component ends the name.
   for (int32_t i = 0; i < parts; ++i) {
-    ASSERT_EQ(tsep_assembly_part_path(&length, nullptr, 0, a.get(), i), TSEP_OK);
-    std::string p(length, '\0');
-    ASSERT_EQ(tsep_assembly_part_path(&length, p.data(), length + 1, a.get(), i), TSEP_OK);
+    const std::string p = part_path_of(a.get(), i);
     EXPECT_NE(p.find('/'), std::string::npos) << p;
   }
-  ASSERT_EQ(tsep_assembly_file_units(&length, nullptr, 0, a.get()), TSEP_OK);
-  std::string units(length, '\0');
-  ASSERT_EQ(tsep_assembly_file_units(&length, units.data(), length + 1, a.get()), TSEP_OK);
-  EXPECT_EQ(units, "mm");
+  EXPECT_EQ(text_of([&](size_t* l, char* b, size_t c) {
+              return tsep_assembly_file_units(l, b, c, a.get());
+            }),
+            "mm");
 
   // Rigid sub-assemblies: fewer parts, and the flag is reported.
   options.rigid_subassemblies = 1;
@@ -2527,17 +2528,9 @@ TEST(CadFiles, OverlapsAreBadInputAndOtherAssembliesHaveNoCadModel) {
   tsep_cad_info info{};
   info.struct_size = sizeof info;
   EXPECT_INVALID(tsep_assembly_cad_info(&info, a.get()));
-  size_t length = 0;
-  ASSERT_EQ(tsep_assembly_part_path(&length, nullptr, 0, a.get(), 0), TSEP_OK);
-  std::string p(length, '\0');
-  ASSERT_EQ(tsep_assembly_part_path(&length, p.data(), length + 1, a.get(), 0), TSEP_OK);
-  EXPECT_EQ(p, "table");
-  tsep_query_options q;
-  ASSERT_EQ(tsep_query_options_init(&q, sizeof q), TSEP_OK);
-  q.query = TSEP_QUERY_SINGLE;
-  tsep_result* r = nullptr;
-  ASSERT_EQ(tsep_assembly_check(&r, a.get(), &q), TSEP_OK) << tsep_last_error_message();
-  QueryResultPtr result(r);
+  EXPECT_EQ(part_path_of(a.get(), 0), "table");
+  const QueryResultPtr result = run_query(a.get(), TSEP_QUERY_SINGLE);
+  ASSERT_TRUE(result);
   EXPECT_EQ(tsep_result_write_exploded_step(result.get(), "/tmp/never.step"),
             TSEP_ERROR_UNSUPPORTED);
   EXPECT_INVALID(tsep_result_write_exploded_step(nullptr, "/tmp/never.step"));
@@ -2568,12 +2561,9 @@ TEST(MeshParts, TwoTouchingCubesComeApartAwayFromTheirCommonFace) {
   AssemblyPtr a(raw);
   add_cube(a.get(), "left", 0.0);
   add_cube(a.get(), "right", 1.0);
-  tsep_query_options q;
-  ASSERT_EQ(tsep_query_options_init(&q, sizeof q), TSEP_OK);
-  q.query = TSEP_QUERY_SINGLE;
-  tsep_result* r = nullptr;
-  ASSERT_EQ(tsep_assembly_check(&r, a.get(), &q), TSEP_OK) << tsep_last_error_message();
-  QueryResultPtr result(r);
+  const QueryResultPtr result = run_query(a.get(), TSEP_QUERY_SINGLE);
+  ASSERT_TRUE(result);
+  const tsep_result* r = result.get();
   int32_t verdict = -1, verified = 0, moves = 0;
   ASSERT_EQ(tsep_result_verdict(&verdict, r), TSEP_OK);
   ASSERT_EQ(tsep_result_verified(&verified, r), TSEP_OK);

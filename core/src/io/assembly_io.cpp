@@ -510,6 +510,20 @@ Assembly read_assembly_file(const std::string& path, const ReadOptions& options)
 
 Assembly read_assembly_file(const std::string& path, const ReadOptions& options,
                             FileFormat* format) {
+  // CAD files are recognised by their first bytes and read by the adapter, which opens the file
+  // itself: a STEP file of hundreds of megabytes is not read twice.
+  auto is_cad = [](const char* kind) {
+    return kind != nullptr &&
+           (std::string_view(kind) == "STEP" || std::string_view(kind) == "BREP");
+  };
+  auto read_cad = [&](const char* kind) {
+    if (format != nullptr) *format = kind[0] == 'S' ? FileFormat::kStep : FileFormat::kBrep;
+    return read_cad_assembly(path, kind, options);
+  };
+  if (const char* kind = recognised_other_format(detail::read_text_file(path, 4096));
+      is_cad(kind)) {
+    return read_cad(kind);
+  }
   const std::string text = detail::read_text_file(path);
   // Voxel puzzles (io/puzzle_io.cpp), recognised by content.
   const detail::PuzzleFormat puzzle = detail::sniff_puzzle_format(text);
@@ -529,11 +543,7 @@ Assembly read_assembly_file(const std::string& path, const ReadOptions& options,
     }
   }
   if (const char* other = recognised_other_format(text)) {
-    const std::string_view kind(other);
-    if (kind == "STEP" || kind == "BREP") {
-      if (format != nullptr) *format = kind == "STEP" ? FileFormat::kStep : FileFormat::kBrep;
-      return read_cad_assembly(path, other, options);
-    }
+    if (is_cad(other)) return read_cad(other);  // more leading white space than the head held
     throw UnsupportedError(path + ": " + other +
                            " input is not available yet (tsep-assembly JSON, STEP and BREP are)");
   }

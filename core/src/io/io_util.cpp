@@ -15,7 +15,7 @@
 
 namespace tsep::detail {
 
-std::string read_text_file(const std::string& path) {
+std::string read_text_file(const std::string& path, std::size_t limit) {
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec))
     throw IoError("cannot read " + path + ": is a directory");
@@ -24,6 +24,13 @@ std::string read_text_file(const std::string& path) {
   if (!in) {
     const int err = errno;
     throw IoError("cannot open " + path + (err ? std::string(": ") + std::strerror(err) : ""));
+  }
+  if (limit != std::string::npos) {
+    std::string head(limit, '\0');
+    in.read(head.data(), static_cast<std::streamsize>(limit));
+    if (in.bad()) throw IoError("cannot read " + path);
+    head.resize(static_cast<std::size_t>(in.gcount()));
+    return head;
   }
   std::ostringstream ss;
   ss << in.rdbuf();

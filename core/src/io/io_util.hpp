@@ -7,9 +7,9 @@
 
 namespace tsep::detail {
 
-// The whole file as bytes. IoError when it is a directory, cannot be opened (with the errno
-// text) or cannot be read.
-std::string read_text_file(const std::string& path);
+// The whole file as bytes, or its first `limit` bytes. IoError when it is a directory, cannot
+// be opened (with the errno text) or cannot be read.
+std::string read_text_file(const std::string& path, std::size_t limit = std::string::npos);
 
 // s as a JSON string literal: in double quotes, escaped, always one line; invalid UTF-8 (names
 // from CAD files need not be UTF-8) is replaced instead of throwing.
