@@ -217,6 +217,8 @@ std::string result_reason(const tsep_result* result) {
 }
 
 std::string names_text(const std::vector<int32_t>& parts, const std::vector<std::string>& names) {
+  // Large groups by their size: their members show in the lines below them.
+  if (parts.size() > 8) return "{" + std::to_string(parts.size()) + " parts}";
   std::string s = "{";
   for (size_t k = 0; k < parts.size(); ++k) {
     if (k > 0) s += ", ";
@@ -357,12 +359,33 @@ void node_report(const tsep_result* result, int32_t node, const std::vector<std:
     int32_t moves = 0;
     check(tsep_result_node_step_move_count(&moves, result, node, s));
     out += indent + "  step " + std::to_string(s + 1) + ":";
+    std::vector<int32_t> moved;
+    std::vector<std::vector<double>> by;
     for (int32_t m = 0; m < moves; ++m) {
       int32_t part = -1;
       std::vector<double> translation(static_cast<size_t>(dimension));
       check(tsep_result_node_step_move(&part, translation.data(), dimension, result, node, s, m));
-      out += (m > 0 ? ", " : " ") + names.at(static_cast<size_t>(part)) + " by " +
-             vector_text(translation);
+      moved.push_back(part);
+      by.push_back(translation);
+    }
+    // A group's first part is held still (CONTRACT.md); when it is the one that comes off,
+    // the plan moves all the others alike. Said the way a person sees it, once the others are
+    // many (a few parts moving together read well as they are).
+    const bool all_but_first =
+        moved.size() >= 4 && moved.size() + 1 == parts.size() &&
+        std::find(moved.begin(), moved.end(), parts[0]) == moved.end() &&
+        std::all_of(by.begin(), by.end(), [&](const std::vector<double>& t) { return t == by[0]; });
+    if (all_but_first) {
+      std::vector<double> back = by[0];
+      for (double& c : back) c = c == 0.0 ? 0.0 : -c;
+      out += " " + names.at(static_cast<size_t>(parts[0])) + " leaves by " + vector_text(back) +
+             " (held as the group's first part: the other " + std::to_string(moved.size()) +
+             " parts move by " + vector_text(by[0]) + ")";
+    } else {
+      for (size_t m = 0; m < moved.size(); ++m) {
+        out += (m > 0 ? ", " : " ") + names.at(static_cast<size_t>(moved[m])) + " by " +
+               vector_text(by[m]);
+      }
     }
     out += "\n";
   }

@@ -9,4 +9,5 @@ target_sources(tsep_core PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/src/geometry/convex_decomposition_3d.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/cspace/pair_space_3d.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/cspace/floorgraph_3d.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/src/cspace/separate_3d.cpp)
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/cspace/separate_3d.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/cspace/lazy_obstacle_3d.cpp)

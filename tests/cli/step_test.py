@@ -139,14 +139,70 @@ def mode_motor(tsep, tool, tmp, data_dir):
 
 
 def mode_as1_limit(tsep, tool, tmp, data_dir):
-    # AS1 (18 solids, tessellated cylinders): its pair spaces take far longer than the limit, so
-    # the limit ends their building too, with no verdict (never a guessed one).
+    # AS1 (18 solids, tessellated cylinders): expand needs the complete pair spaces, which take
+    # far longer than the limit, so the limit ends their building too, with no verdict (never a
+    # guessed one).
     path = os.path.join(data_dir, "as1-tu-203.stp")
-    doc = check_json(tsep, path, 2, "--query", "single", "--time-limit", "1")
+    doc = check_json(tsep, path, 2, "--query", "expand", "--time-limit", "1")
     expect(doc["verdict"] == "undecided", f"verdict {doc['verdict']}")
     expect(doc["reason"] == "time_limit", f"reason {doc['reason']}")
     expect(not doc["plan"] or not doc["plan"]["steps"], "a plan without a verdict")
     expect(len(doc["parts"]) == 18, f"{len(doc['parts'])} parts")
+
+
+def tree_moves(node, out):
+    """The moves of a disassembly tree in the order they happen, with the group they move in:
+    a node's plan, then its children's (each group goes on from where its parent's plan left
+    it)."""
+    for step in (node.get("plan") or {}).get("steps", []):
+        out.append((node["parts"], step["moves"]))
+    for child in node.get("children", []):
+        tree_moves(child, out)
+    return out
+
+
+def mode_as1_disassemble(tsep, tool, tmp, data_dir):
+    # AS1 taken apart completely, in the order the data README gives: the rod's nuts along x,
+    # the bolts' nuts down, the bolts up, the rod along x; each bracket only after its bolts and
+    # the rod. Every step moves one part along one axis.
+    path = os.path.join(data_dir, "as1-tu-203.stp")
+    doc = check_json(tsep, path, 0)
+    expect(doc["verdict"] == "separable", f"verdict {doc['verdict']}")
+    expect(doc["verified"] is True, "the plans are not marked verified")
+    steps = tree_moves(doc["disassembly"], [])
+    expect(len(steps) == 17, f"{len(steps)} steps, expected 17")
+    order, direction = {}, {}
+    for n, (group, moves) in enumerate(steps):
+        if len(moves) > 1:
+            # The group's first part is held still (CONTRACT.md): a part leaving it is the rest
+            # of the group moving the other way, all by the same translation.
+            t = moves[0]["translation"]
+            expect(all(m["translation"] == t for m in moves), f"step {n}: several motions")
+            rest = [p for p in group if p not in {m["part"] for m in moves}]
+            expect(len(rest) == 1 and rest[0] == group[0], f"step {n} moves {len(moves)} parts")
+            moves = [{"part": rest[0], "translation": [-c for c in t]}]
+        part, t = moves[0]["part"], moves[0]["translation"]
+        expect(part not in order, f"{part} moves twice")
+        expect(sum(1 for c in t if c != 0) == 1, f"{part} moves along {t}, not along an axis")
+        order[part], direction[part] = n, t
+        if len(group) == 2:  # the last two come apart from each other: both are off
+            other = group[1] if group[0] == part else group[0]
+            order[other], direction[other] = n, [-c for c in t]
+    expect(len(order) == 18, f"{len(order)} parts come off")
+    for nut in ("NUT::1", "NUT::2"):
+        expect(order[nut] < order["ROD"], f"{nut} after the rod")
+        expect(direction[nut][0] != 0, f"{nut} leaves along {direction[nut]}")
+    expect(direction["ROD"][0] != 0, f"the rod leaves along {direction['ROD']}")
+    for b in (1, 2):
+        bracket = f"as1/L-BRACKET-ASSEMBLY::{b}/L-BRACKET"
+        expect(order["ROD"] < order[bracket], f"bracket {b} before the rod")
+        for n in (1, 2, 3):
+            prefix = f"as1/L-BRACKET-ASSEMBLY::{b}/NUT-BOLT-ASSEMBLY::{n}/"
+            bolt, nut = prefix + "BOLT", prefix + "NUT::3"
+            expect(order[nut] < order[bolt], f"{bolt} before its nut")
+            expect(order[bolt] < order[bracket], f"bracket {b} before {bolt}")
+            expect(direction[nut][2] < 0, f"{nut} leaves along {direction[nut]}")
+            expect(direction[bolt][2] > 0, f"{bolt} leaves along {direction[bolt]}")
 
 
 def mode_no_adapter(tsep, tool, tmp):
@@ -175,6 +231,8 @@ def main(argv):
             mode_motor(tsep, tool, tmp, argv[4])
         elif mode == "as1_limit":
             mode_as1_limit(tsep, tool, tmp, argv[4])
+        elif mode == "as1_disassemble":
+            mode_as1_disassemble(tsep, tool, tmp, argv[4])
         elif mode in modes:
             modes[mode](tsep, tool, tmp)
         else:

@@ -112,14 +112,13 @@ double norm_up_3d(const QPoint3& a) {
   return sqrt_up(dot3(a, a), s);
 }
 
-namespace {
-
-// The largest double <= |a| (exact), for an upper bound of c / |a|.
 double norm_down_3d(const QPoint3& a) {
   const double s = std::hypot(to_double(a.x), to_double(a.y), to_double(a.z));
   if (!std::isfinite(s)) throw std::overflow_error("norm_down: norm exceeds the double range");
   return sqrt_down(dot3(a, a), s);
 }
+
+namespace {
 
 // The depth of the origin in a piece that contains it strictly (every c_k > 0): the distance to
 // the nearest facet plane, min_k c_k / |a_k|, rounded up (so that depth <= tol proves that the
@@ -258,6 +257,23 @@ std::optional<ObstaclePiece3> relax_obstacle_piece_3d(const ObstaclePiece3& piec
     out.offsets.push_back(std::move(c[k]));
   }
   return out;
+}
+
+void relax_offsets_3d(ObstaclePiece3& piece, double tol) {
+  if (!(tol >= 0.0) || !std::isfinite(tol)) throw BadInputError("tolerance must be >= 0");
+  piece.vertices.clear();
+  piece.vertices.shrink_to_fit();
+  if (tol == 0.0) return;
+  const Q q_tol = to_rational(tol);
+  for (std::size_t k = 0; k < piece.normals.size(); ++k) {
+    piece.offsets[k] -= q_tol * to_rational(norm_up_3d(piece.normals[k]));
+  }
+}
+
+double origin_depth_3d(const ObstaclePiece3& piece) {
+  const bool inside = std::all_of(piece.offsets.begin(), piece.offsets.end(),
+                                  [](const Q& c) { return sgn(c) > 0; });
+  return inside ? depth_up(piece) : 0.0;
 }
 
 PairSpace3 build_pair_space_3d(int i, int j, const std::vector<ConvexPolyhedron3>& pieces_i,

@@ -47,6 +47,8 @@ ObstaclePiece3 obstacle_piece_3d(const ConvexPolyhedron3& a, const ConvexPolyhed
 
 // |a|_up: the smallest double >= the Euclidean norm of a (exact: sqrt_up), as norm_up in 2D.
 double norm_up_3d(const QPoint3& a);
+// |a|_down: the largest double <= the Euclidean norm of a (exact: sqrt_down).
+double norm_down_3d(const QPoint3& a);
 
 // The piece relaxed by a contact tolerance tol >= 0: every constraint a_k.x <= c_k becomes
 // a_k.x <= c'_k = c_k - tol * |a_k|_up (an exact rational model that never relaxes less than
@@ -55,6 +57,16 @@ double norm_up_3d(const QPoint3& a);
 // relaxed polytope has no interior (empty or flat: it blocks nothing). Normals keep their
 // order, vertices are sorted. tol == 0 returns the piece unchanged.
 std::optional<ObstaclePiece3> relax_obstacle_piece_3d(const ObstaclePiece3& piece, double tol);
+
+// The relaxation's half-spaces only: every offset c_k lowered to c_k - tol * |a_k|_up, the
+// normals kept, vertices dropped. The open set {x : a_k.x < c'_k} is that of
+// relax_obstacle_piece_3d (empty when that returns nullopt), without the polar dual's hull:
+// what the segment and ray tests need (LazyObstacles3).
+void relax_offsets_3d(ObstaclePiece3& piece, double tol);
+
+// How deep the origin lies in the unrelaxed piece, as PairSpace3::overlap_depth counts it: the
+// distance to the nearest facet plane rounded up when every c_k > 0, else 0.
+double origin_depth_3d(const ObstaclePiece3& piece);
 
 // CO(i,j) for parts i, j with convex pieces given, each piece relaxed by the contact tolerance
 // tol >= 0 on its own (relax_obstacle_piece_3d; BadInputError for a negative or non-finite tol).

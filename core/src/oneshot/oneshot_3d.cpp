@@ -4,6 +4,7 @@
 // directions are the complement of open cones, each cone one disjunction "some facet of it is
 // not crossed", so a pair may need several convex sets (the box in a cage, Fig. 2.11).
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <functional>
@@ -69,6 +70,7 @@ struct Cones3 {
 
 // nullopt when a limit was hit while the cones were built.
 std::optional<Cones3> all_cones(const Scene3& sc, Limits& lim) {
+  ensure_pair_spaces_3d(sc);
   Cones3 c;
   c.of_pair.reserve(sc.pairs.size());
   for (const PairSpace3& pr : sc.pairs) {
@@ -185,25 +187,62 @@ SingleFound single_search(const Scene3& sc, const QueryOptions& opt, Limits& lim
     const int p = mover < rest ? sc.pair_index(mover, rest) : sc.pair_index(rest, mover);
     const Dir3& w = mover < rest ? u : nu;
     if (cones) return !separates_3d(cones->of_pair[p], w);
-    return ray_enters_obstacle_3d(sc.pairs[p], w.q);
+    if (sc.pairs_built) return ray_enters_obstacle_3d(sc.pairs[p], w.q);
+    // The lazy pieces (only those whose box the ray meets are built).
+    return scene_motion_enters_3d(sc, mover, rest, QPoint3{Q(0), Q(0), Q(0)}, u.q, true, true);
   };
   auto weight = [&](std::size_t n) {
     return held_by_convention ? std::min(n, static_cast<std::size_t>(sc.k) - n) : n;
   };
   // The lightest moving set wins; among equally light ones an axis direction (what a person
-  // would try first) beats a slanted one, then the smaller integer vector.
+  // would try first) beats a slanted one, then the set of smaller parts (the nut before the
+  // bolt it holds: the bounding boxes' volumes, in doubles, for the order only), then the
+  // smaller integer vector.
   auto axis = [](const Dir3& d) {
     return (sgn(d.q.x) != 0) + (sgn(d.q.y) != 0) + (sgn(d.q.z) != 0) == 1;
   };
   auto size = [](const Dir3& d) { return Q(abs(d.q.x) + abs(d.q.y) + abs(d.q.z)); };
+  std::vector<double> volume(sc.k, 0.0);
+  for (int p = 0; p < sc.k; ++p) {
+    std::array<double, 3> lo{HUGE_VAL, HUGE_VAL, HUGE_VAL}, hi{-HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
+    for (const ConvexPolyhedron3& piece : sc.pieces[p]) {
+      for (const QPoint3& v : piece.vertices) {
+        const double c[3] = {to_double(v.x), to_double(v.y), to_double(v.z)};
+        for (int a = 0; a < 3; ++a) {
+          lo[a] = std::min(lo[a], c[a]);
+          hi[a] = std::max(hi[a], c[a]);
+        }
+      }
+    }
+    if (lo[0] <= hi[0]) volume[p] = (hi[0] - lo[0]) * (hi[1] - lo[1]) * (hi[2] - lo[2]);
+  }
+  auto bulk = [&](const std::vector<int>& set) {
+    // The lighter side of the motion: the set, or its complement when that is lighter by
+    // convention (the same motion seen from the other side).
+    double in = 0.0, all = 0.0;
+    for (int p : set) in += volume[p];
+    for (double v : volume) all += v;
+    return held_by_convention && weight(set.size()) != set.size() ? all - in : in;
+  };
+  double best_bulk = 0.0;
   auto better = [&](const std::vector<int>& set, const Dir3& u) {
     if (out.set.empty()) return true;
     const std::size_t w = weight(set.size()), best = weight(out.set.size());
     if (w != best) return w < best;
     if (axis(u) != axis(out.dir)) return axis(u);
+    const double b = bulk(set);
+    if (b != best_bulk) return b < best_bulk;
     return size(u) < size(out.dir);
   };
   bool unrepresentable = false;  // a separating vertex without double coordinates
+  // The part that rests only by convention (the first fixed one when nothing is fixed by the
+  // file or the options), or -1.
+  int conv_held = -1;
+  if (held_by_convention) {
+    for (int p = 0; p < sc.k && conv_held < 0; ++p) {
+      if (sc.fixed[p]) conv_held = p;
+    }
+  }
   std::vector<signed char> memo(static_cast<std::size_t>(sc.k) * sc.k);
   // Candidates: the six axis directions first (when one of them frees a single part nothing
   // can beat it, and the arrangement is not needed), then every vertex of the arrangement.
@@ -255,13 +294,14 @@ SingleFound single_search(const Scene3& sc, const QueryOptions& opt, Limits& lim
       if (m < 0) m = blocked(a, b, u, nu) ? 1 : 0;
       return m == 1;
     };
-    auto consider = [&](std::vector<int> set) {
+    auto consider = [&](std::vector<int> set, const Dir3& along) {
       if (set.empty()) return;
       if (exact_only) {
         unrepresentable = true;
-      } else if (better(set, u)) {
+      } else if (better(set, along)) {
+        best_bulk = bulk(set);
         out.set = std::move(set);
-        out.dir = u;
+        out.dir = along;
       }
     };
     if (opt.target >= 0) {
@@ -282,11 +322,15 @@ SingleFound single_search(const Scene3& sc, const QueryOptions& opt, Limits& lim
           if (b != t) set.push_back(b);
         }
       }
-      consider(std::move(set));
+      consider(std::move(set), u);
       continue;
     }
     for (int s = 0; s < sc.k; ++s) {
-      if (sc.fixed[s]) continue;
+      // The part held by convention only may lead a closure as well: when it is in the set
+      // that leaves along u, the same motion is the rest leaving it along -u (so a small part
+      // that happens to come first in the file can come off like any other).
+      const bool conv = held_by_convention && s == conv_held;
+      if (sc.fixed[s] && !conv) continue;
       // The closure of s under "is blocked by": everything that must move with s.
       std::vector<char> in(sc.k, 0);
       std::vector<int> stack{s};
@@ -297,17 +341,18 @@ SingleFound single_search(const Scene3& sc, const QueryOptions& opt, Limits& lim
         stack.pop_back();
         for (int b = 0; b < sc.k && !hits_fixed; ++b) {
           if (in[b] || b == a || !blk(a, b)) continue;
-          if (sc.fixed[b]) hits_fixed = true;
+          if (sc.fixed[b] && !(held_by_convention && b == conv_held)) hits_fixed = true;
           in[b] = 1;
           stack.push_back(b);
         }
       }
       if (hits_fixed) continue;
+      const bool flip = conv_held >= 0 && in[conv_held];
       std::vector<int> set;
       for (int b = 0; b < sc.k; ++b) {
-        if (in[b]) set.push_back(b);
+        if (in[b] != flip) set.push_back(b);
       }
-      if (static_cast<int>(set.size()) < sc.k) consider(std::move(set));
+      if (static_cast<int>(set.size()) < sc.k) consider(std::move(set), flip ? nu : u);
     }
   }
   if (out.set.empty() && unrepresentable) {
@@ -335,7 +380,8 @@ void fill_single(const Scene3& sc, const SingleFound& found, QueryResult& res) {
 // ---- Single-handed: the non-directional blocking graph over the arrangement's vertices ----
 
 QueryResult single_3d(const Assembly& assembly, const Scene3& sc, const QueryOptions& opt) {
-  ensure_pair_spaces_3d(sc);
+  // The axis directions are tried on the lazy pieces; the pair spaces are built only when the
+  // arrangement is needed (all_cones).
   Limits lim{opt};
   QueryResult res;
   res.query = Query::kSingle;
@@ -347,6 +393,20 @@ QueryResult single_3d(const Assembly& assembly, const Scene3& sc, const QueryOpt
   } else {
     fill_single(sc, found, res);
   }
+  res.stats.seconds = since(lim.t0);
+  return res;
+}
+
+std::optional<QueryResult> axis_removal_3d(const Assembly& assembly, const Scene3& sc,
+                                           const QueryOptions& opt) {
+  Limits lim{opt};
+  QueryResult res;
+  res.query = Query::kSingle;
+  const SingleFound found =
+      single_search(sc, opt, lim, held_by_convention(assembly, opt), true, res.stats);
+  if (found.limit) return limit_result(Query::kSingle, lim, res.stats);
+  if (found.set.empty()) return std::nullopt;
+  fill_single(sc, found, res);
   res.stats.seconds = since(lim.t0);
   return res;
 }
@@ -552,7 +612,6 @@ OneshotRun3 run_oneshot_3d(const Scene3& sc, const Cones3& cones, Limits& lim,
 }  // namespace
 
 QueryResult oneshot_3d(const Assembly& assembly, const Scene3& sc, const QueryOptions& opt) {
-  ensure_pair_spaces_3d(sc);
   Limits lim{opt};
   QueryResult res;
   res.query = Query::kOneshot;

@@ -1,6 +1,9 @@
 // Independent verification of 3D plans: shares nothing with the search but the obstacle pieces
 // of the pairs (their H-representation, relaxed by the scene's contact tolerance: parts may
-// overlap by up to the tolerance per pair of convex pieces) and the exact arithmetic.
+// overlap by up to the tolerance per pair of convex pieces) and the exact arithmetic. Without
+// the scene's pair spaces the pieces come from its lazy obstacles (the same pieces, built only
+// where a step's motion meets their bounding box), and "apart" is checked against the parts'
+// own vertices, a bound of the obstacle.
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -41,7 +44,17 @@ std::vector<const PairSpace3*> moving_pairs(const Scene3& sc, const QueryResult&
     }
   }
   std::vector<const PairSpace3*> out;
-  if (!sc.pairs_built) {
+  if (!sc.pairs_built && sc.lazy) {
+    // Lazy pieces: a pair space per moving pair with only i and j set.
+    built.reserve(wanted.size());
+    for (const auto& [i, j] : wanted) {
+      PairSpace3 pr;
+      pr.i = i;
+      pr.j = j;
+      built.push_back(std::move(pr));
+    }
+    for (const PairSpace3& pr : built) out.push_back(&pr);
+  } else if (!sc.pairs_built) {
     built.reserve(wanted.size());  // no reallocation: the pointers below stay valid
     for (const auto& [i, j] : wanted) {
       built.push_back(build_pair_space_3d(i, j, sc.pieces[i], sc.pieces[j], sc.tolerance));
@@ -60,6 +73,7 @@ std::string verify_plan_3d(const Scene3& sc, const QueryResult& r) {
   std::vector<PairSpace3> built;
   std::vector<char> moves;
   const std::vector<const PairSpace3*> pairs = moving_pairs(sc, r, built, moves);
+  const bool lazy = !sc.pairs_built && sc.lazy;
   const QPoint3 zero{Q(0), Q(0), Q(0)};
   std::vector<QPoint3> pos(sc.k, zero);
   std::vector<QPoint3> last(sc.k, zero);
@@ -93,7 +107,10 @@ std::string verify_plan_3d(const Scene3& sc, const QueryResult& r) {
                       pos[pr.i].z - pos[pr.j].z};
       const QPoint3 b{next[pr.i].x - next[pr.j].x, next[pr.i].y - next[pr.j].y,
                       next[pr.i].z - next[pr.j].z};
-      if (!segment_avoids_obstacle_3d(pr.obstacle, a, b)) {
+      const bool hits =
+          lazy ? scene_motion_enters_3d(sc, pr.i, pr.j, a, {b.x - a.x, b.y - a.y, b.z - a.z}, false)
+               : !segment_avoids_obstacle_3d(pr.obstacle, a, b);
+      if (hits) {
         err << "step " << s << ": parts " << pr.i << " and " << pr.j << " collide";
         return err.str();
       }
@@ -138,6 +155,31 @@ std::string verify_plan_3d(const Scene3& sc, const QueryResult& r) {
       return err.str();
     }
     const Q wx = w.x * x.x + w.y * x.y + w.z * x.z;
+    if (lazy) {
+      // Every a - b, a of part j and b of part i (in the scene's placement): w.(a - b) < w.x.
+      bool first = true;
+      Q hi_j, lo_i;
+      for (const ConvexPolyhedron3& piece : sc.pieces[pr.j]) {
+        for (const QPoint3& v : piece.vertices) {
+          const Q d = w.x * v.x + w.y * v.y + w.z * v.z;
+          if (first || d > hi_j) hi_j = d;
+          first = false;
+        }
+      }
+      first = true;
+      for (const ConvexPolyhedron3& piece : sc.pieces[pr.i]) {
+        for (const QPoint3& v : piece.vertices) {
+          const Q d = w.x * v.x + w.y * v.y + w.z * v.z;
+          if (first || d < lo_i) lo_i = d;
+          first = false;
+        }
+      }
+      if (hi_j - lo_i >= wx) {
+        err << "parts " << pr.i << " and " << pr.j << " are not apart after the last step";
+        return err.str();
+      }
+      continue;
+    }
     for (const ObstaclePiece3& piece : pr.obstacle) {
       for (const QPoint3& v : piece.vertices) {
         if (w.x * v.x + w.y * v.y + w.z * v.z >= wx) {

@@ -8,6 +8,7 @@
 #include <optional>
 #include <stdexcept>
 
+#include "cspace/separate_3d.hpp"
 #include "exact/rounding.hpp"
 #include "plan/motion.hpp"
 #include "tsep/error.hpp"
@@ -35,9 +36,65 @@ ExactCellRow pair_row_3d(int i, int j, const QPoint3& n, const Q& b, RowType t) 
   return r;
 }
 
+bool scene_motion_enters_3d(const Scene3& sc, int i, int j, const QPoint3& from, const QPoint3& dir,
+                            bool ray, bool limited) {
+  if (sc.pairs_built || !sc.lazy) {
+    ensure_pair_spaces_3d(sc);
+    const bool swap = i > j;
+    const PairSpace3& pr = swap ? sc.pair(j, i) : sc.pair(i, j);
+    const QPoint3 s = swap ? QPoint3{-from.x, -from.y, -from.z} : from;
+    const QPoint3 d = swap ? QPoint3{-dir.x, -dir.y, -dir.z} : dir;
+    if (!ray) return !segment_avoids_obstacle_3d(pr.obstacle, s, {s.x + d.x, s.y + d.y, s.z + d.z});
+    if (is_zero3(s)) return ray_enters_obstacle_3d(pr, d);
+    throw InternalError(
+        "scene_motion_enters_3d: a ray from a moved placement needs the lazy pieces");
+  }
+  // Root relative position X = x + (offset_i - offset_j).
+  const QPoint3 shift = sub3(sc.offset[i], sc.offset[j]);
+  const QPoint3 s{from.x + shift.x, from.y + shift.y, from.z + shift.z};
+  return sc.lazy->enters(sc.root[i], sc.root[j], s, dir, ray,
+                         limited ? sc.build_tick : std::function<void()>());
+}
+
 double apart_scale_3d(const Scene3& sc, const std::vector<QPoint3>& start,
                       const std::vector<QPoint3>& vel) {
-  return apart_scale(sc.pairs, start, vel);
+  if (sc.pairs_built) return apart_scale(sc.pairs, start, vel);
+  // T |w|^2 > max_{a in P_j} w.a - min_{b in P_i} w.b - w.(start_i - start_j), over the pieces'
+  // vertices (in the scene's placement); the supports are computed once per relative velocity.
+  std::vector<std::pair<QPoint3, std::vector<std::pair<Q, Q>>>> supports;
+  auto support = [&](const QPoint3& w) -> const std::vector<std::pair<Q, Q>>& {
+    for (const auto& [v, s] : supports) {
+      if (v.x == w.x && v.y == w.y && v.z == w.z) return s;
+    }
+    std::vector<std::pair<Q, Q>> s(sc.k);
+    for (int p = 0; p < sc.k; ++p) {
+      bool first = true;
+      for (const ConvexPolyhedron3& piece : sc.pieces[p]) {
+        for (const QPoint3& v : piece.vertices) {
+          Q d = dot3(w, v);
+          if (first || d < s[p].first) s[p].first = d;
+          if (first || d > s[p].second) s[p].second = d;
+          first = false;
+        }
+      }
+    }
+    supports.emplace_back(w, std::move(s));
+    return supports.back().second;
+  };
+  Q need = 1;
+  for (int i = 0; i < sc.k; ++i) {
+    for (int j = i + 1; j < sc.k; ++j) {
+      const QPoint3 w = sub3(vel[i], vel[j]);
+      if (is_zero3(w)) continue;
+      const std::vector<std::pair<Q, Q>>& s = support(w);
+      const Q extent = s[j].second - s[i].first;
+      const Q t = (extent - dot3(w, sub3(start[i], start[j]))) / dot3(w, w);
+      if (t >= need) need = t;
+    }
+  }
+  double scale = 1.0;
+  while (Q(scale) <= need) scale *= 2.0;
+  return scale;
 }
 
 std::vector<std::vector<int>> groups_by_velocity_3d(const std::vector<QPoint3>& vel) {
@@ -204,13 +261,22 @@ Scene3 build_scene_3d(const Assembly& a, const QueryOptions& opt) {
   // made of boxes are checked box by box (with the same exact test), and their pair spaces wait
   // until a query needs them (the grid search of voxel puzzles does not; it moves the unrelaxed
   // boxes, whose plans are valid for the relaxed ones too: grid_search_3d.hpp).
+  // Other parts are checked on the lazy pieces: only the pieces of pairs whose open boxes
+  // overlap are built, and the pair spaces wait as well.
   hold_first_if_none_fixed_3d(sc);
+  sc.lazy = std::make_shared<LazyObstacles3>(sc.pieces, tol);
+  sc.pairs_built = false;
   if (const auto boxes = boxes_of(sc)) {
-    sc.pairs_built = false;
     throw_if_boxes_overlap_3d(a, *boxes, tol);
   } else {
-    add_pair_spaces_3d(sc);
-    throw_if_overlapping_3d(a, sc.pairs, tol);
+    std::vector<PairSpace3> report;
+    for (int i = 0; i < sc.k; ++i) {
+      for (int j = i + 1; j < sc.k; ++j) {
+        PairSpace3 pr = sc.lazy->initial_overlap(i, j, sc.build_tick);
+        if (pr.overlapping) report.push_back(std::move(pr));
+      }
+    }
+    throw_if_overlapping_3d(a, report, tol);
   }
   return sc;
 }

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "cspace/floorgraph_3d.hpp"
+#include "cspace/lazy_obstacle_3d.hpp"
 #include "cspace/pair_space_3d.hpp"
 #include "tsep/query.hpp"
 #include "unbounded/exact_cell.hpp"
@@ -41,6 +42,10 @@ struct Scene3 {
   std::vector<int> root;
   std::vector<QPoint3> offset;
   std::shared_ptr<FloorgraphCache> cache;
+  // The root's pair obstacles piece by piece (cspace/lazy_obstacle_3d.hpp), shared by the
+  // scenes of its groups: what the straight motions, their plans' verification and the initial
+  // overlap check use while `pairs` are not built (scene_motion_enters_3d).
+  std::shared_ptr<const LazyObstacles3> lazy;
   // The contact tolerance every pair space is relaxed by (the query's, else the assembly's).
   double tolerance = 0.0;
   // Called while pair spaces are built (ensure_pair_spaces_3d): throws BuildStopped when the
@@ -56,9 +61,19 @@ struct Scene3 {
 // 3q + 1, 3q + 2).
 ExactCellRow pair_row_3d(int i, int j, const QPoint3& n, const Q& b, RowType t);
 
+// Whether the relative motion x(t) = from + t dir of part i against part j (x = p_i - p_j in
+// the scene's coordinates, i != j) enters the interior of their obstacle, t in [0, 1] (ray
+// false) or t > 0 (ray true), exactly: on the pair spaces when built, else on the lazy pieces
+// (the same answer). `limited`: building lazy pieces calls the scene's build_tick (a search;
+// a plan's verification is not cut short).
+bool scene_motion_enters_3d(const Scene3& scene, int i, int j, const QPoint3& from,
+                            const QPoint3& dir, bool ray, bool limited = false);
+
 // The smallest power of two T >= 1 such that, from `start`, moving every part on by T times its
 // velocity puts every pair with distinct velocities beyond its obstacle along their relative
-// velocity (so moving on never brings them back).
+// velocity (so moving on never brings them back). Without pair spaces (pairs_built false) the
+// obstacle is bounded by the parts' own piece vertices, CO(i, j) inside
+// conv(P_j) (+) (-conv(P_i)), as verify_plan_3d then checks it.
 double apart_scale_3d(const Scene3& scene, const std::vector<QPoint3>& start,
                       const std::vector<QPoint3>& velocities);
 
@@ -90,6 +105,12 @@ Floorgraph3 scene_floorgraph_3d(const Scene3& scene, int i, int j);
 // (2.2.7, oneshot/oneshot_3d.cpp). The result's plan is one step; velocities and hands are set.
 QueryResult single_3d(const Assembly& assembly, const Scene3& scene, const QueryOptions& options);
 QueryResult oneshot_3d(const Assembly& assembly, const Scene3& scene, const QueryOptions& options);
+
+// One subset of parts along one of the six axis directions, out for ever (the single query's
+// first candidates), on the lazy pieces: the single query's result when one is found, an
+// undecided one when a limit was hit, else nullopt (which proves nothing).
+std::optional<QueryResult> axis_removal_3d(const Assembly& assembly, const Scene3& scene,
+                                           const QueryOptions& options);
 
 // Separability by sequences of translations (Chapter 3) in 3D: the pairs' floorgraphs
 // (cspace/floorgraph_3d.hpp) and the D-graph search of the 2D query, unchanged.

@@ -109,6 +109,7 @@ Scene3 group_scene_3d(const Scene3& root, const std::vector<char>& user_fixed,
   Scene3 sc;
   sc.k = static_cast<int>(parts.size());
   sc.cache = root.cache;
+  sc.lazy = root.lazy;
   sc.tolerance = root.tolerance;
   for (int p : parts) {
     sc.fixed.push_back(user_fixed[p]);
@@ -190,7 +191,7 @@ struct Geo3 {
 
 }  // namespace
 
-QueryResult sequence_3d(const Assembly& /*assembly*/, const Scene3& sc, const QueryOptions& opt) {
+QueryResult sequence_3d(const Assembly& assembly, const Scene3& sc, const QueryOptions& opt) {
   const auto t0 = Clock::now();
   QueryResult res;
   res.query = opt.query == Query::kExpand ? Query::kExpand : Query::kSequence;
@@ -214,6 +215,20 @@ QueryResult sequence_3d(const Assembly& /*assembly*/, const Scene3& sc, const Qu
       bound_groups_3d(sc, *found, opt, t0);
       found->stats.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
       return *found;
+    }
+  }
+  if (opt.query == Query::kSequence && opt.before.empty() && !sc.pairs_built) {
+    // A subset straight out along an axis, on the lazy pieces (only those its motion meets
+    // are built): the plan of one step a person tries first, and all that the floorgraphs of
+    // every pair (far beyond the limits on large CAD models) would be needed for otherwise.
+    // None found proves nothing: the exact search follows.
+    if (std::optional<QueryResult> straight = axis_removal_3d(assembly, sc, opt)) {
+      straight->query = Query::kSequence;
+      straight->velocities.clear();  // a plan, not one-shot velocities
+      straight->hands = -1;
+      if (straight->verdict == Verdict::kSeparable) bound_groups_3d(sc, *straight, opt, t0);
+      straight->stats.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+      return *straight;
     }
   }
   // The floorgraphs, within the limits: a time limit or a cancel during their construction

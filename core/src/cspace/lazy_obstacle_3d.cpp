@@ -1,0 +1,306 @@
+// Pair obstacles of 3D parts built piece by piece as motions need them (Section 5.1).
+//
+// Culling, three tests before a piece's hull is built, each implied by the motion entering the
+// interior of the relaxed piece, so none drops a piece that could answer yes:
+// 1. Boxes. The piece A (+) (-B) (A of part j, B of part i) lies in the box
+//    [lo_A - hi_B, hi_A - lo_B]; relaxed by tol it lies in the piece eroded by a ball of radius
+//    tol (every facet moved in by tol |a|_up >= tol |a|), so in that box shrunk by tol on every
+//    side. The test runs in doubles on boxes rounded outwards and widened by a margin of 1e-9
+//    times the scene's scale (1 + the largest coordinate of boxes and motion), a thousand
+//    times more than the doubles' rounding of the differences and quotients it computes (a
+//    few ulps of values bounded by that scale). The part boxes cull the same way first.
+// 2. Facets of A and of -B. For every direction n the eroded piece satisfies
+//    n.x <= h_A(n) + h_B(-n) - tol |n|, with the support functions h over the pieces' vertices;
+//    with |n| rounded down that is an exact rational test, on the facet normals of A and B (the
+//    sum's facets that need no hull), that the motion must pass before the hull is built.
+// 3. The exact test on the built piece (its facets from the hull, offsets relaxed).
+#include "cspace/lazy_obstacle_3d.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <utility>
+
+#include "cspace/segment_clip.hpp"
+#include "exact/rounding.hpp"
+#include "tsep/error.hpp"
+
+namespace tsep::detail {
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+Q dot3(const QPoint3& a, const QPoint3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+
+std::array<double, 3> approx(const QPoint3& p) {
+  return {to_double(p.x), to_double(p.y), to_double(p.z)};
+}
+
+bool finite3(const std::array<double, 3>& v) {
+  return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]);
+}
+
+// Whether x0 + t u for some t in [0, t_max] lies in the box [lo - grow, hi + grow] (closed;
+// grow < 0 shrinks it), in doubles.
+bool slab_meets(const std::array<double, 3>& lo, const std::array<double, 3>& hi,
+                const std::array<double, 3>& x0, const std::array<double, 3>& u, double t_max,
+                double grow) {
+  double t0 = 0.0, t1 = t_max;
+  for (int c = 0; c < 3; ++c) {
+    const double l = lo[c] - grow, h = hi[c] + grow;
+    if (!(l <= h)) return false;  // shrunk away
+    if (u[c] == 0.0) {
+      if (x0[c] < l || x0[c] > h) return false;
+      continue;
+    }
+    double a = (l - x0[c]) / u[c], b = (h - x0[c]) / u[c];
+    if (a > b) std::swap(a, b);
+    t0 = std::max(t0, a);
+    t1 = std::min(t1, b);
+    if (t0 > t1) return false;
+  }
+  return true;
+}
+
+// Whether some t (t > 0 for a ray, 0 <= t <= 1 for a segment) satisfies every strict
+// constraint rhs_k - t slope_k > 0 that `next` yields (it returns false when there are no more).
+template <class Next>
+bool clip_enters(bool ray, Next&& next) {
+  Q rhs, slope;
+  if (!ray) {
+    StrictClip clip;
+    while (next(rhs, slope)) {
+      if (!clip.add(rhs, slope)) return false;
+    }
+    return !clip.empty();
+  }
+  Q lo = 0, hi = 0;
+  bool bounded = false;
+  while (next(rhs, slope)) {
+    const int sg = sgn(slope);
+    if (sg == 0) {
+      if (sgn(rhs) <= 0) return false;
+      continue;
+    }
+    Q t = rhs / slope;
+    if (sg > 0) {
+      if (!bounded || t < hi) hi = std::move(t);
+      bounded = true;
+    } else if (t > lo) {
+      lo = std::move(t);
+    }
+    if (bounded && hi <= lo) return false;
+  }
+  return true;
+}
+
+// Test 3: the motion s + t d against the built piece, exactly.
+bool piece_entered(const ObstaclePiece3& piece, const QPoint3& s, const QPoint3& d, bool ray) {
+  std::size_t k = 0;
+  return clip_enters(ray, [&](Q& rhs, Q& slope) {
+    if (k == piece.normals.size()) return false;
+    rhs = piece.offsets[k] - dot3(piece.normals[k], s);
+    slope = dot3(piece.normals[k], d);
+    ++k;
+    return true;
+  });
+}
+
+Q max_dot(const std::vector<QPoint3>& vertices, const QPoint3& n) {
+  Q best = dot3(n, vertices.front());
+  for (std::size_t v = 1; v < vertices.size(); ++v) {
+    Q d = dot3(n, vertices[v]);
+    if (d > best) best = std::move(d);
+  }
+  return best;
+}
+
+// Test 2: the motion against the half-spaces n.x < h_A(n) + h_B(-n) - tol |n|_down for the facet
+// normals n of A and -m for the facet normals m of B (whose offsets are A's and B's own).
+bool facets_allow(const ConvexPolyhedron3& a, const ConvexPolyhedron3& b, const QPoint3& s,
+                  const QPoint3& d, bool ray, const Q& tol) {
+  std::size_t k = 0;
+  const std::size_t na = a.normals.size(), n = na + b.normals.size();
+  return clip_enters(ray, [&](Q& rhs, Q& slope) {
+    if (k == n) return false;
+    QPoint3 normal;
+    Q offset;
+    if (k < na) {
+      normal = a.normals[k];
+      offset = a.offsets[k] + max_dot(b.vertices, {-normal.x, -normal.y, -normal.z});
+    } else {
+      const QPoint3& m = b.normals[k - na];
+      normal = {-m.x, -m.y, -m.z};
+      offset = max_dot(a.vertices, normal) + b.offsets[k - na];
+    }
+    if (sgn(tol) > 0) offset -= tol * to_rational(norm_down_3d(normal));
+    rhs = offset - dot3(normal, s);
+    slope = dot3(normal, d);
+    ++k;
+    return true;
+  });
+}
+
+}  // namespace
+
+LazyObstacles3::LazyObstacles3(std::vector<std::vector<ConvexPolyhedron3>> pieces, double tolerance)
+    : pieces_(std::move(pieces)), tolerance_(tolerance) {
+  if (!(tolerance >= 0.0) || !std::isfinite(tolerance)) {
+    throw BadInputError("tolerance must be >= 0");
+  }
+  tol_q_ = to_rational(tolerance);
+  const std::size_t k = pieces_.size();
+  piece_box_.resize(k);
+  part_box_.assign(k, Box{{kInf, kInf, kInf}, {-kInf, -kInf, -kInf}});
+  for (std::size_t p = 0; p < k; ++p) {
+    for (const ConvexPolyhedron3& piece : pieces_[p]) {
+      Box b{{kInf, kInf, kInf}, {-kInf, -kInf, -kInf}};
+      for (const QPoint3& v : piece.vertices) {
+        const Q* c[3] = {&v.x, &v.y, &v.z};
+        for (int a = 0; a < 3; ++a) {
+          b.lo[a] = std::min(b.lo[a], to_double_down(*c[a]));
+          b.hi[a] = std::max(b.hi[a], to_double_up(*c[a]));
+        }
+      }
+      for (int a = 0; a < 3; ++a) {
+        part_box_[p].lo[a] = std::min(part_box_[p].lo[a], b.lo[a]);
+        part_box_[p].hi[a] = std::max(part_box_[p].hi[a], b.hi[a]);
+        scale_ = std::max({scale_, 1.0 + std::fabs(b.lo[a]), 1.0 + std::fabs(b.hi[a])});
+      }
+      piece_box_[p].push_back(b);
+    }
+  }
+  cache_.resize(k * k);
+}
+
+LazyObstacles3::PairCache& LazyObstacles3::pair_cache(int i, int j) const {
+  std::unique_ptr<PairCache>& pc = cache_[static_cast<std::size_t>(i) * pieces_.size() + j];
+  if (!pc) {
+    pc = std::make_unique<PairCache>();
+    pc->slot.assign(pieces_[i].size() * pieces_[j].size(), 0);
+  }
+  return *pc;
+}
+
+bool LazyObstacles3::built_piece(int i, int j, std::size_t a, std::size_t b) const {
+  const std::unique_ptr<PairCache>& pc = cache_[static_cast<std::size_t>(i) * pieces_.size() + j];
+  return pc && pc->slot[a * pieces_[i].size() + b] != 0;
+}
+
+const ObstaclePiece3& LazyObstacles3::piece(int i, int j, std::size_t a, std::size_t b,
+                                            const std::function<void()>& tick) const {
+  PairCache& pc = pair_cache(i, j);
+  int& slot = pc.slot[a * pieces_[i].size() + b];
+  if (slot == 0) {
+    ObstaclePiece3 built = obstacle_piece_3d(pieces_[j][a], pieces_[i][b]);
+    relax_offsets_3d(built, tolerance_);
+    pc.pieces.push_back(std::move(built));
+    slot = static_cast<int>(pc.pieces.size());
+    ++built_;
+    if (tick) tick();
+  }
+  return pc.pieces[slot - 1];
+}
+
+bool LazyObstacles3::enters(int i, int j, const QPoint3& from, const QPoint3& dir, bool ray,
+                            const std::function<void()>& tick) const {
+  if (i == j || i < 0 || j < 0 || i >= parts() || j >= parts()) {
+    throw InternalError("LazyObstacles3::enters: bad pair");
+  }
+  if (i < j) return enters_ordered(i, j, from, dir, ray, tick);
+  // x' = p_j - p_i = -x.
+  return enters_ordered(j, i, {-from.x, -from.y, -from.z}, {-dir.x, -dir.y, -dir.z}, ray, tick);
+}
+
+bool LazyObstacles3::enters_ordered(int i, int j, const QPoint3& from, const QPoint3& dir, bool ray,
+                                    const std::function<void()>& tick) const {
+  const std::array<double, 3> x0 = approx(from), u = approx(dir);
+  const bool cull = finite3(x0) && finite3(u);
+  double m = 0.0;
+  if (cull) {
+    double s = scale_;
+    for (int c = 0; c < 3; ++c) {
+      s = std::max(s, 1.0 + std::fabs(x0[c]));
+      if (!ray) s = std::max(s, 1.0 + std::fabs(x0[c] + u[c]));
+    }
+    m = 1e-9 * s;
+  }
+  const double t_max = ray ? kInf : 1.0;
+  const double grow = m - tolerance_;  // the margin, less the erosion by the tolerance
+  auto meets = [&](const Box& bj, const Box& bi) {
+    if (!cull) return true;
+    const std::array<double, 3> lo{bj.lo[0] - bi.hi[0], bj.lo[1] - bi.hi[1], bj.lo[2] - bi.hi[2]};
+    const std::array<double, 3> hi{bj.hi[0] - bi.lo[0], bj.hi[1] - bi.lo[1], bj.hi[2] - bi.lo[2]};
+    return slab_meets(lo, hi, x0, u, t_max, grow);
+  };
+  if (!meets(part_box_[j], part_box_[i])) return false;
+  const std::vector<Box>& boxes_j = piece_box_[j];
+  const std::vector<Box>& boxes_i = piece_box_[i];
+  for (std::size_t a = 0; a < boxes_j.size(); ++a) {
+    if (!meets(boxes_j[a], part_box_[i])) {
+      culled_ += static_cast<long>(boxes_i.size());
+      continue;
+    }
+    for (std::size_t b = 0; b < boxes_i.size(); ++b) {
+      if (!meets(boxes_j[a], boxes_i[b])) {
+        ++culled_;
+        continue;
+      }
+      if (!built_piece(i, j, a, b) &&
+          !facets_allow(pieces_[j][a], pieces_[i][b], from, dir, ray, tol_q_)) {
+        ++spared_;
+        continue;
+      }
+      if (piece_entered(piece(i, j, a, b, tick), from, dir, ray)) return true;
+    }
+  }
+  return false;
+}
+
+PairSpace3 LazyObstacles3::initial_overlap(int i, int j, const std::function<void()>& tick) const {
+  if (!(i < j) || i < 0 || j >= parts()) throw InternalError("LazyObstacles3: bad pair");
+  PairSpace3 out;
+  out.i = i;
+  out.j = j;
+  out.pieces_i = static_cast<int>(pieces_[i].size());
+  out.pieces_j = static_cast<int>(pieces_[j].size());
+  out.tolerance = tolerance_;
+  // The origin strictly inside the relaxed A (+) (-B) needs it inside the piece's box shrunk by
+  // the tolerance (test 1) and strictly inside the facets of A and -B (test 2).
+  const std::array<double, 3> zero{0.0, 0.0, 0.0};
+  const double grow = 1e-9 * scale_ - tolerance_;
+  auto overlap = [&](const Box& bj, const Box& bi) {
+    const std::array<double, 3> lo{bj.lo[0] - bi.hi[0], bj.lo[1] - bi.hi[1], bj.lo[2] - bi.hi[2]};
+    const std::array<double, 3> hi{bj.hi[0] - bi.lo[0], bj.hi[1] - bi.lo[1], bj.hi[2] - bi.lo[2]};
+    return slab_meets(lo, hi, zero, zero, 0.0, grow);
+  };
+  if (!overlap(part_box_[j], part_box_[i])) return out;
+  const QPoint3 origin{Q(0), Q(0), Q(0)};
+  for (std::size_t a = 0; a < pieces_[j].size(); ++a) {
+    if (!overlap(piece_box_[j][a], part_box_[i])) continue;
+    for (std::size_t b = 0; b < pieces_[i].size(); ++b) {
+      if (!overlap(piece_box_[j][a], piece_box_[i][b])) continue;
+      if (!facets_allow(pieces_[j][a], pieces_[i][b], origin, origin, false, tol_q_)) {
+        ++spared_;
+        continue;
+      }
+      ObstaclePiece3 built = obstacle_piece_3d(pieces_[j][a], pieces_[i][b]);
+      out.overlap_depth = std::max(out.overlap_depth, origin_depth_3d(built));
+      relax_offsets_3d(built, tolerance_);
+      out.overlapping = out.overlapping || std::all_of(built.offsets.begin(), built.offsets.end(),
+                                                       [](const Q& c) { return sgn(c) > 0; });
+      PairCache& pc = pair_cache(i, j);
+      int& slot = pc.slot[a * pieces_[i].size() + b];
+      if (slot == 0) {
+        pc.pieces.push_back(std::move(built));
+        slot = static_cast<int>(pc.pieces.size());
+        ++built_;
+      }
+      if (tick) tick();
+    }
+  }
+  return out;
+}
+
+}  // namespace tsep::detail

@@ -1,0 +1,69 @@
+// The configuration obstacles of a 3D assembly's pairs built piece by piece, when a motion first
+// needs them (Section 5.1): a relative motion is tested only against the pieces whose bounding
+// box it meets, and a piece, once built, is kept for the rest of the query and for the scenes
+// of its groups. The answers are those of the complete pair spaces (pair_space_3d.hpp), exactly:
+// the same pieces, relaxed by the same tolerance, tested by the same strict clip.
+#pragma once
+
+#include <array>
+#include <functional>
+#include <memory>
+#include <vector>
+
+#include "cspace/pair_space_3d.hpp"
+
+namespace tsep::detail {
+
+class LazyObstacles3 {
+ public:
+  // The convex pieces of every part in the placement the relative positions are measured from,
+  // and the contact tolerance every piece is relaxed by (>= 0).
+  LazyObstacles3(std::vector<std::vector<ConvexPolyhedron3>> pieces, double tolerance);
+
+  int parts() const { return static_cast<int>(pieces_.size()); }
+
+  // Whether the relative motion x(t) = from + t dir of part i against part j (x = p_i - p_j,
+  // i != j) enters the interior of CO(i, j) relaxed by the tolerance: for some t in [0, 1]
+  // (ray false: the segment from `from` to from + dir) or some t > 0 (ray true; dir not zero).
+  // Exact. `tick`, when set, is called after every piece built (it may throw to stop).
+  bool enters(int i, int j, const QPoint3& from, const QPoint3& dir, bool ray,
+              const std::function<void()>& tick = {}) const;
+
+  // The initial placement of pair (i, j), i < j, as build_pair_space_3d reports it: only i, j,
+  // overlapping, overlap_depth and tolerance are set (obstacle stays empty). Only the pieces
+  // whose open bounding boxes overlap can contain the origin; only those are built.
+  PairSpace3 initial_overlap(int i, int j, const std::function<void()>& tick = {}) const;
+
+  // Pieces built so far, pieces a box test culled, pieces the facet test spared.
+  long built() const { return built_; }
+  long culled() const { return culled_; }
+  long spared() const { return spared_; }
+
+ private:
+  struct Box {
+    std::array<double, 3> lo, hi;  // rounded outwards
+  };
+  struct PairCache {
+    // Per piece (a of part j, b of part i), index a * pieces_i + b: 0 not built, else 1 + the
+    // index into `pieces`.
+    std::vector<int> slot;
+    std::vector<ObstaclePiece3> pieces;  // H-representation, offsets relaxed; no vertices
+  };
+  PairCache& pair_cache(int i, int j) const;
+  bool built_piece(int i, int j, std::size_t a, std::size_t b) const;
+  const ObstaclePiece3& piece(int i, int j, std::size_t a, std::size_t b,
+                              const std::function<void()>& tick) const;
+  bool enters_ordered(int i, int j, const QPoint3& from, const QPoint3& dir, bool ray,
+                      const std::function<void()>& tick) const;
+
+  std::vector<std::vector<ConvexPolyhedron3>> pieces_;
+  std::vector<std::vector<Box>> piece_box_;
+  std::vector<Box> part_box_;
+  double tolerance_;
+  Q tol_q_;
+  double scale_ = 1.0;  // 1 + the largest |coordinate|: the culling margin's scale
+  mutable std::vector<std::unique_ptr<PairCache>> cache_;  // (i, j), i < j, i * k + j
+  mutable long built_ = 0, culled_ = 0, spared_ = 0;
+};
+
+}  // namespace tsep::detail
