@@ -216,31 +216,34 @@ void throw_if_boxes_overlap_3d(const Assembly& a, const std::vector<std::vector<
 
 }  // namespace
 
+std::function<void()> build_tick_3d(const QueryOptions& opt) {
+  if (!(opt.time_limit > 0.0) && !opt.progress) return {};
+  // Checked about every 0.2 s of building, as the searches report progress.
+  const auto start = std::chrono::steady_clock::now();
+  auto last = std::make_shared<std::chrono::steady_clock::time_point>(start);
+  const double limit = opt.time_limit;
+  const auto progress = opt.progress;
+  return [start, last, limit, progress] {
+    const auto now = std::chrono::steady_clock::now();
+    if (now - *last < std::chrono::milliseconds(200)) return;
+    *last = now;
+    if (limit > 0.0 && std::chrono::duration<double>(now - start).count() > limit) {
+      throw BuildStopped{"time_limit"};
+    }
+    if (progress) {
+      QueryStats s;
+      s.seconds = std::chrono::duration<double>(now - start).count();
+      if (!progress(s)) throw BuildStopped{"cancelled"};
+    }
+  };
+}
+
 Scene3 build_scene_3d(const Assembly& a, const QueryOptions& opt) {
   const double tol = opt.tolerance >= 0.0 ? opt.tolerance : a.tolerance;
   if (!(tol >= 0.0) || !std::isfinite(tol)) throw BadInputError("tolerance must be >= 0");
   Scene3 sc;
   sc.tolerance = tol;
-  if (opt.time_limit > 0.0 || opt.progress) {
-    // Checked about every 0.2 s of building, as the searches report progress.
-    const auto start = std::chrono::steady_clock::now();
-    auto last = std::make_shared<std::chrono::steady_clock::time_point>(start);
-    const double limit = opt.time_limit;
-    const auto progress = opt.progress;
-    sc.build_tick = [start, last, limit, progress] {
-      const auto now = std::chrono::steady_clock::now();
-      if (now - *last < std::chrono::milliseconds(200)) return;
-      *last = now;
-      if (limit > 0.0 && std::chrono::duration<double>(now - start).count() > limit) {
-        throw BuildStopped{"time_limit"};
-      }
-      if (progress) {
-        QueryStats s;
-        s.seconds = std::chrono::duration<double>(now - start).count();
-        if (!progress(s)) throw BuildStopped{"cancelled"};
-      }
-    };
-  }
+  sc.build_tick = build_tick_3d(opt);
   sc.k = static_cast<int>(a.parts.size());
   sc.fixed.assign(sc.k, 0);
   for (int i = 0; i < sc.k; ++i) sc.fixed[i] = a.parts[i].fixed;

@@ -51,11 +51,15 @@ struct Scene3 {
   // Called while pair spaces are built (ensure_pair_spaces_3d): throws BuildStopped when the
   // query's time limit passes or its progress callback cancels, so that a model too large to
   // prepare ends undecided instead of running on. Empty: no limit.
-  std::function<void()> build_tick;
+  mutable std::function<void()> build_tick;
 
   int pair_index(int i, int j) const { return i * k - i * (i + 1) / 2 + (j - i - 1); }
   const PairSpace3& pair(int i, int j) const { return pairs[pair_index(i, j)]; }
 };
+
+// The build_tick of a query's options: throws BuildStopped once the time limit has passed
+// (counted from this call) or the progress callback cancels; empty when neither is set.
+std::function<void()> build_tick_3d(const QueryOptions& options);
 
 // The row n.(p_i - p_j) (sense t, right-hand side b) in the composite coordinates (p_q at 3q,
 // 3q + 1, 3q + 2).

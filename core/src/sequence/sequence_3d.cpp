@@ -222,7 +222,19 @@ QueryResult sequence_3d(const Assembly& assembly, const Scene3& sc, const QueryO
     // are built): the plan of one step a person tries first, and all that the floorgraphs of
     // every pair (far beyond the limits on large CAD models) would be needed for otherwise.
     // None found proves nothing: the exact search follows.
-    if (std::optional<QueryResult> straight = axis_removal_3d(assembly, sc, opt)) {
+    const bool own_tick = !sc.build_tick;
+    if (own_tick) sc.build_tick = build_tick_3d(opt);
+    std::optional<QueryResult> straight;
+    try {
+      straight = axis_removal_3d(assembly, sc, opt);
+    } catch (const BuildStopped& stopped) {
+      if (!own_tick) throw;
+      straight = QueryResult();
+      straight->verdict = Verdict::kUndecided;
+      straight->reason = stopped.reason;
+    }
+    if (own_tick) sc.build_tick = nullptr;
+    if (straight) {
       straight->query = Query::kSequence;
       straight->velocities.clear();  // a plan, not one-shot velocities
       straight->hands = -1;
@@ -232,8 +244,23 @@ QueryResult sequence_3d(const Assembly& assembly, const Scene3& sc, const QueryO
     }
   }
   // The floorgraphs, within the limits: a time limit or a cancel during their construction
-  // ends the query undecided.
-  ensure_pair_spaces_3d(sc);
+  // ends the query undecided. The scene of a disassembly's group has no limit of its own: this
+  // query's limit bounds the building then (and the disassembly goes on with the other groups).
+  if (!sc.pairs_built) {
+    const bool own_tick = !sc.build_tick;
+    if (own_tick) sc.build_tick = build_tick_3d(opt);
+    try {
+      ensure_pair_spaces_3d(sc);
+    } catch (const BuildStopped& stopped) {
+      if (own_tick) sc.build_tick = nullptr;
+      if (!own_tick) throw;
+      res.verdict = Verdict::kUndecided;
+      res.reason = stopped.reason;
+      res.stats.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+      return res;
+    }
+    if (own_tick) sc.build_tick = nullptr;
+  }
   for (const PairSpace3& pr : sc.pairs) {
     const double used = std::chrono::duration<double>(Clock::now() - t0).count();
     std::string stop;
