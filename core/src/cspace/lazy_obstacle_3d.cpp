@@ -191,14 +191,23 @@ bool LazyObstacles3::built_piece(int i, int j, std::size_t a, std::size_t b) con
 const ObstaclePiece3& LazyObstacles3::piece(int i, int j, std::size_t a, std::size_t b,
                                             const std::function<void()>& tick) const {
   PairCache& pc = pair_cache(i, j);
+  const int slot = pc.slot[a * pieces_[i].size() + b];
+  if (slot > 0) return pc.pieces[slot - 1];
+  ObstaclePiece3 built = obstacle_piece_3d(pieces_[j][a], pieces_[i][b]);
+  relax_offsets_3d(built, tolerance_);
+  const ObstaclePiece3& kept = store(i, j, a, b, std::move(built));
+  if (tick) tick();
+  return kept;
+}
+
+const ObstaclePiece3& LazyObstacles3::store(int i, int j, std::size_t a, std::size_t b,
+                                            ObstaclePiece3 relaxed) const {
+  PairCache& pc = pair_cache(i, j);
   int& slot = pc.slot[a * pieces_[i].size() + b];
   if (slot == 0) {
-    ObstaclePiece3 built = obstacle_piece_3d(pieces_[j][a], pieces_[i][b]);
-    relax_offsets_3d(built, tolerance_);
-    pc.pieces.push_back(std::move(built));
+    pc.pieces.push_back(std::move(relaxed));
     slot = static_cast<int>(pc.pieces.size());
     ++built_;
-    if (tick) tick();
   }
   return pc.pieces[slot - 1];
 }
@@ -290,13 +299,7 @@ PairSpace3 LazyObstacles3::initial_overlap(int i, int j, const std::function<voi
       relax_offsets_3d(built, tolerance_);
       out.overlapping = out.overlapping || std::all_of(built.offsets.begin(), built.offsets.end(),
                                                        [](const Q& c) { return sgn(c) > 0; });
-      PairCache& pc = pair_cache(i, j);
-      int& slot = pc.slot[a * pieces_[i].size() + b];
-      if (slot == 0) {
-        pc.pieces.push_back(std::move(built));
-        slot = static_cast<int>(pc.pieces.size());
-        ++built_;
-      }
+      store(i, j, a, b, std::move(built));
       if (tick) tick();
     }
   }

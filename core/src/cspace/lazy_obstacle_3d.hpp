@@ -53,6 +53,9 @@ class LazyObstacles3 {
   bool built_piece(int i, int j, std::size_t a, std::size_t b) const;
   const ObstaclePiece3& piece(int i, int j, std::size_t a, std::size_t b,
                               const std::function<void()>& tick) const;
+  // Keeps a built piece (relaxed) unless one is kept already; the one kept.
+  const ObstaclePiece3& store(int i, int j, std::size_t a, std::size_t b,
+                              ObstaclePiece3 relaxed) const;
   bool enters_ordered(int i, int j, const QPoint3& from, const QPoint3& dir, bool ray,
                       const std::function<void()>& tick) const;
 

@@ -216,12 +216,13 @@ SingleFound single_search(const Scene3& sc, const QueryOptions& opt, Limits& lim
     }
     if (lo[0] <= hi[0]) volume[p] = (hi[0] - lo[0]) * (hi[1] - lo[1]) * (hi[2] - lo[2]);
   }
+  double all = 0.0;
+  for (double v : volume) all += v;
   auto bulk = [&](const std::vector<int>& set) {
     // The lighter side of the motion: the set, or its complement when that is lighter by
     // convention (the same motion seen from the other side).
-    double in = 0.0, all = 0.0;
+    double in = 0.0;
     for (int p : set) in += volume[p];
-    for (double v : volume) all += v;
     return held_by_convention && weight(set.size()) != set.size() ? all - in : in;
   };
   double best_bulk = 0.0;
@@ -379,16 +380,20 @@ void fill_single(const Scene3& sc, const SingleFound& found, QueryResult& res) {
 
 // ---- Single-handed: the non-directional blocking graph over the arrangement's vertices ----
 
-QueryResult single_3d(const Assembly& assembly, const Scene3& sc, const QueryOptions& opt) {
-  // The axis directions are tried on the lazy pieces; the pair spaces are built only when the
-  // arrangement is needed (all_cones).
+namespace {
+
+// The single query, over every candidate direction or the six axes only (axes_only): its
+// result, or nullopt when axes_only found no motion (which proves nothing).
+std::optional<QueryResult> run_single(const Assembly& assembly, const Scene3& sc,
+                                      const QueryOptions& opt, bool axes_only) {
   Limits lim{opt};
   QueryResult res;
   res.query = Query::kSingle;
   const SingleFound found =
-      single_search(sc, opt, lim, held_by_convention(assembly, opt), false, res.stats);
+      single_search(sc, opt, lim, held_by_convention(assembly, opt), axes_only, res.stats);
   if (found.limit) return limit_result(Query::kSingle, lim, res.stats);
   if (found.set.empty()) {
+    if (axes_only) return std::nullopt;
     res.verdict = Verdict::kNotSeparable;
   } else {
     fill_single(sc, found, res);
@@ -397,18 +402,17 @@ QueryResult single_3d(const Assembly& assembly, const Scene3& sc, const QueryOpt
   return res;
 }
 
+}  // namespace
+
+QueryResult single_3d(const Assembly& assembly, const Scene3& sc, const QueryOptions& opt) {
+  // The axis directions are tried on the lazy pieces; the pair spaces are built only when the
+  // arrangement is needed (all_cones).
+  return *run_single(assembly, sc, opt, false);
+}
+
 std::optional<QueryResult> axis_removal_3d(const Assembly& assembly, const Scene3& sc,
                                            const QueryOptions& opt) {
-  Limits lim{opt};
-  QueryResult res;
-  res.query = Query::kSingle;
-  const SingleFound found =
-      single_search(sc, opt, lim, held_by_convention(assembly, opt), true, res.stats);
-  if (found.limit) return limit_result(Query::kSingle, lim, res.stats);
-  if (found.set.empty()) return std::nullopt;
-  fill_single(sc, found, res);
-  res.stats.seconds = since(lim.t0);
-  return res;
+  return run_single(assembly, sc, opt, true);
 }
 
 // ---- M-handed one-shot: composite space and n-ary branch-and-bound -------------------------

@@ -8,7 +8,6 @@
 #include <optional>
 #include <stdexcept>
 
-#include "cspace/separate_3d.hpp"
 #include "exact/rounding.hpp"
 #include "plan/motion.hpp"
 #include "tsep/error.hpp"
@@ -38,17 +37,7 @@ ExactCellRow pair_row_3d(int i, int j, const QPoint3& n, const Q& b, RowType t) 
 
 bool scene_motion_enters_3d(const Scene3& sc, int i, int j, const QPoint3& from, const QPoint3& dir,
                             bool ray, bool limited) {
-  if (sc.pairs_built || !sc.lazy) {
-    ensure_pair_spaces_3d(sc);
-    const bool swap = i > j;
-    const PairSpace3& pr = swap ? sc.pair(j, i) : sc.pair(i, j);
-    const QPoint3 s = swap ? QPoint3{-from.x, -from.y, -from.z} : from;
-    const QPoint3 d = swap ? QPoint3{-dir.x, -dir.y, -dir.z} : dir;
-    if (!ray) return !segment_avoids_obstacle_3d(pr.obstacle, s, {s.x + d.x, s.y + d.y, s.z + d.z});
-    if (is_zero3(s)) return ray_enters_obstacle_3d(pr, d);
-    throw InternalError(
-        "scene_motion_enters_3d: a ray from a moved placement needs the lazy pieces");
-  }
+  if (!sc.lazy) throw InternalError("scene_motion_enters_3d: a scene without lazy pieces");
   // Root relative position X = x + (offset_i - offset_j).
   const QPoint3 shift = sub3(sc.offset[i], sc.offset[j]);
   const QPoint3 s{from.x + shift.x, from.y + shift.y, from.z + shift.z};

@@ -67,9 +67,9 @@ ExactCellRow pair_row_3d(int i, int j, const QPoint3& n, const Q& b, RowType t);
 
 // Whether the relative motion x(t) = from + t dir of part i against part j (x = p_i - p_j in
 // the scene's coordinates, i != j) enters the interior of their obstacle, t in [0, 1] (ray
-// false) or t > 0 (ray true), exactly: on the pair spaces when built, else on the lazy pieces
-// (the same answer). `limited`: building lazy pieces calls the scene's build_tick (a search;
-// a plan's verification is not cut short).
+// false) or t > 0 (ray true), exactly, on the lazy pieces (the answer of the pair spaces).
+// `limited`: building lazy pieces calls the scene's build_tick (a search; a plan's verification is
+// not cut short).
 bool scene_motion_enters_3d(const Scene3& scene, int i, int j, const QPoint3& from,
                             const QPoint3& dir, bool ray, bool limited = false);
 
