@@ -396,6 +396,35 @@ void node_report(const tsep_result* result, int32_t node, const std::vector<std:
   }
 }
 
+// What blocks what along the axes (3D answers that are not separable): a line per part of the
+// group that stayed together, with the parts in its way along each axis direction.
+std::string blocking_report(const tsep_result* result, const std::vector<std::string>& names) {
+  int32_t rows = 0;
+  check(tsep_result_axis_blocking_count(&rows, result));
+  if (rows == 0) return {};
+  static const char* const kDirections[6] = {"+x", "-x", "+y", "-y", "+z", "-z"};
+  std::string out =
+      "what blocks what (each part moved straight out along an axis, the rest of "
+      "its group resting):\n";
+  for (int32_t r = 0; r < rows; ++r) {
+    int32_t part = -1;
+    check(tsep_result_axis_blocking_part(&part, result, r));
+    out += "  " + names.at(static_cast<size_t>(part)) + ":";
+    for (int32_t d = 0; d < 6; ++d) {
+      const auto by = fetch_values<int32_t>([&](int32_t* count, int32_t* p, int32_t cap) {
+        return tsep_result_axis_blockers(count, p, cap, result, r, d);
+      });
+      out += std::string(d > 0 ? ";" : "") + " " + kDirections[d] + " ";
+      if (by.empty()) out += "free";
+      for (size_t k = 0; k < by.size(); ++k) {
+        out += (k > 0 ? ", " : "") + names.at(static_cast<size_t>(by[k]));
+      }
+    }
+    out += "\n";
+  }
+  return out;
+}
+
 // The report of --query disassemble: the tree, the statistics, and the verdict as the last line.
 std::string disassembly_report(const tsep_result* result, const std::vector<std::string>& names,
                                int32_t max_groups) {
@@ -410,6 +439,7 @@ std::string disassembly_report(const tsep_result* result, const std::vector<std:
   check(tsep_result_verified(&verified, result));
   if (verified) out += "plans verified exactly\n";
   out += moves_line(result);
+  out += blocking_report(result, names);
   out += stats_line(result);
   if (verdict == TSEP_VERDICT_SEPARABLE) {
     out += "separable: the assembly comes apart into single parts (query disassemble)\n";
@@ -494,6 +524,7 @@ std::string human_report(const tsep_result* result, const std::vector<std::strin
   check(tsep_result_verified(&verified, result));
   if (steps > 0) out += verified ? "plan verified exactly\n" : "plan NOT verified\n";
   if (verdict == TSEP_VERDICT_SEPARABLE) out += moves_line(result);
+  out += blocking_report(result, names);
 
   tsep_result_stats stats{};
   stats.struct_size = sizeof stats;

@@ -643,3 +643,47 @@ int32_t tsep_result_write_exploded_step(const tsep_result* result, const char* p
 }
 
 }  // extern "C"
+
+int32_t tsep_result_axis_blocking_count(int32_t* out, const tsep_result* result) {
+  return guard([&] {
+    constexpr const char* kFn = "tsep_result_axis_blocking_count";
+    require(out != nullptr, kFn, "out is NULL");
+    require(result != nullptr, kFn, "result is NULL");
+    *out = size32(result->result.axis_blocking.size(), kFn);
+    return TSEP_OK;
+  });
+}
+
+namespace {
+
+const tsep::AxisBlocking& blocking_at(const tsep_result* r, int32_t index, const char* function) {
+  const auto& rows = r->result.axis_blocking;
+  require(index >= 0 && static_cast<size_t>(index) < rows.size(), function,
+          "index is outside [0, tsep_result_axis_blocking_count)");
+  return rows[static_cast<size_t>(index)];
+}
+
+}  // namespace
+
+int32_t tsep_result_axis_blocking_part(int32_t* part, const tsep_result* result, int32_t index) {
+  return guard([&] {
+    constexpr const char* kFn = "tsep_result_axis_blocking_part";
+    require(part != nullptr, kFn, "part is NULL");
+    require(result != nullptr, kFn, "result is NULL");
+    *part = blocking_at(result, index, kFn).part;
+    return TSEP_OK;
+  });
+}
+
+int32_t tsep_result_axis_blockers(int32_t* count, int32_t* parts, int32_t capacity,
+                                  const tsep_result* result, int32_t index, int32_t direction) {
+  return guard([&] {
+    constexpr const char* kFn = "tsep_result_axis_blockers";
+    require(count != nullptr, kFn, "count is NULL");
+    require(result != nullptr, kFn, "result is NULL");
+    require(direction >= 0 && direction < 6, kFn, "direction is outside [0, 6)");
+    const tsep::AxisBlocking& row = blocking_at(result, index, kFn);
+    return tsep::capi::copy_values(count, parts, capacity,
+                                   row.blockers[static_cast<size_t>(direction)], kFn);
+  });
+}

@@ -94,6 +94,7 @@ QueryResult check_3d_limited(const Assembly& a, const QueryOptions& options) {
     }
     r.verified = true;
   }
+  detail::add_axis_blocking_3d(a, scene, options, r);
   return r;
 }
 

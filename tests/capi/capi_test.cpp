@@ -2607,3 +2607,73 @@ TEST(MeshParts, ArgumentsAndGeometryAreChecked) {
   AssemblyPtr plane(flat);
   EXPECT_INVALID(tsep_assembly_add_mesh_part(plane.get(), "t", 0, 4, xyz, 4, tri));
 }
+
+namespace {
+
+std::vector<int32_t> blockers_of(const tsep_result* r, int32_t index, int32_t direction) {
+  int32_t n = -1;
+  EXPECT_EQ(tsep_result_axis_blockers(&n, nullptr, 0, r, index, direction), TSEP_OK)
+      << tsep_last_error_message();
+  std::vector<int32_t> parts(static_cast<size_t>(n));
+  EXPECT_EQ(tsep_result_axis_blockers(&n, parts.data(), n, r, index, direction), TSEP_OK);
+  return parts;
+}
+
+}  // namespace
+
+TEST(AxisBlocking, TwoCubesStackedInAClosedTube) {
+  // A tube closed at both ends (part 0) around two cubes stacked along z: nothing comes out, and
+  // along each axis every part meets what the geometry puts in its way.
+  ContextPtr context = make_context();
+  tsep_assembly* raw = nullptr;
+  ASSERT_EQ(tsep_assembly_create(&raw, context.get(), 3), TSEP_OK);
+  AssemblyPtr a(raw);
+  const double tube[36] = {0, 0, 0, 3, 3, 1, 0, 0, 5, 3, 3, 6, 0, 0, 1, 1, 3, 5,
+                           2, 0, 1, 3, 3, 5, 1, 0, 1, 2, 1, 5, 1, 2, 1, 2, 3, 5};
+  const double low[6] = {1, 1, 1, 2, 2, 3}, high[6] = {1, 1, 3, 2, 2, 5};
+  ASSERT_EQ(tsep_assembly_add_boxes_part(a.get(), "tube", 0, 6, tube), TSEP_OK);
+  ASSERT_EQ(tsep_assembly_add_boxes_part(a.get(), "low", 0, 1, low), TSEP_OK);
+  ASSERT_EQ(tsep_assembly_add_boxes_part(a.get(), "high", 0, 1, high), TSEP_OK);
+  const QueryResultPtr result = run_query(a.get(), TSEP_QUERY_SINGLE);
+  ASSERT_TRUE(result);
+  const tsep_result* r = result.get();
+  EXPECT_EQ(int_of(tsep_result_verdict, r), TSEP_VERDICT_NOT_SEPARABLE);
+  ASSERT_EQ(int_of(tsep_result_axis_blocking_count, r), 3);
+  using V = std::vector<int32_t>;
+  for (int32_t i = 0; i < 3; ++i) {
+    int32_t part = -1;
+    ASSERT_EQ(tsep_result_axis_blocking_part(&part, r, i), TSEP_OK);
+    EXPECT_EQ(part, i);
+  }
+  for (int32_t d = 0; d < 6; ++d) {
+    EXPECT_EQ(blockers_of(r, 0, d), (V{1, 2})) << "tube, direction " << d;
+    // Sideways only the tube is in the way.
+    if (d < 4) {
+      EXPECT_EQ(blockers_of(r, 1, d), V{0}) << "low, direction " << d;
+      EXPECT_EQ(blockers_of(r, 2, d), V{0}) << "high, direction " << d;
+    }
+  }
+  EXPECT_EQ(blockers_of(r, 1, 4), (V{0, 2}));  // low upwards: high, then the tube's top
+  EXPECT_EQ(blockers_of(r, 1, 5), V{0});
+  EXPECT_EQ(blockers_of(r, 2, 4), V{0});
+  EXPECT_EQ(blockers_of(r, 2, 5), (V{0, 1}));
+  // Arguments.
+  int32_t n = 0, part = 0;
+  EXPECT_INVALID(tsep_result_axis_blocking_count(nullptr, r));
+  EXPECT_INVALID(tsep_result_axis_blocking_count(&n, nullptr));
+  EXPECT_INVALID(tsep_result_axis_blocking_part(&part, r, 3));
+  EXPECT_INVALID(tsep_result_axis_blocking_part(nullptr, r, 0));
+  EXPECT_INVALID(tsep_result_axis_blockers(&n, nullptr, 0, r, -1, 0));
+  EXPECT_INVALID(tsep_result_axis_blockers(&n, nullptr, 0, r, 0, 6));
+  EXPECT_INVALID(tsep_result_axis_blockers(nullptr, nullptr, 0, r, 0, 0));
+  // A separable answer describes nothing.
+  tsep_assembly* open_raw = nullptr;
+  ASSERT_EQ(tsep_assembly_create(&open_raw, context.get(), 3), TSEP_OK);
+  AssemblyPtr open(open_raw);
+  ASSERT_EQ(tsep_assembly_add_boxes_part(open.get(), "low", 0, 1, low), TSEP_OK);
+  ASSERT_EQ(tsep_assembly_add_boxes_part(open.get(), "high", 0, 1, high), TSEP_OK);
+  const QueryResultPtr apart = run_query(open.get(), TSEP_QUERY_SINGLE);
+  ASSERT_TRUE(apart);
+  EXPECT_EQ(int_of(tsep_result_verdict, apart.get()), TSEP_VERDICT_SEPARABLE);
+  EXPECT_EQ(int_of(tsep_result_axis_blocking_count, apart.get()), 0);
+}

@@ -272,6 +272,17 @@ add_test(NAME cli.check.human.disassemble
   COMMAND ${_driver} check_human ${_tsep} 0
           "  {frame, low, high}: separable into {frame}, {low, high}|    step 1: low by (0, 16), high by (0, 16)|    {frame}: single part|      {low}: single part|plans verified exactly|separable: the assembly comes apart into single parts (query disassemble)"
           "${_2d}/open_frame_stack.json")
+# What blocks what (3D): along each axis, every part in the way of a straight motion out, far
+# ones too (the cap above "high" blocks "low" upwards), read off the geometry of the file.
+add_test(NAME cli.check.human.blocking_single
+  COMMAND ${_driver} check_human ${_tsep} 1
+          "  low: +x tube; -x tube; +y tube; -y tube; +z tube, high, cap; -z tube|  high: +x tube; -x tube; +y tube; -y tube; +z tube, cap; -z tube, low|  cap: +x free; -x free; +y free; -y free; +z free; -z tube, low, high"
+          "${_data}/stack_in_closed_tube.json" --query single --target low)
+# For disassemble: the stuck group, in its placement once the cap is off.
+add_test(NAME cli.check.human.blocking_disassemble
+  COMMAND ${_driver} check_human ${_tsep} 1
+          "  tube: +x low, high; -x low, high; +y low, high; -y low, high; +z low, high; -z low, high|  low: +x tube; -x tube; +y tube; -y tube; +z tube, high; -z tube|not separable: the assembly cannot be taken apart into single parts; stuck: {tube, low, high} (query disassemble)"
+          "${_data}/stack_in_closed_tube.json")
 add_test(NAME cli.check.human.disassemble_stuck
   COMMAND ${_driver} check_human ${_tsep} 1
           "    {container, grey}: not separable (stuck)|    {black}: single part|not separable: the assembly cannot be taken apart into single parts; stuck: {container, grey} (query disassemble)"

@@ -501,6 +501,21 @@ TSEP_API int32_t tsep_result_node_step_move(int32_t* part, double* translation, 
                                             const tsep_result* result, int32_t node, int32_t step,
                                             int32_t move);
 
+/* What blocks what along the axes (3D answers of single, sequence and disassemble that are not
+ * separable; added in 0.2): for every part of the group that stayed together (the whole
+ * assembly; for disassemble the first stuck or undecided group of the tree), the parts that
+ * block its straight motion out for ever along each axis direction, the others resting.
+ * *out: how many parts are described (0 when there is no such answer). */
+TSEP_API int32_t tsep_result_axis_blocking_count(int32_t* out, const tsep_result* result);
+/* Entry `index` (in [0, count)): *part, its part index. */
+TSEP_API int32_t tsep_result_axis_blocking_part(int32_t* part, const tsep_result* result,
+                                                int32_t index);
+/* Entry `index`: the parts blocking it along `direction` (0 +x, 1 -x, 2 +y, 3 -y, 4 +z, 5 -z;
+ * none: free that way), count-then-fill as tsep_result_group. */
+TSEP_API int32_t tsep_result_axis_blockers(int32_t* count, int32_t* parts, int32_t capacity,
+                                           const tsep_result* result, int32_t index,
+                                           int32_t direction);
+
 typedef struct tsep_result_stats {
   size_t struct_size;          /* set by the caller to sizeof(tsep_result_stats) */
   int64_t cells;               /* D-nodes in the search tree (T of Tables 6.2/6.3) */

@@ -1,6 +1,7 @@
 // Queries on assemblies and their results (CONTRACT.md sections 3 and 4).
 #pragma once
 
+#include <array>
 #include <functional>
 #include <optional>
 #include <string>
@@ -151,6 +152,14 @@ struct DisassemblyNode {
   std::vector<DisassemblyNode> children;
 };
 
+// What blocks what along the axes (3D): a part and, for each of +x, -x, +y, -y, +z, -z in that
+// order, the parts that block its straight motion out for ever that way, the others resting
+// where the group stands (part indices; empty: free that way).
+struct AxisBlocking {
+  int part = -1;
+  std::array<std::vector<int>, 6> blockers;
+};
+
 struct QueryResult {
   Query query = Query::kDisassemble;
   Verdict verdict = Verdict::kUndecided;
@@ -167,6 +176,12 @@ struct QueryResult {
   // group is stuck (a proof: a subassembly interlocked on its own stays so among more parts),
   // else undecided. stats: the sums over the tree.
   std::optional<DisassemblyNode> disassembly;
+  // 3D single, sequence and disassemble answers other than separable: for every part of the
+  // group that stayed together (the whole assembly; for disassemble the first stuck or
+  // undecided group of the tree, `axis_blocking_group`), what blocks it along each axis
+  // direction. Not part of the tsep-result document; the report shows it.
+  std::vector<AxisBlocking> axis_blocking;
+  std::vector<int> axis_blocking_group;
 };
 
 const char* to_string(Query q);

@@ -121,6 +121,12 @@ std::optional<QueryResult> axis_removal_3d(const Assembly& assembly, const Scene
 // options.query kExpand: the whole reachable component first.
 QueryResult sequence_3d(const Assembly& assembly, const Scene3& scene, const QueryOptions& options);
 
+// QueryResult::axis_blocking of a 3D answer that is not separable (single, sequence,
+// disassemble; the others are left alone), on the lazy pieces of `root`, the scene the query ran
+// on: for disassemble the first group of the tree that stayed together, in its placement there.
+void add_axis_blocking_3d(const Assembly& assembly, const Scene3& root, const QueryOptions& options,
+                          QueryResult& result);
+
 // Complete disassembly in 3D (sequence/disassembler.hpp).
 QueryResult disassemble_3d(const Assembly& assembly, const Scene3& scene,
                            const QueryOptions& options);

@@ -4,6 +4,7 @@
 // direction; and the complete disassembly on top of it.
 #include <algorithm>
 #include <chrono>
+#include <functional>
 #include <string>
 
 #include "cspace/floorgraph_3d.hpp"
@@ -347,6 +348,70 @@ QueryResult sequence_3d(const Assembly& assembly, const Scene3& sc, const QueryO
 QueryResult disassemble_3d(const Assembly& assembly, const Scene3& scene,
                            const QueryOptions& options) {
   return disassemble<Geo3>(assembly, scene, options);
+}
+
+}  // namespace tsep::detail
+
+namespace tsep::detail {
+
+void add_axis_blocking_3d(const Assembly& a, const Scene3& root, const QueryOptions& opt,
+                          QueryResult& r) {
+  if (r.verdict == Verdict::kSeparable || root.k < 2) return;
+  if (opt.query != Query::kSingle && opt.query != Query::kSequence &&
+      opt.query != Query::kDisassemble) {
+    return;
+  }
+  std::vector<char> user_fixed(root.k, 0);
+  for (int p = 0; p < root.k; ++p) user_fixed[p] = a.parts[p].fixed;
+  for (int p : opt.extra_fixed) user_fixed[p] = 1;
+  // The group: the first leaf of the tree (preorder) that is not a single part, with every
+  // part's placement there (each group goes on from where its parent's plan left it).
+  std::vector<int> parts;
+  std::vector<QVector> pos(root.k, QVector(3, Q(0)));
+  if (r.disassembly) {
+    std::function<bool(const DisassemblyNode&, std::vector<QVector>)> find =
+        [&](const DisassemblyNode& n, std::vector<QVector> at) {
+          if (n.children.empty()) {
+            if (n.parts.size() < 2 || n.verdict == Verdict::kSeparable) return false;
+            parts = n.parts;
+            pos = std::move(at);
+            return true;
+          }
+          for (const PlanStep& step : n.plan.steps) {
+            for (const Move& m : step.moves) {
+              for (int c = 0; c < 3; ++c) at[m.part][c] += to_rational(m.translation[c]);
+            }
+          }
+          for (const DisassemblyNode& child : n.children) {
+            if (find(child, at)) return true;
+          }
+          return false;
+        };
+    if (!find(*r.disassembly, pos)) return;
+  } else {
+    for (int p = 0; p < root.k; ++p) parts.push_back(p);
+  }
+  Scene3 local;
+  const bool whole = static_cast<int>(parts.size()) == root.k && !r.disassembly;
+  if (!whole) local = group_scene_3d(root, user_fixed, parts, pos);
+  const Scene3& sc = whole ? root : local;
+  const QPoint3 origin{Q(0), Q(0), Q(0)};
+  for (int i = 0; i < sc.k; ++i) {
+    AxisBlocking row;
+    row.part = parts[i];
+    for (int d = 0; d < 6; ++d) {
+      QPoint3 u = origin;
+      const Q sign(d % 2 == 0 ? 1 : -1);
+      (d / 2 == 0 ? u.x : d / 2 == 1 ? u.y : u.z) = sign;
+      for (int j = 0; j < sc.k; ++j) {
+        if (j != i && scene_motion_enters_3d(sc, i, j, origin, u, true)) {
+          row.blockers[d].push_back(parts[j]);
+        }
+      }
+    }
+    r.axis_blocking.push_back(std::move(row));
+  }
+  r.axis_blocking_group = parts;
 }
 
 }  // namespace tsep::detail
