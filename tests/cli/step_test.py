@@ -161,11 +161,25 @@ def tree_moves(node, out):
     return out
 
 
-def mode_as1_disassemble(tsep, tool, tmp, data_dir):
+# The part names of AS1 as its two exporters write them.
+AS1_NAMES = {
+    "as1-tu-203.stp": {"nuts": ("NUT::1", "NUT::2"), "rod": "ROD",
+                       "bracket": "as1/L-BRACKET-ASSEMBLY::{b}/L-BRACKET",
+                       "bolt": "as1/L-BRACKET-ASSEMBLY::{b}/NUT-BOLT-ASSEMBLY::{n}/BOLT",
+                       "nut": "as1/L-BRACKET-ASSEMBLY::{b}/NUT-BOLT-ASSEMBLY::{n}/NUT::3"},
+    "as1-oc-214.stp": {"nuts": ("nut_1", "nut_2"), "rod": "rod_1",
+                       "bracket": "as1/l-bracket-assembly_{b}/l-bracket_1",
+                       "bolt": "as1/l-bracket-assembly_{b}/nut-bolt-assembly_{n}/bolt_1",
+                       "nut": "as1/l-bracket-assembly_{b}/nut-bolt-assembly_{n}/nut_3"},
+}
+
+
+def mode_as1_disassemble(tsep, tool, tmp, data_dir, file_name="as1-tu-203.stp"):
     # AS1 taken apart completely, in the order the data README gives: the rod's nuts along x,
     # the bolts' nuts down, the bolts up, the rod along x; each bracket only after its bolts and
     # the rod. Every step moves one part along one axis.
-    path = os.path.join(data_dir, "as1-tu-203.stp")
+    names = AS1_NAMES[file_name]
+    path = os.path.join(data_dir, file_name)
     doc = check_json(tsep, path, 0)
     expect(doc["verdict"] == "separable", f"verdict {doc['verdict']}")
     expect(doc["verified"] is True, "the plans are not marked verified")
@@ -189,20 +203,32 @@ def mode_as1_disassemble(tsep, tool, tmp, data_dir):
             other = group[1] if group[0] == part else group[0]
             order[other], direction[other] = n, [-c for c in t]
     expect(len(order) == 18, f"{len(order)} parts come off")
-    for nut in ("NUT::1", "NUT::2"):
-        expect(order[nut] < order["ROD"], f"{nut} after the rod")
+    rod = names["rod"]
+    for nut in names["nuts"]:
+        expect(order[nut] < order[rod], f"{nut} after the rod")
         expect(direction[nut][0] != 0, f"{nut} leaves along {direction[nut]}")
-    expect(direction["ROD"][0] != 0, f"the rod leaves along {direction['ROD']}")
+    expect(direction[rod][0] != 0, f"the rod leaves along {direction[rod]}")
     for b in (1, 2):
-        bracket = f"as1/L-BRACKET-ASSEMBLY::{b}/L-BRACKET"
-        expect(order["ROD"] < order[bracket], f"bracket {b} before the rod")
+        bracket = names["bracket"].format(b=b)
+        expect(order[rod] < order[bracket], f"bracket {b} before the rod")
         for n in (1, 2, 3):
-            prefix = f"as1/L-BRACKET-ASSEMBLY::{b}/NUT-BOLT-ASSEMBLY::{n}/"
-            bolt, nut = prefix + "BOLT", prefix + "NUT::3"
+            bolt, nut = names["bolt"].format(b=b, n=n), names["nut"].format(b=b, n=n)
             expect(order[nut] < order[bolt], f"{bolt} before its nut")
             expect(order[bolt] < order[bracket], f"bracket {b} before {bolt}")
             expect(direction[nut][2] < 0, f"{nut} leaves along {direction[nut]}")
             expect(direction[bolt][2] > 0, f"{bolt} leaves along {direction[bolt]}")
+
+
+def mode_joystick(tsep, tool, tmp, data_dir):
+    # A real file whose lid tessellates into a non-manifold mesh: refused (exit 64, not
+    # supported) with the solid and the deflection named, after the cheap mesh checks, before
+    # the B-rep overlap check and the convex pieces of the other solids.
+    path = os.path.join(data_dir, "0051_flipping_joystick_assembly.stp")
+    rc, out, err = run([tsep, "check", path])
+    expect(rc == 64, f"exit {rc}, expected 64: {err}")
+    expect(out == "", f"stdout: {out!r}")
+    expect('part "Joystick Lid:1"' in err and "non-manifold" in err, err)
+    expect("the tessellation of the solid, deflection" in err, err)
 
 
 def mode_no_adapter(tsep, tool, tmp):
@@ -233,6 +259,10 @@ def main(argv):
             mode_as1_limit(tsep, tool, tmp, argv[4])
         elif mode == "as1_disassemble":
             mode_as1_disassemble(tsep, tool, tmp, argv[4])
+        elif mode == "as1_oc_disassemble":
+            mode_as1_disassemble(tsep, tool, tmp, argv[4], "as1-oc-214.stp")
+        elif mode == "joystick":
+            mode_joystick(tsep, tool, tmp, argv[4])
         elif mode in modes:
             modes[mode](tsep, tool, tmp)
         else:

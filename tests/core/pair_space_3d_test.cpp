@@ -244,14 +244,31 @@ TEST(ConvexPieces3, BadMeshesAreBadInputNamingThePart) {
   expect_bad_mesh(p, "mesh vertex 2 has a coordinate that is not finite");
   p.mesh.vertices[2].z = std::numeric_limits<double>::infinity();
   expect_bad_mesh(p, "mesh vertex 2 has a coordinate that is not finite");
-  // Two overlapping cubes as one mesh: each closed and outward, together self-intersecting.
+  // One closed, outward surface that passes through itself: the top corner (1, 1, 1) pushed
+  // down through the bottom face.
   p = cube_mesh("lid");
-  const Part q = cube_mesh();
-  for (const Vec3& v : q.mesh.vertices) p.mesh.vertices.push_back({v.x + 0.5, v.y + 0.5, v.z});
-  for (const auto& t : q.mesh.triangles) p.mesh.triangles.push_back({t[0] + 8, t[1] + 8, t[2] + 8});
+  p.mesh.vertices[6] = {1, 1, -0.5};
   expect_bad_mesh(p, "the mesh intersects itself");
   p.mesh.triangles.clear();
   expect_bad_mesh(p, "the mesh has no triangles");
+}
+
+TEST(ConvexPieces3, OverlappingSolidsInOneMeshAreTheirUnion) {
+  // Two closed outward cubes in one mesh (a rigid union, as of boxes or pieces, or the solids of
+  // a rigid sub-assembly), overlapping: each is checked and decomposed on its own, and the part
+  // is their union. Defects are still found in each, named by the solid.
+  Part p = cube_mesh("pair");
+  const Part q = cube_mesh();
+  for (const Vec3& v : q.mesh.vertices) p.mesh.vertices.push_back({v.x + 0.5, v.y + 0.5, v.z});
+  for (const auto& t : q.mesh.triangles) p.mesh.triangles.push_back({t[0] + 8, t[1] + 8, t[2] + 8});
+  const auto pieces = convex_pieces_3d(p);
+  ASSERT_EQ(pieces.size(), 2u);
+  for (const ConvexPolyhedron3& piece : pieces) EXPECT_EQ(volume_3d(piece), Q(1));
+  EXPECT_TRUE(in_some_piece(pieces, {Q(1, 4), Q(1, 4), Q(1, 2)}));  // only in the first cube
+  EXPECT_TRUE(in_some_piece(pieces, {Q(5, 4), Q(5, 4), Q(1, 2)}));  // only in the second
+  EXPECT_FALSE(in_some_piece(pieces, {Q(5, 4), Q(1, 4), Q(1, 2)}));  // in neither
+  p.mesh.vertices[8 + 6] = {1.5, 1.5, -0.5};  // the second passes through itself
+  expect_bad_mesh(p, "(solid 2): the mesh intersects itself");
 }
 
 TEST(ConvexPieces3, DisjointCubesInOneMeshArePieces) {

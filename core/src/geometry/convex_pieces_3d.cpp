@@ -244,7 +244,77 @@ std::vector<ConvexPolyhedron3> mesh_pieces(const Mesh3& mesh, const std::string&
   return out;
 }
 
+// The connected components of a mesh (triangles sharing vertices), each with its own vertex
+// numbering, when there are several and each encloses a positive volume: a union of closed
+// solids (a rigid sub-assembly, several shells in one file part), which may touch or overlap as
+// boxes and pieces may. Otherwise (one component, or one of negative volume: the inner shell of
+// a cavity, which belongs with the shell around it) the mesh whole.
+std::vector<Mesh3> solids_of(const Mesh3& mesh) {
+  const int nv = static_cast<int>(mesh.vertices.size());
+  std::vector<int> parent(static_cast<std::size_t>(nv));
+  for (int v = 0; v < nv; ++v) parent[v] = v;
+  auto find = [&](int v) {
+    while (parent[v] != v) v = parent[v] = parent[parent[v]];
+    return v;
+  };
+  for (const auto& tri : mesh.triangles) {
+    for (int i : tri) {
+      if (i < 0 || i >= nv) return {mesh};  // reported by the checks of the whole mesh
+    }
+    parent[find(tri[1])] = find(tri[0]);
+    parent[find(tri[2])] = find(tri[0]);
+  }
+  std::map<int, std::size_t> component;
+  std::vector<Mesh3> out;
+  std::vector<std::vector<int>> index;  // old vertex -> new, per component
+  for (const auto& tri : mesh.triangles) {
+    const auto [it, added] = component.emplace(find(tri[0]), out.size());
+    if (added) {
+      out.emplace_back();
+      index.emplace_back(static_cast<std::size_t>(nv), -1);
+    }
+    Mesh3& m = out[it->second];
+    std::vector<int>& map = index[it->second];
+    std::array<int, 3> t{};
+    for (int e = 0; e < 3; ++e) {
+      int& k = map[tri[e]];
+      if (k < 0) {
+        k = static_cast<int>(m.vertices.size());
+        m.vertices.push_back(mesh.vertices[tri[e]]);
+      }
+      t[e] = k;
+    }
+    m.triangles.push_back(t);
+  }
+  if (out.size() < 2) return {mesh};
+  for (const Vec3& v : mesh.vertices) {
+    if (!std::isfinite(v.x) || !std::isfinite(v.y) || !std::isfinite(v.z)) return {mesh};
+  }
+  for (const Mesh3& m : out) {
+    Q six_volume = 0;
+    for (const auto& tri : m.triangles) {
+      const QPoint3 a = exact(m.vertices[tri[0]], "vertex"),
+                    b = exact(m.vertices[tri[1]], "vertex"),
+                    c = exact(m.vertices[tri[2]], "vertex");
+      six_volume += dot3(a, cross(b, c));
+    }
+    if (sgn(six_volume) <= 0) return {mesh};
+  }
+  return out;
+}
+
 }  // namespace
+
+void validate_part_3d(const Part& part) {
+  if (part.kind != GeometryKind::kMesh) return;
+  const std::vector<Mesh3> solids = solids_of(part.mesh);
+  for (std::size_t k = 0; k < solids.size(); ++k) {
+    const std::string name = "part \"" + part.name + "\"" +
+                             (solids.size() > 1 ? " (solid " + std::to_string(k + 1) + ")" : "");
+    Q volume;
+    validated_mesh(solids[k], name, volume);
+  }
+}
 
 std::vector<ConvexPolyhedron3> convex_pieces_3d(const Part& part) {
   const std::string name = "part \"" + part.name + "\"";
@@ -256,9 +326,15 @@ std::vector<ConvexPolyhedron3> convex_pieces_3d(const Part& part) {
     out.push_back(std::move(*hull));
   };
   switch (part.kind) {
-    case GeometryKind::kMesh:
-      out = mesh_pieces(part.mesh, name);
+    case GeometryKind::kMesh: {
+      const std::vector<Mesh3> solids = solids_of(part.mesh);
+      for (std::size_t k = 0; k < solids.size(); ++k) {
+        std::vector<ConvexPolyhedron3> pieces = mesh_pieces(
+            solids[k], solids.size() > 1 ? name + " (solid " + std::to_string(k + 1) + ")" : name);
+        for (ConvexPolyhedron3& p : pieces) out.push_back(std::move(p));
+      }
       break;
+    }
     case GeometryKind::kBoxes:
       for (std::size_t b = 0; b < part.boxes3.size(); ++b) {
         const std::string what = "box " + std::to_string(b);

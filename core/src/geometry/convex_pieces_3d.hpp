@@ -39,8 +39,16 @@ Q volume_3d(const ConvexPolyhedron3& piece);
 // naming the part and the piece index when a piece has no volume (flat box, coplanar vertices)
 // or a coordinate is not finite; for a mesh naming the part and the first defect: index out of
 // range, zero-area triangle, open edge, inconsistent orientation, inward-facing normals
-// (negative volume), self-intersection.
+// (negative volume), self-intersection. A mesh of several connected components that each
+// enclose a positive volume is a union of solids (they may touch or overlap, as boxes and
+// pieces may): each is checked and decomposed on its own ("(solid k)" in messages); a component
+// of negative volume (a cavity's inner shell) keeps the mesh whole.
 std::vector<ConvexPolyhedron3> convex_pieces_3d(const Part& part);
+
+// The mesh checks of convex_pieces_3d alone, with the same errors (nothing for other parts):
+// cheap next to the decomposition (sorting the edges, CGAL's self-intersection test), so that
+// a bad mesh of the last part is reported before the others are decomposed.
+void validate_part_3d(const Part& part);
 
 // Implemented in convex_decomposition_3d.cpp (the Nef unit), on a mesh that convex_pieces_3d
 // has validated; `what` prefixes error messages. UnsupportedError for a non-manifold vertex.

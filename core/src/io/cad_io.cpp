@@ -16,6 +16,7 @@
 #include <utility>
 #include <vector>
 
+#include "geometry/convex_pieces_3d.hpp"
 #include "io/io_util.hpp"
 #include "tsep/error.hpp"
 #include "tsep/occt_adapter.hpp"
@@ -168,6 +169,25 @@ Assembly read_cad_assembly(const std::string& path, const std::string& format,
     src.faces.push_back(s.faces);
   }
   src.model = std::shared_ptr<const void>(held, held.get());
+  // The meshes are checked first (cheap; the overlap check below and the convex pieces are
+  // not): a tessellation that is not a closed, manifold, non-self-intersecting surface is
+  // reported with the solid's name and the deflection it was made with.
+  for (const Part& p : a.parts) {
+    auto hint = [&](const std::exception& e) {
+      std::ostringstream msg;
+      msg << path << ": " << e.what() << " (the tessellation of the solid, deflection "
+          << m.deflection << " mm: the B-rep may be faulty there, or another --deflection "
+          << "may mesh it cleanly)";
+      return msg.str();
+    };
+    try {
+      detail::validate_part_3d(p);
+    } catch (const BadInputError& e) {
+      throw BadInputError(hint(e));
+    } catch (const UnsupportedError& e) {
+      throw UnsupportedError(hint(e));
+    }
+  }
   // Parts that overlap in the file are an input error, decided on the exact B-rep before any
   // configuration space is built: a common volume above that of a cube whose side is the
   // contact tolerance is more than tessellation noise (docs/step.md).

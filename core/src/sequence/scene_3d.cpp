@@ -240,6 +240,7 @@ Scene3 build_scene_3d(const Assembly& a, const QueryOptions& opt) {
     if (i < 0 || i >= sc.k) throw std::invalid_argument("fixed part out of range");
     sc.fixed[i] = 1;
   }
+  for (const Part& p : a.parts) validate_part_3d(p);  // every mesh first: errors come early
   for (const Part& p : a.parts) sc.pieces.push_back(convex_pieces_3d(p));
   for (int p = 0; p < sc.k; ++p) {
     sc.root.push_back(p);

@@ -229,7 +229,6 @@ QueryResult sequence_3d(const Assembly& assembly, const Scene3& sc, const QueryO
     try {
       straight = axis_removal_3d(assembly, sc, opt);
     } catch (const BuildStopped& stopped) {
-      if (!own_tick) throw;
       straight = QueryResult();
       straight->verdict = Verdict::kUndecided;
       straight->reason = stopped.reason;
@@ -245,8 +244,8 @@ QueryResult sequence_3d(const Assembly& assembly, const Scene3& sc, const QueryO
     }
   }
   // The floorgraphs, within the limits: a time limit or a cancel during their construction
-  // ends the query undecided. The scene of a disassembly's group has no limit of its own: this
-  // query's limit bounds the building then (and the disassembly goes on with the other groups).
+  // ends the query undecided (for a disassembly: this group; it goes on with the others). The
+  // scene of a disassembly's group has no limit of its own: this query's bounds the building.
   if (!sc.pairs_built) {
     const bool own_tick = !sc.build_tick;
     if (own_tick) sc.build_tick = build_tick_3d(opt);
@@ -254,7 +253,6 @@ QueryResult sequence_3d(const Assembly& assembly, const Scene3& sc, const QueryO
       ensure_pair_spaces_3d(sc);
     } catch (const BuildStopped& stopped) {
       if (own_tick) sc.build_tick = nullptr;
-      if (!own_tick) throw;
       res.verdict = Verdict::kUndecided;
       res.reason = stopped.reason;
       res.stats.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
