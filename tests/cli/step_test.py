@@ -9,6 +9,7 @@ Each mode runs the command and checks what a user relies on: the verdict, and th
 as the geometry dictates them (the plan itself is re-verified exactly inside tsep: "verified").
 """
 import json
+import math
 import os
 import subprocess
 import sys
@@ -68,6 +69,24 @@ def mode_peg_through_plate(tsep, tool, tmp):
     expect(rc == 0, f"exit {rc}: {err}")
     expect(out.startswith("STEP file: 2 parts\n"), f"report head: {out[:80]!r}")
     expect("contact tolerance" in out.splitlines()[1], f"no tolerance line: {out!r}")
+
+
+def mode_slanted(tsep, tool, tmp):
+    # The peg through the plate turned by 35 degrees about (1, 1, 0): it leaves along its turned
+    # axis, a direction no axis test finds (the pieces' most frequent facet normals do).
+    path = fixture(tool, "slanted_peg_through_plate", tmp)
+    axis = (math.sin(math.radians(35)) / math.sqrt(2), -math.sin(math.radians(35)) / math.sqrt(2),
+            math.cos(math.radians(35)))
+    for query in ("single", "disassemble"):
+        doc = check_json(tsep, path, 0, "--query", query)
+        expect(doc["verdict"] == "separable", f"{query}: verdict {doc['verdict']}")
+        expect(doc["verified"] is True, f"{query}: not verified")
+        ms = moves(doc)
+        expect(len(ms) == 1 and ms[0]["part"] == "peg", f"{query}: moves {ms}")
+        t = ms[0]["translation"]
+        n = math.sqrt(sum(c * c for c in t))
+        cos = abs(sum(a * b for a, b in zip(t, axis))) / n
+        expect(cos > 0.9999, f"{query}: the peg leaves along {t}, not its axis {axis}")
 
 
 def mode_rivet(tsep, tool, tmp):
@@ -246,6 +265,7 @@ def main(argv):
     modes = {
         "peg_through_plate": mode_peg_through_plate,
         "rivet": mode_rivet,
+        "slanted": mode_slanted,
         "overlap": mode_overlap,
         "inches": mode_inches,
         "explode": mode_explode,

@@ -122,6 +122,20 @@ void write_peg_through_plate(const std::string& path) {
   b.write(path);
 }
 
+void write_slanted_peg_through_plate(const std::string& path) {
+  StepBuilder b;
+  const TDF_Label top = b.assembly("SlantedPegThroughPlate");
+  const TDF_Label plate = b.part("plate", cut(box(0, 0, 0, 40, 40, 5), cylinder(20, 20, 4, -1, 6)));
+  const TDF_Label peg = b.part("peg", cylinder(20, 20, 4, -10, 15));
+  // Both turned by 35 degrees about (1, 1, 0) through the hole's centre: the peg's axis, its
+  // only way out, is no axis of the file.
+  gp_Trsf turn;
+  turn.SetRotation(gp_Ax1(gp_Pnt(20, 20, 0), gp_Dir(1, 1, 0)), 35.0 * std::numbers::pi / 180.0);
+  b.place(top, plate, turn, "plate");
+  b.place(top, peg, turn, "peg");
+  b.write(path);
+}
+
 void write_rivet_in_plate(const std::string& path) {
   StepBuilder b;
   const TDF_Label top = b.assembly("RivetInPlate");

@@ -46,6 +46,9 @@ TopoDS_Shape cut(const TopoDS_Shape& from, const TopoDS_Shape& tool);
 void write_peg_in_blind_hole(const std::string& path);
 // (b) plate 40x40x5 with a through hole r=4 at (20,20); peg r=4, z -10..15.
 void write_peg_through_plate(const std::string& path);
+// (b) with both parts turned by 35 degrees about (1, 1, 0) through (20, 20, 0): the peg leaves
+// along its turned axis only.
+void write_slanted_peg_through_plate(const std::string& path);
 // A rivet in a plate: plate as in (b); rivet = shaft r=4, z -2..7, with heads r=7 at z -2..0 and
 // 5..7 touching the plate on both sides (not separable: neither head passes the hole).
 void write_rivet_in_plate(const std::string& path);

@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   static const Entry kFixtures[] = {
       {"peg_in_blind_hole", &t::write_peg_in_blind_hole},
       {"peg_through_plate", &t::write_peg_through_plate},
+      {"slanted_peg_through_plate", &t::write_slanted_peg_through_plate},
       {"rivet_in_plate", &t::write_rivet_in_plate},
       {"nested_rack_in_inches", &t::write_nested_rack_in_inches},
       {"overlapping_pair", &t::write_overlapping_pair},

@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cmath>
 #include <functional>
+#include <map>
 #include <optional>
 #include <string>
 
@@ -166,6 +167,36 @@ QueryResult limit_result(Query q, const Limits& lim, const QueryStats& stats) {
 
 namespace {
 
+// The `most` facet normals that occur most often among the pieces of all parts, other than the
+// six axis directions, each with its opposite (integer vectors that doubles hold exactly;
+// ties in the order of the normals, for determinism).
+constexpr std::size_t kFacetDirections = 12;
+std::vector<Dir3> facet_directions(const Scene3& sc, std::size_t most) {
+  std::map<std::array<Q, 3>, long> count;
+  for (const std::vector<ConvexPolyhedron3>& part : sc.pieces) {
+    for (const ConvexPolyhedron3& piece : part) {
+      for (const QPoint3& n : piece.normals) {
+        if ((sgn(n.x) != 0) + (sgn(n.y) != 0) + (sgn(n.z) != 0) < 2 || !representable(n)) continue;
+        // n and -n are one candidate pair: counted under the lexicographically larger.
+        const std::array<Q, 3> a{n.x, n.y, n.z}, b{-n.x, -n.y, -n.z};
+        ++count[std::max(a, b)];
+      }
+    }
+  }
+  std::vector<std::pair<long, std::array<Q, 3>>> ranked;
+  for (const auto& [n, k] : count) ranked.emplace_back(k, n);
+  std::stable_sort(ranked.begin(), ranked.end(),
+                   [](const auto& x, const auto& y) { return x.first > y.first; });
+  std::vector<Dir3> out;
+  for (std::size_t r = 0; r < ranked.size() && r < most; ++r) {
+    const std::array<Q, 3>& n = ranked[r].second;
+    const Dir3 d = make_dir3({n[0], n[1], n[2]});
+    out.push_back(d);
+    out.push_back(negate_3d(d));
+  }
+  return out;
+}
+
 // What the single-handed search found: the moving set (empty: none) and its direction.
 struct SingleFound {
   std::vector<int> set;
@@ -175,10 +206,10 @@ struct SingleFound {
 
 // The single-handed search. `held_by_convention`: no part is fixed by the file or the options,
 // so part 0 rests only by convention and a set S along u is the same motion as the other parts
-// along -u: its size counts as min(|S|, k - |S|). axes_only: only the six axis directions (a
-// motion found is valid; none found proves nothing).
+// along -u: its size counts as min(|S|, k - |S|). no_arrangement: only the six axis directions
+// and the facet directions (a motion found is valid; none found proves nothing).
 SingleFound single_search(const Scene3& sc, const QueryOptions& opt, Limits& lim,
-                          bool held_by_convention, bool axes_only, QueryStats& stats) {
+                          bool held_by_convention, bool no_arrangement, QueryStats& stats) {
   SingleFound out;
   // Blocking by the obstacle pieces directly (a ray against each piece's facets) until the
   // cones are built for the arrangement, then by the cones (the same relation, faster).
@@ -246,7 +277,8 @@ SingleFound single_search(const Scene3& sc, const QueryOptions& opt, Limits& lim
   }
   std::vector<signed char> memo(static_cast<std::size_t>(sc.k) * sc.k);
   // Candidates: the six axis directions first (when one of them frees a single part nothing
-  // can beat it, and the arrangement is not needed), then every vertex of the arrangement.
+  // can beat it, and the arrangement is not needed), then the facet directions, then every
+  // vertex of the arrangement.
   std::vector<Dir3> cand;
   for (int a = 0; a < 3; ++a) {
     for (int sign : {1, -1}) {
@@ -255,11 +287,19 @@ SingleFound single_search(const Scene3& sc, const QueryOptions& opt, Limits& lim
       cand.push_back(make_dir3(e));
     }
   }
-  bool arranged = axes_only;
+  bool arranged = no_arrangement, faced = false;
   for (std::size_t c = 0;; ++c) {
     if ((c & 63) == 0 && lim.hit(stats)) {
       out.limit = true;
       return out;
+    }
+    if (c == cand.size() && !faced) {
+      // Then the most frequent facet normals of the pieces (a slanted peg's axis is its end
+      // faces' normal), on the lazy pieces still: cheap next to the arrangement.
+      faced = true;
+      if (!out.set.empty() && weight(out.set.size()) == 1) break;  // the best there is
+      const std::vector<Dir3> normals = facet_directions(sc, kFacetDirections);
+      cand.insert(cand.end(), normals.begin(), normals.end());
     }
     if (c == cand.size()) {
       if (arranged) break;
@@ -382,18 +422,19 @@ void fill_single(const Scene3& sc, const SingleFound& found, QueryResult& res) {
 
 namespace {
 
-// The single query, over every candidate direction or the six axes only (axes_only): its
-// result, or nullopt when axes_only found no motion (which proves nothing).
+// The single query, over every candidate direction or without the arrangement's
+// (no_arrangement): its result, or nullopt when no_arrangement found no motion (which proves
+// nothing).
 std::optional<QueryResult> run_single(const Assembly& assembly, const Scene3& sc,
-                                      const QueryOptions& opt, bool axes_only) {
+                                      const QueryOptions& opt, bool no_arrangement) {
   Limits lim{opt};
   QueryResult res;
   res.query = Query::kSingle;
   const SingleFound found =
-      single_search(sc, opt, lim, held_by_convention(assembly, opt), axes_only, res.stats);
+      single_search(sc, opt, lim, held_by_convention(assembly, opt), no_arrangement, res.stats);
   if (found.limit) return limit_result(Query::kSingle, lim, res.stats);
   if (found.set.empty()) {
-    if (axes_only) return std::nullopt;
+    if (no_arrangement) return std::nullopt;
     res.verdict = Verdict::kNotSeparable;
   } else {
     fill_single(sc, found, res);
@@ -410,8 +451,8 @@ QueryResult single_3d(const Assembly& assembly, const Scene3& sc, const QueryOpt
   return *run_single(assembly, sc, opt, false);
 }
 
-std::optional<QueryResult> axis_removal_3d(const Assembly& assembly, const Scene3& sc,
-                                           const QueryOptions& opt) {
+std::optional<QueryResult> straight_removal_3d(const Assembly& assembly, const Scene3& sc,
+                                               const QueryOptions& opt) {
   return run_single(assembly, sc, opt, true);
 }
 

@@ -110,11 +110,12 @@ Floorgraph3 scene_floorgraph_3d(const Scene3& scene, int i, int j);
 QueryResult single_3d(const Assembly& assembly, const Scene3& scene, const QueryOptions& options);
 QueryResult oneshot_3d(const Assembly& assembly, const Scene3& scene, const QueryOptions& options);
 
-// One subset of parts along one of the six axis directions, out for ever (the single query's
-// first candidates), on the lazy pieces: the single query's result when one is found, an
-// undecided one when a limit was hit, else nullopt (which proves nothing).
-std::optional<QueryResult> axis_removal_3d(const Assembly& assembly, const Scene3& scene,
-                                           const QueryOptions& options);
+// One subset of parts straight out for ever along one of the six axis directions or of the
+// pieces' most frequent facet normals (the single query's first candidates), on the lazy
+// pieces: the single query's result when one is found, an undecided one when a limit was hit,
+// else nullopt (which proves nothing).
+std::optional<QueryResult> straight_removal_3d(const Assembly& assembly, const Scene3& scene,
+                                               const QueryOptions& options);
 
 // Separability by sequences of translations (Chapter 3) in 3D: the pairs' floorgraphs
 // (cspace/floorgraph_3d.hpp) and the D-graph search of the 2D query, unchanged.

@@ -227,7 +227,7 @@ QueryResult sequence_3d(const Assembly& assembly, const Scene3& sc, const QueryO
     if (own_tick) sc.build_tick = build_tick_3d(opt);
     std::optional<QueryResult> straight;
     try {
-      straight = axis_removal_3d(assembly, sc, opt);
+      straight = straight_removal_3d(assembly, sc, opt);
     } catch (const BuildStopped& stopped) {
       straight = QueryResult();
       straight->verdict = Verdict::kUndecided;
