@@ -125,6 +125,7 @@ QueryResult sequence_3d(const Assembly& assembly, const Scene3& scene, const Que
 // QueryResult::axis_blocking of a 3D answer that is not separable (single, sequence,
 // disassemble; the others are left alone), on the lazy pieces of `root`, the scene the query ran
 // on: for disassemble the first group of the tree that stayed together, in its placement there.
+// With a time limit it may take a tenth of that (at least 1 s) more, else it is left empty.
 void add_axis_blocking_3d(const Assembly& assembly, const Scene3& root, const QueryOptions& options,
                           QueryResult& result);
 

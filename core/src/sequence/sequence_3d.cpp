@@ -394,10 +394,18 @@ void add_axis_blocking_3d(const Assembly& a, const Scene3& root, const QueryOpti
   if (!whole) local = group_scene_3d(root, user_fixed, parts, pos);
   const Scene3& sc = whole ? root : local;
   const QPoint3 origin{Q(0), Q(0), Q(0)};
+  // After a time limit the report gets a tenth of it more (at least a second), checked between
+  // ray tests; past that it is dropped, never half written.
+  const auto t0 = Clock::now();
+  const double budget = opt.time_limit > 0.0 ? std::max(1.0, 0.1 * opt.time_limit) : 0.0;
   for (int i = 0; i < sc.k; ++i) {
     AxisBlocking row;
     row.part = parts[i];
     for (int d = 0; d < 6; ++d) {
+      if (budget > 0.0 && std::chrono::duration<double>(Clock::now() - t0).count() > budget) {
+        r.axis_blocking.clear();
+        return;
+      }
       QPoint3 u = origin;
       const Q sign(d % 2 == 0 ? 1 : -1);
       (d / 2 == 0 ? u.x : d / 2 == 1 ? u.y : u.z) = sign;
