@@ -264,8 +264,8 @@ TEST(ConvexPieces3, OverlappingSolidsInOneMeshAreTheirUnion) {
   const auto pieces = convex_pieces_3d(p);
   ASSERT_EQ(pieces.size(), 2u);
   for (const ConvexPolyhedron3& piece : pieces) EXPECT_EQ(volume_3d(piece), Q(1));
-  EXPECT_TRUE(in_some_piece(pieces, {Q(1, 4), Q(1, 4), Q(1, 2)}));  // only in the first cube
-  EXPECT_TRUE(in_some_piece(pieces, {Q(5, 4), Q(5, 4), Q(1, 2)}));  // only in the second
+  EXPECT_TRUE(in_some_piece(pieces, {Q(1, 4), Q(1, 4), Q(1, 2)}));   // only in the first cube
+  EXPECT_TRUE(in_some_piece(pieces, {Q(5, 4), Q(5, 4), Q(1, 2)}));   // only in the second
   EXPECT_FALSE(in_some_piece(pieces, {Q(5, 4), Q(1, 4), Q(1, 2)}));  // in neither
   p.mesh.vertices[8 + 6] = {1.5, 1.5, -0.5};  // the second passes through itself
   expect_bad_mesh(p, "(solid 2): the mesh intersects itself");
