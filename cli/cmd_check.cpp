@@ -649,12 +649,12 @@ std::string cad_report(const tsep_assembly* assembly, int32_t file_format) {
 CLI::App* setup_check(CLI::App& app, CheckCommandOptions& options) {
   CLI::App* cmd = app.add_subcommand(
       "check",
-      "Decide whether the parts of an assembly (tsep-assembly JSON, STEP, BREP or a voxel "
-      "puzzle) can be separated");
+      "Decide whether the parts of an assembly (tsep-assembly JSON, STEP, BREP, STL, OBJ or a "
+      "voxel puzzle) can be separated");
   // No ExistingFile check: a missing file is exit 66 (no input), not a usage error.
   cmd->add_option("FILE", options.file,
-                  "tsep-assembly JSON file, STEP (.step/.stp) or OpenCASCADE BREP file, BurrTools "
-                  ".xmpuzzle or DESIA .puz voxel puzzle (chosen by content)")
+                  "tsep-assembly JSON file, STEP (.step/.stp) or OpenCASCADE BREP file, STL or OBJ "
+                  "mesh, BurrTools .xmpuzzle or DESIA .puz voxel puzzle (chosen by content)")
       ->required()
       ->type_name("FILE");
   std::vector<std::string> names;

@@ -6,7 +6,8 @@ target_sources(tsep_core PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/src/cspace/pair_space_2d.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/cspace/floorgraph_2d.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/geometry/convex_pieces_3d.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/src/geometry/convex_decomposition_3d.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/geometry/mesh_self_intersection_3d.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/geometry/bsp_decomposition_3d.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/cspace/pair_space_3d.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/cspace/floorgraph_3d.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/cspace/separate_3d.cpp

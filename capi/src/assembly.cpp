@@ -42,6 +42,10 @@ int32_t file_format_code(tsep::FileFormat format) {
       return TSEP_FILE_FORMAT_STEP;
     case tsep::FileFormat::kBrep:
       return TSEP_FILE_FORMAT_BREP;
+    case tsep::FileFormat::kStl:
+      return TSEP_FILE_FORMAT_STL;
+    case tsep::FileFormat::kObj:
+      return TSEP_FILE_FORMAT_OBJ;
     case tsep::FileFormat::kTsepAssembly:
       break;
   }

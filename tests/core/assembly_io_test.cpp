@@ -286,10 +286,11 @@ TEST(AssemblyIo, Files) {
 namespace tsep {
 namespace {
 
-TEST(AssemblyIo, OtherFormatsAreRecognisedAndRefusedClearly) {
+TEST(AssemblyIo, OtherFormatsAreRecognisedByContent) {
   // By content, whatever the suffix: a STEP text goes to the CAD reader (docs/step.md), which
   // rejects a header without data as malformed STEP, or, without libtsep_occt, says that STEP
-  // needs it; never a JSON syntax error. STL is recognised and not read yet.
+  // needs it; never a JSON syntax error. An STL text goes to the mesh reader
+  // (tests/core/mesh_io_test.cpp), which finds no triangle in an empty solid.
   auto write = [](const std::string& name, const char* text) {
     const std::string path = ::testing::TempDir() + name;
     std::FILE* f = std::fopen(path.c_str(), "w");
@@ -312,9 +313,10 @@ TEST(AssemblyIo, OtherFormatsAreRecognisedAndRefusedClearly) {
   const std::string stl = write("tsep_solid.json", "solid cube\nendsolid cube\n");
   try {
     read_assembly_file(stl);
-    ADD_FAILURE() << "an STL file was read as an assembly";
-  } catch (const UnsupportedError& e) {
-    EXPECT_NE(std::string(e.what()).find("STL input is not available yet"), std::string::npos)
+    ADD_FAILURE() << "an empty STL file was read as an assembly";
+  } catch (const BadInputError& e) {
+    EXPECT_NE(std::string(e.what()).find("tsep_solid.json: the file holds no triangle"),
+              std::string::npos)
         << e.what();
   }
   std::remove(step.c_str());

@@ -6,4 +6,5 @@ target_sources(tsep_core_tests PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/pair_space_3d_test.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/pair_space_3d_tolerance_test.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/floorgraph_3d_test.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/lazy_obstacle_3d_test.cpp)
+  ${CMAKE_CURRENT_SOURCE_DIR}/lazy_obstacle_3d_test.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/bsp_decomposition_3d_test.cpp)

@@ -205,6 +205,8 @@ TSEP_API int32_t tsep_assembly_load_file_v2(tsep_assembly** out, tsep_context* c
 #define TSEP_FILE_FORMAT_DESIA 3         /* a DESIA .puz voxel grid */
 #define TSEP_FILE_FORMAT_STEP 4          /* a STEP file (ISO 10303-21), added in 0.2 */
 #define TSEP_FILE_FORMAT_BREP 5          /* an OpenCASCADE BREP file, added in 0.2 */
+#define TSEP_FILE_FORMAT_STL 6           /* an STL mesh (binary or ASCII), added in 0.2 */
+#define TSEP_FILE_FORMAT_OBJ 7           /* a Wavefront OBJ mesh, added in 0.2 */
 
 /* The TSEP_FILE_FORMAT_* the assembly was read from (chosen by content, not by suffix). Added in
  * 0.2. */

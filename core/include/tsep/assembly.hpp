@@ -83,6 +83,10 @@ struct Assembly {
 // BadInputError with a one-line message naming the part and the problem.
 Assembly parse_assembly_json(const std::string& text);
 
+// The same, with the paths of "mesh_file" parts relative to base_dir (parse_assembly_json: to
+// the working directory). IoError when such a file cannot be read.
+Assembly parse_assembly_json_in(const std::string& text, const std::string& base_dir);
+
 // Which stored configuration a puzzle file gives (BurrTools .xmpuzzle: the problem and, within
 // it, the stored solution whose assembled placement is read; both count from 0). Other formats
 // have one configuration and ignore it.
@@ -99,7 +103,9 @@ struct ReadOptions {
 // (docs/puzzles.md): gzip data or XML are a BurrTools puzzle, a text starting with three integers
 // a DESIA .puz voxel grid, "ISO-10303-21" a STEP file and an OCCT BREP header a BREP file (both
 // read by libtsep_occt, loaded at run time: docs/step.md; UnsupportedError when it is not
-// installed), otherwise a tsep-assembly JSON document. Voxel puzzles become 3D
+// installed), an STL (binary or ASCII) or Wavefront OBJ file a 3D assembly of meshes (one part
+// per named solid/object, or per closed solid of a single mesh: docs/assembly-format.md),
+// otherwise a tsep-assembly JSON document. Voxel puzzles become 3D
 // assemblies of unit boxes (units "unit"). BadInputError names the file and the problem;
 // UnsupportedError for formats or BurrTools grids this version does not read.
 Assembly read_assembly_file(const std::string& path);
@@ -107,7 +113,7 @@ Assembly read_assembly_file(const std::string& path, const ReadOptions& options)
 
 // The kind of file read_assembly_file found (by content): only a BurrTools puzzle has more than
 // one configuration to choose from with ReadOptions.
-enum class FileFormat { kTsepAssembly, kBurrTools, kDesia, kStep, kBrep };
+enum class FileFormat { kTsepAssembly, kBurrTools, kDesia, kStep, kBrep, kStl, kObj };
 
 // The same, and *format (when not null) receives the format the file was read as.
 Assembly read_assembly_file(const std::string& path, const ReadOptions& options,

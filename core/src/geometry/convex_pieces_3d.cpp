@@ -221,21 +221,19 @@ bool is_convex(const Mesh3& mesh, const std::vector<QPoint3>& v) {
   return true;
 }
 
-std::vector<ConvexPolyhedron3> mesh_pieces(const Mesh3& mesh, const std::string& name) {
+std::vector<ConvexPolyhedron3> mesh_pieces(const Mesh3& mesh, const std::string& name,
+                                           const std::function<void()>& tick) {
   Q volume;
   const std::vector<QPoint3> v = validated_mesh(mesh, name, volume);
-  std::vector<std::vector<QPoint3>> point_sets;
-  if (is_convex(mesh, v))
-    point_sets.push_back(v);
-  else
-    point_sets = convex_decomposition_3d(mesh, name);
   std::vector<ConvexPolyhedron3> out;
   Q total = 0;
-  for (const std::vector<QPoint3>& points : point_sets) {
-    std::optional<ConvexPolyhedron3> hull = convex_hull_3d(points);
-    if (!hull) throw InternalError(name + ": a convex piece of the mesh has no volume");
-    total += volume_3d(*hull);
+  if (is_convex(mesh, v)) {
+    std::optional<ConvexPolyhedron3> hull = convex_hull_3d(v);
+    if (!hull) throw InternalError(name + ": the convex mesh has no volume");
+    total = volume_3d(*hull);
     out.push_back(std::move(*hull));
+  } else {
+    out = bsp_decomposition_3d(mesh, tick, &total);
   }
   // The pieces tile the mesh: equal volumes is a cheap exact check of the decomposition.
   if (total != volume)
@@ -317,6 +315,11 @@ void validate_part_3d(const Part& part) {
 }
 
 std::vector<ConvexPolyhedron3> convex_pieces_3d(const Part& part) {
+  return convex_pieces_3d(part, {});
+}
+
+std::vector<ConvexPolyhedron3> convex_pieces_3d(const Part& part,
+                                                const std::function<void()>& tick) {
   const std::string name = "part \"" + part.name + "\"";
   std::vector<ConvexPolyhedron3> out;
   auto add = [&](const std::vector<QPoint3>& points, const std::string& what) {
@@ -330,7 +333,8 @@ std::vector<ConvexPolyhedron3> convex_pieces_3d(const Part& part) {
       const std::vector<Mesh3> solids = solids_of(part.mesh);
       for (std::size_t k = 0; k < solids.size(); ++k) {
         std::vector<ConvexPolyhedron3> pieces = mesh_pieces(
-            solids[k], solids.size() > 1 ? name + " (solid " + std::to_string(k + 1) + ")" : name);
+            solids[k], solids.size() > 1 ? name + " (solid " + std::to_string(k + 1) + ")" : name,
+            tick);
         for (ConvexPolyhedron3& p : pieces) out.push_back(std::move(p));
       }
       break;

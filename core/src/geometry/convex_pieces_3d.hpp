@@ -1,6 +1,7 @@
 // Convex pieces of 3D parts and exact convex hulls in 3D (CGAL inside geometry/*.cpp only).
 #pragma once
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -34,8 +35,8 @@ Q volume_3d(const ConvexPolyhedron3& piece);
 
 // The part's set as convex polyhedra: one per box of `boxes3` (its 8 corners), one per entry of
 // `convex_pieces` (the hull of its vertices), and for a mesh: its hull when it is convex, else
-// the hulls of the volumes of CGAL's convex_decomposition_3 (their volumes must add up to the
-// mesh volume exactly, else InternalError). Input doubles are taken exactly. BadInputError
+// the cells of bsp_decomposition_3d (their volumes must add up to the mesh volume exactly, else
+// InternalError). Input doubles are taken exactly. BadInputError
 // naming the part and the piece index when a piece has no volume (flat box, coplanar vertices)
 // or a coordinate is not finite; for a mesh naming the part and the first defect: index out of
 // range, zero-area triangle, open edge, inconsistent orientation, inward-facing normals
@@ -44,19 +45,24 @@ Q volume_3d(const ConvexPolyhedron3& piece);
 // pieces may): each is checked and decomposed on its own ("(solid k)" in messages); a component
 // of negative volume (a cavity's inner shell) keeps the mesh whole.
 std::vector<ConvexPolyhedron3> convex_pieces_3d(const Part& part);
+// The same; `tick` (may be empty) is called during a mesh's decomposition and may throw to stop.
+std::vector<ConvexPolyhedron3> convex_pieces_3d(const Part& part,
+                                                const std::function<void()>& tick);
 
 // The mesh checks of convex_pieces_3d alone, with the same errors (nothing for other parts):
 // cheap next to the decomposition (sorting the edges, CGAL's self-intersection test), so that
 // a bad mesh of the last part is reported before the others are decomposed.
 void validate_part_3d(const Part& part);
 
-// Implemented in convex_decomposition_3d.cpp (the Nef unit), on a mesh that convex_pieces_3d
+// Implemented in mesh_self_intersection_3d.cpp, on a mesh that convex_pieces_3d
 // has validated; `what` prefixes error messages. UnsupportedError for a non-manifold vertex.
 // Whether two triangles meet other than in their shared vertices and edges (CGAL
 // Polygon_mesh_processing::does_self_intersect, exact predicates).
 bool mesh_self_intersects_3d(const Mesh3& mesh, const std::string& what);
-// The vertex set of every bounded volume of the convex decomposition (exact rationals).
-std::vector<std::vector<QPoint3>> convex_decomposition_3d(const Mesh3& mesh,
-                                                          const std::string& what);
+// Convex pieces that tile the solid of a validated mesh, by binary space partition along the
+// triangles' planes (bsp_decomposition_3d.cpp; exact, no CGAL), and *volume (when not null)
+// their total volume. `tick` (may be empty) is called once per cell and may throw to stop.
+std::vector<ConvexPolyhedron3> bsp_decomposition_3d(const Mesh3& mesh,
+                                                    const std::function<void()>& tick, Q* volume);
 
 }  // namespace tsep::detail

@@ -1,9 +1,11 @@
 // The tsep-assembly reader (CONTRACT.md section 1; the format as implemented is in
 // docs/assembly-format.md). Only the form of the document is checked here; the geometry is
 // checked exactly by normalize_assembly (geometry/polygon_validate.cpp).
+#include <algorithm>
 #include <cctype>
 #include <climits>
 #include <cmath>
+#include <filesystem>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <string>
@@ -14,6 +16,7 @@
 
 #include "io/io_util.hpp"
 #include "io/json_util.hpp"
+#include "io/mesh_io.hpp"
 #include "io/puzzle_io.hpp"
 #include "tsep/assembly.hpp"
 #include "tsep/cad.hpp"
@@ -304,9 +307,105 @@ void parse_geometry_2d(const json& p, const std::string& key, Part& part) {
   }
 }
 
-void parse_geometry_3d(const json& p, const std::string& key, Part& part) {
+// "mesh_file": a path (relative to the assembly file's folder) or {"path", "object", "scale",
+// "rotation", "translation"}: the file's mesh (one object of it, or the union of all), each
+// point x placed at rotation * (scale * x) + translation.
+void parse_mesh_file(const json& g, const std::string& base_dir, Part& part) {
+  part.kind = GeometryKind::kMesh;
+  const json* path_value = &g;
+  if (g.is_object()) {
+    check_keys(g, {"path", "object", "scale", "rotation", "translation"}, "\"mesh_file\"");
+    path_value = member(g, "path");
+    if (path_value == nullptr) throw BadInputError("\"mesh_file\" has no \"path\"");
+  }
+  if (!path_value->is_string() || path_value->get_ref<const std::string&>().empty()) {
+    throw BadInputError(
+        "\"mesh_file\" must be a file name or an object {\"path\": ..., ...} (got " +
+        brief_json(g) + ")");
+  }
+  std::filesystem::path file(path_value->get<std::string>());
+  if (file.is_relative() && !base_dir.empty()) file = std::filesystem::path(base_dir) / file;
+  std::vector<detail::MeshObject> objects = detail::read_mesh_objects(file.string());
+  double scale = 1.0;
+  double r[3][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  Vec3 shift;
+  if (g.is_object()) {
+    if (const json* o = member(g, "object")) {
+      if (!o->is_string()) {
+        throw BadInputError("\"object\" must be a string (got " + brief_json(*o) + ")");
+      }
+      const std::string want = o->get<std::string>();
+      std::string names;
+      auto it = std::find_if(objects.begin(), objects.end(),
+                             [&](const detail::MeshObject& m) { return m.name == want; });
+      if (it == objects.end()) {
+        for (const auto& m : objects) names += (names.empty() ? "" : ", ") + quote(m.name);
+        throw BadInputError(
+            file.string() + " has no object " + quote(want) +
+            (names.empty() ? std::string(" (it has no named object)") : " (it has " + names + ")"));
+      }
+      objects = {std::move(*it)};
+    }
+    if (const json* sc = member(g, "scale")) {
+      scale = finite_number(*sc, "\"scale\"");
+      if (!(scale > 0)) throw BadInputError("\"scale\" must be > 0 (got " + brief_json(*sc) + ")");
+    }
+    if (const json* rot = member(g, "rotation")) {
+      if (!rot->is_array() || rot->size() != 3) {
+        throw BadInputError("\"rotation\" must be a 3x3 matrix [[...], [...], [...]] (got " +
+                            brief_json(*rot) + ")");
+      }
+      for (int i = 0; i < 3; ++i) {
+        const json& row = (*rot)[static_cast<std::size_t>(i)];
+        if (!row.is_array() || row.size() != 3) {
+          throw BadInputError("\"rotation\" row " + std::to_string(i) +
+                              " must hold 3 numbers (got " + brief_json(row) + ")");
+        }
+        for (int j = 0; j < 3; ++j) {
+          r[i][j] = finite_number(row[static_cast<std::size_t>(j)], "\"rotation\" entry");
+        }
+      }
+      // A rotation: orthonormal rows (to 1e-9) and determinant +1 (a mirror would turn the
+      // mesh inside out).
+      double worst = 0;
+      for (int i = 0; i < 3; ++i) {
+        for (int j = 0; j < 3; ++j) {
+          const double dot = r[i][0] * r[j][0] + r[i][1] * r[j][1] + r[i][2] * r[j][2];
+          worst = std::max(worst, std::abs(dot - (i == j ? 1.0 : 0.0)));
+        }
+      }
+      const double det = r[0][0] * (r[1][1] * r[2][2] - r[1][2] * r[2][1]) -
+                         r[0][1] * (r[1][0] * r[2][2] - r[1][2] * r[2][0]) +
+                         r[0][2] * (r[1][0] * r[2][1] - r[1][1] * r[2][0]);
+      if (worst > 1e-9 || det < 0) {
+        throw BadInputError(
+            "\"rotation\" is not a rotation matrix (" +
+            std::string(det < 0 ? "determinant -1: a mirror" : "rows not orthonormal to 1e-9") +
+            ")");
+      }
+    }
+    if (const json* t = member(g, "translation")) shift = parse_vertex3(*t, "\"translation\"");
+  }
+  for (const detail::MeshObject& m : objects) {
+    const int offset = static_cast<int>(part.mesh.vertices.size());
+    for (const Vec3& v : m.mesh.vertices) {
+      const double x = scale * v.x, y = scale * v.y, z = scale * v.z;
+      part.mesh.vertices.push_back({r[0][0] * x + r[0][1] * y + r[0][2] * z + shift.x,
+                                    r[1][0] * x + r[1][1] * y + r[1][2] * z + shift.y,
+                                    r[2][0] * x + r[2][1] * y + r[2][2] * z + shift.z});
+    }
+    for (const auto& t : m.mesh.triangles)
+      part.mesh.triangles.push_back({t[0] + offset, t[1] + offset, t[2] + offset});
+  }
+  if (part.mesh.triangles.empty()) throw BadInputError(file.string() + " holds no triangle");
+}
+
+void parse_geometry_3d(const json& p, const std::string& key, const std::string& base_dir,
+                       Part& part) {
   const json& g = p.at(key);
-  if (key == "mesh") {
+  if (key == "mesh_file") {
+    parse_mesh_file(g, base_dir, part);
+  } else if (key == "mesh") {
     part.kind = GeometryKind::kMesh;
     if (!g.is_object()) {
       throw BadInputError(
@@ -371,10 +470,10 @@ void parse_geometry_3d(const json& p, const std::string& key, Part& part) {
 
 // The part's geometry key: exactly one of those valid for the dimension.
 std::string geometry_key(const json& p, int dimension) {
-  static const char* const kKeys2[] = {"polygon", "polygons", "boxes"};
-  static const char* const kKeys3[] = {"mesh", "boxes", "convex_pieces"};
-  static const char* const kOnly2[] = {"polygon", "polygons"};
-  static const char* const kOnly3[] = {"mesh", "convex_pieces"};
+  static const std::vector<const char*> kKeys2 = {"polygon", "polygons", "boxes"};
+  static const std::vector<const char*> kKeys3 = {"mesh", "mesh_file", "boxes", "convex_pieces"};
+  static const std::vector<const char*> kOnly2 = {"polygon", "polygons"};
+  static const std::vector<const char*> kOnly3 = {"mesh", "mesh_file", "convex_pieces"};
   for (const char* k : dimension == 2 ? kOnly3 : kOnly2) {
     if (p.contains(k)) {
       throw BadInputError(quote(k) + " is a " + (dimension == 2 ? "3D" : "2D") +
@@ -398,7 +497,9 @@ std::string geometry_key(const json& p, int dimension) {
 
 }  // namespace
 
-Assembly parse_assembly_json(const std::string& text) {
+Assembly parse_assembly_json(const std::string& text) { return parse_assembly_json_in(text, ""); }
+
+Assembly parse_assembly_json_in(const std::string& text, const std::string& base_dir) {
   const json doc = parse_document(text);
   if (!doc.is_object()) throw BadInputError("a tsep-assembly document must be a JSON object");
   const json* format = member(doc, "format");
@@ -472,7 +573,7 @@ Assembly parse_assembly_json(const std::string& text) {
       if (assembly.dimension == 2) {
         parse_geometry_2d(p, key, part);
       } else {
-        parse_geometry_3d(p, key, part);
+        parse_geometry_3d(p, key, base_dir, part);
       }
     } catch (const BadInputError& e) {
       throw BadInputError(label + ": " + e.what());
@@ -494,7 +595,6 @@ const char* recognised_other_format(const std::string& text) {
   if (head.starts_with("DBRep_DrawableShape") || head.starts_with("CASCADE Topology")) {
     return "BREP";
   }
-  if (head.starts_with("solid ") || head.starts_with("solid\n")) return "STL";
   return nullptr;
 }
 
@@ -525,6 +625,14 @@ Assembly read_assembly_file(const std::string& path, const ReadOptions& options,
     return read_cad(kind);
   }
   const std::string text = detail::read_text_file(path);
+  // Triangle meshes (io/mesh_io.cpp): a binary STL is recognised by its size, exactly.
+  if (const detail::MeshFormat mesh = detail::sniff_mesh_format(text, text.size());
+      mesh != detail::MeshFormat::kNone) {
+    if (format != nullptr) {
+      *format = mesh == detail::MeshFormat::kStl ? FileFormat::kStl : FileFormat::kObj;
+    }
+    return detail::mesh_file_assembly(path, text, mesh);
+  }
   // Voxel puzzles (io/puzzle_io.cpp), recognised by content.
   const detail::PuzzleFormat puzzle = detail::sniff_puzzle_format(text);
   if (format != nullptr) {
@@ -542,13 +650,10 @@ Assembly read_assembly_file(const std::string& path, const ReadOptions& options,
       throw UnsupportedError(path + ": " + e.what());
     }
   }
-  if (const char* other = recognised_other_format(text)) {
-    if (is_cad(other)) return read_cad(other);  // more leading white space than the head held
-    throw UnsupportedError(path + ": " + other +
-                           " input is not available yet (tsep-assembly JSON, STEP and BREP are)");
-  }
+  // More leading white space than the head held.
+  if (const char* other = recognised_other_format(text)) return read_cad(other);
   try {
-    return parse_assembly_json(text);
+    return parse_assembly_json_in(text, std::filesystem::path(path).parent_path().string());
   } catch (const BadInputError& e) {
     throw BadInputError(path + ": " + e.what());
   }

@@ -241,7 +241,7 @@ Scene3 build_scene_3d(const Assembly& a, const QueryOptions& opt) {
     sc.fixed[i] = 1;
   }
   for (const Part& p : a.parts) validate_part_3d(p);  // every mesh first: errors come early
-  for (const Part& p : a.parts) sc.pieces.push_back(convex_pieces_3d(p));
+  for (const Part& p : a.parts) sc.pieces.push_back(convex_pieces_3d(p, sc.build_tick));
   for (int p = 0; p < sc.k; ++p) {
     sc.root.push_back(p);
     sc.offset.push_back({Q(0), Q(0), Q(0)});
