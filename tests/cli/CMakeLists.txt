@@ -348,6 +348,14 @@ else()
     COMMAND ${_driver} error ${_tsep} 64 "needs the OpenCASCADE adapter" check
             "${_data}/step_header.stp" --query single)
 endif()
+# STL and OBJ meshes (docs/assembly-format.md, "Mesh files"), written by the test; the ASAP beam
+# of examples/asap_beam (five OBJ files placed by beam.json) under a time limit.
+set(_mesh_driver "${Python3_EXECUTABLE}" -B "${CMAKE_CURRENT_SOURCE_DIR}/mesh_test.py")
+foreach(mode IN ITEMS stl obj binary bad)
+  add_test(NAME cli.mesh.${mode} COMMAND ${_mesh_driver} ${mode} ${_tsep})
+endforeach()
+add_test(NAME cli.mesh.asap_limit
+  COMMAND ${_mesh_driver} asap_limit ${_tsep} "${PROJECT_SOURCE_DIR}/examples/asap_beam/beam.json")
 # Voxel puzzles are recognised by content too (docs/puzzles.md); reading errors come before any
 # query: a BurrTools file without a stored solution is bad input, a non-cube grid not available.
 set(_puzzles "${PROJECT_SOURCE_DIR}/tests/data/puzzles")

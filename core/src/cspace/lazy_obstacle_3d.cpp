@@ -13,6 +13,10 @@
 //    n.x <= h_A(n) + h_B(-n) - tol |n|, with the support functions h over the pieces' vertices;
 //    with |n| rounded down that is an exact rational test, on the facet normals of A and B (the
 //    sum's facets that need no hull), that the motion must pass before the hull is built.
+//    It is filtered in doubles first: a facet direction whose rounded rhs and slope rule the
+//    motion out by more than a bound on their rounding (1e-12 of the magnitudes summed, some
+//    ten thousand times the doubles' error) spares the piece with no rational arithmetic; the
+//    exact test runs only when no facet does.
 // 3. The exact test on the built piece (its facets from the hull, offsets relaxed).
 #include "cspace/lazy_obstacle_3d.hpp"
 
@@ -142,7 +146,67 @@ bool facets_allow(const ConvexPolyhedron3& a, const ConvexPolyhedron3& b, const 
   });
 }
 
+// Test 2 in doubles: true when one facet direction alone rules out every point of the motion
+// (t in [0, 1], or t > 0 for a ray) with a margin above the rounding; false when undecided.
+bool facets_rule_out(const ApproxPiece3& a, const ApproxPiece3& b, const std::array<double, 3>& s,
+                     const std::array<double, 3>& d, bool ray, double tol) {
+  if (!a.ok || !b.ok) return false;
+  // The direction n with offset own + max over the other piece's vertices w of sign * (n . w).
+  auto rules_out = [&](const std::array<double, 3>& n, double own, const ApproxPiece3& other,
+                       double sign) {
+    double best = -kInf, best_mag = 0.0;
+    for (const auto& w : other.vertices) {
+      const double v = sign * (n[0] * w[0] + n[1] * w[1] + n[2] * w[2]);
+      if (v > best) best = v;
+      best_mag = std::max(best_mag,
+                          std::fabs(n[0] * w[0]) + std::fabs(n[1] * w[1]) + std::fabs(n[2] * w[2]));
+    }
+    const double norm = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+    const double rhs = own + best - tol * norm - (n[0] * s[0] + n[1] * s[1] + n[2] * s[2]);
+    const double slope = n[0] * d[0] + n[1] * d[1] + n[2] * d[2];
+    const double rhs_err =
+        1e-12 * (std::fabs(own) + best_mag + 2 * tol * norm + std::fabs(n[0] * s[0]) +
+                 std::fabs(n[1] * s[1]) + std::fabs(n[2] * s[2]));
+    const double slope_err =
+        1e-12 * (std::fabs(n[0] * d[0]) + std::fabs(n[1] * d[1]) + std::fabs(n[2] * d[2]));
+    const double rhs_hi = rhs + rhs_err, slope_lo = slope - slope_err;
+    if (!std::isfinite(rhs_hi) || !std::isfinite(slope_lo)) return false;
+    return ray ? rhs_hi <= 0 && slope_lo >= 0 : rhs_hi <= std::min(0.0, slope_lo);
+  };
+  for (std::size_t k = 0; k < a.normals.size(); ++k) {
+    // A's facet n: offset c_n + h_B(-n).
+    if (rules_out(a.normals[k], a.offsets[k], b, -1.0)) return true;
+  }
+  for (std::size_t k = 0; k < b.normals.size(); ++k) {
+    // B's facet m: the direction -m with offset h_A(-m) + c_m.
+    const std::array<double, 3>& m = b.normals[k];
+    if (rules_out({-m[0], -m[1], -m[2]}, b.offsets[k], a, 1.0)) return true;
+  }
+  return false;
+}
+
 }  // namespace
+
+ApproxPiece3 approx_piece_3d(const ConvexPolyhedron3& piece) {
+  ApproxPiece3 out;
+  out.ok = true;
+  for (const QPoint3& v : piece.vertices) {
+    out.vertices.push_back(approx(v));
+    out.ok = out.ok && finite3(out.vertices.back());
+  }
+  for (std::size_t k = 0; k < piece.normals.size(); ++k) {
+    // Scaled to a largest component of 1 (exactly a power of two apart from rounding of the
+    // division): large primitive normals would overflow their squares.
+    const std::array<double, 3> n = approx(piece.normals[k]);
+    const double big = std::max({std::fabs(n[0]), std::fabs(n[1]), std::fabs(n[2])});
+    out.ok = out.ok && std::isfinite(big) && big > 0;
+    if (!out.ok) break;
+    out.normals.push_back({n[0] / big, n[1] / big, n[2] / big});
+    out.offsets.push_back(to_double(piece.offsets[k]) / big);
+    out.ok = out.ok && std::isfinite(out.offsets.back());
+  }
+  return out;
+}
 
 LazyObstacles3::LazyObstacles3(std::vector<std::vector<ConvexPolyhedron3>> pieces, double tolerance)
     : pieces_(std::move(pieces)), tolerance_(tolerance) {
@@ -170,6 +234,10 @@ LazyObstacles3::LazyObstacles3(std::vector<std::vector<ConvexPolyhedron3>> piece
       }
       piece_box_[p].push_back(b);
     }
+  }
+  approx_.resize(k);
+  for (std::size_t p = 0; p < k; ++p) {
+    for (const ConvexPolyhedron3& piece : pieces_[p]) approx_[p].push_back(approx_piece_3d(piece));
   }
   cache_.resize(k * k);
 }
@@ -257,7 +325,8 @@ bool LazyObstacles3::enters_ordered(int i, int j, const QPoint3& from, const QPo
         continue;
       }
       if (!built_piece(i, j, a, b) &&
-          !facets_allow(pieces_[j][a], pieces_[i][b], from, dir, ray, tol_q_)) {
+          ((cull && facets_rule_out(approx_[j][a], approx_[i][b], x0, u, ray, tolerance_)) ||
+           !facets_allow(pieces_[j][a], pieces_[i][b], from, dir, ray, tol_q_))) {
         ++spared_;
         continue;
       }
@@ -290,7 +359,8 @@ PairSpace3 LazyObstacles3::initial_overlap(int i, int j, const std::function<voi
     if (!overlap(piece_box_[j][a], part_box_[i])) continue;
     for (std::size_t b = 0; b < pieces_[i].size(); ++b) {
       if (!overlap(piece_box_[j][a], piece_box_[i][b])) continue;
-      if (!facets_allow(pieces_[j][a], pieces_[i][b], origin, origin, false, tol_q_)) {
+      if (facets_rule_out(approx_[j][a], approx_[i][b], zero, zero, false, tolerance_) ||
+          !facets_allow(pieces_[j][a], pieces_[i][b], origin, origin, false, tol_q_)) {
         ++spared_;
         continue;
       }

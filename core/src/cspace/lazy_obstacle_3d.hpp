@@ -14,6 +14,17 @@
 
 namespace tsep::detail {
 
+// A convex piece in doubles: vertices rounded to nearest, each facet normal scaled to a largest
+// component of 1 with its offset scaled alike; ok is false when something is not finite (then
+// no double filter is used for it).
+struct ApproxPiece3 {
+  bool ok = false;
+  std::vector<std::array<double, 3>> vertices;
+  std::vector<std::array<double, 3>> normals;
+  std::vector<double> offsets;
+};
+ApproxPiece3 approx_piece_3d(const ConvexPolyhedron3& piece);
+
 class LazyObstacles3 {
  public:
   // The convex pieces of every part in the placement the relative positions are measured from,
@@ -60,6 +71,7 @@ class LazyObstacles3 {
                       const std::function<void()>& tick) const;
 
   std::vector<std::vector<ConvexPolyhedron3>> pieces_;
+  std::vector<std::vector<ApproxPiece3>> approx_;  // the pieces in doubles (test 2's filter)
   std::vector<std::vector<Box>> piece_box_;
   std::vector<Box> part_box_;
   double tolerance_;

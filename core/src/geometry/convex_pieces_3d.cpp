@@ -121,10 +121,29 @@ std::optional<ConvexPolyhedron3> convex_hull_3d(const std::vector<QPoint3>& poin
   }
   // Extreme points lie on at least three facets; a point inside an edge lies on two, inside a
   // facet on one (CGAL may keep such coplanar points as mesh vertices).
+  // Filtered: a point clearly inside a facet's plane in doubles (by more than 1e-12 of the
+  // magnitudes, far above the rounding) is not on it; only the others are decided exactly.
+  struct Approx {
+    double x, y, z, c;
+  };
+  std::vector<Approx> planes;
+  planes.reserve(out.normals.size());
+  for (std::size_t k = 0; k < out.normals.size(); ++k) {
+    const QPoint3& n = out.normals[k];
+    double ax = to_double(n.x), ay = to_double(n.y), az = to_double(n.z);
+    const double big = std::max({std::fabs(ax), std::fabs(ay), std::fabs(az)});
+    planes.push_back({ax / big, ay / big, az / big, to_double(out.offsets[k]) / big});
+  }
   std::vector<Key> vertices;
   for (const QPoint3& p : hull_points) {
+    const double px = to_double(p.x), py = to_double(p.y), pz = to_double(p.z);
     int on = 0;
     for (std::size_t k = 0; k < out.normals.size(); ++k) {
+      const Approx& h = planes[k];
+      const double gap = h.x * px + h.y * py + h.z * pz - h.c;
+      const double mag =
+          std::fabs(h.x * px) + std::fabs(h.y * py) + std::fabs(h.z * pz) + std::fabs(h.c);
+      if (std::isfinite(gap) && std::isfinite(mag) && gap < -1e-12 * mag) continue;
       const int s = cmp(dot3(out.normals[k], p), out.offsets[k]);
       if (s > 0) throw InternalError("convex_hull_3d: hull vertex outside a facet");
       on += s == 0 ? 1 : 0;

@@ -429,8 +429,10 @@ std::vector<MeshObject> parse_obj(std::string_view text) {
 }
 
 std::vector<Mesh3> split_solids(const Mesh3& mesh) {
-  const std::size_t nv = mesh.vertices.size();
-  std::vector<std::size_t> parent(nv);
+  // Triangles are joined through shared vertices. (Solids that touch at a vertex, an edge or a
+  // face stay one part: the mesh checks then name the edge that more than two triangles use.)
+  const std::size_t nt = mesh.triangles.size();
+  std::vector<std::size_t> parent(mesh.vertices.size());
   std::iota(parent.begin(), parent.end(), std::size_t{0});
   auto find = [&](std::size_t v) {
     while (parent[v] != v) v = parent[v] = parent[parent[v]];
@@ -445,8 +447,8 @@ std::vector<Mesh3> split_solids(const Mesh3& mesh) {
   }
   // Components in the order of their first triangles.
   std::map<std::size_t, std::size_t> component_of_root;
-  std::vector<std::size_t> component(mesh.triangles.size());
-  for (std::size_t i = 0; i < mesh.triangles.size(); ++i) {
+  std::vector<std::size_t> component(nt);
+  for (std::size_t i = 0; i < nt; ++i) {
     const std::size_t r = find(static_cast<std::size_t>(mesh.triangles[i][0]));
     component[i] = component_of_root.emplace(r, component_of_root.size()).first->second;
   }
@@ -499,6 +501,7 @@ std::vector<Mesh3> split_solids(const Mesh3& mesh) {
       }
     }
   }
+  const std::size_t nv = mesh.vertices.size();
   std::vector<Mesh3> out;
   std::vector<std::size_t> slot(nc, SIZE_MAX);
   std::vector<std::vector<int>> renumber;
