@@ -261,12 +261,9 @@ std::vector<ConvexPolyhedron3> mesh_pieces(const Mesh3& mesh, const std::string&
   return out;
 }
 
-// The connected components of a mesh (triangles sharing vertices), each with its own vertex
-// numbering, when there are several and each encloses a positive volume: a union of closed
-// solids (a rigid sub-assembly, several shells in one file part), which may touch or overlap as
-// boxes and pieces may. Otherwise (one component, or one of negative volume: the inner shell of
-// a cavity, which belongs with the shell around it) the mesh whole.
-std::vector<Mesh3> solids_of(const Mesh3& mesh) {
+}  // namespace
+
+std::vector<Mesh3> mesh_components_3d(const Mesh3& mesh) {
   const int nv = static_cast<int>(mesh.vertices.size());
   std::vector<int> parent(static_cast<std::size_t>(nv));
   for (int v = 0; v < nv; ++v) parent[v] = v;
@@ -303,6 +300,18 @@ std::vector<Mesh3> solids_of(const Mesh3& mesh) {
     }
     m.triangles.push_back(t);
   }
+  return out;
+}
+
+namespace {
+
+// The connected components of a mesh (triangles sharing vertices), each with its own vertex
+// numbering, when there are several and each encloses a positive volume: a union of closed
+// solids (a rigid sub-assembly, several shells in one file part), which may touch or overlap as
+// boxes and pieces may. Otherwise (one component, or one of negative volume: the inner shell of
+// a cavity, which belongs with the shell around it) the mesh whole.
+std::vector<Mesh3> solids_of(const Mesh3& mesh) {
+  const std::vector<Mesh3> out = mesh_components_3d(mesh);
   if (out.size() < 2) return {mesh};
   for (const Vec3& v : mesh.vertices) {
     if (!std::isfinite(v.x) || !std::isfinite(v.y) || !std::isfinite(v.z)) return {mesh};

@@ -49,6 +49,11 @@ std::vector<ConvexPolyhedron3> convex_pieces_3d(const Part& part);
 std::vector<ConvexPolyhedron3> convex_pieces_3d(const Part& part,
                                                 const std::function<void()>& tick);
 
+// The connected components of a mesh (triangles sharing a vertex), each with its own vertex
+// numbering, in the order of their first triangles; the mesh whole when an index is out of range
+// (the mesh checks report it).
+std::vector<Mesh3> mesh_components_3d(const Mesh3& mesh);
+
 // The mesh checks of convex_pieces_3d alone, with the same errors (nothing for other parts):
 // cheap next to the decomposition (sorting the edges, CGAL's self-intersection test), so that
 // a bad mesh of the last part is reported before the others are decomposed.

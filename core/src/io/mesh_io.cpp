@@ -10,12 +10,12 @@
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
-#include <map>
 #include <numeric>
 #include <set>
 #include <unordered_map>
 #include <utility>
 
+#include "geometry/convex_pieces_3d.hpp"
 #include "io/io_util.hpp"
 #include "tsep/error.hpp"
 
@@ -429,55 +429,32 @@ std::vector<MeshObject> parse_obj(std::string_view text) {
 }
 
 std::vector<Mesh3> split_solids(const Mesh3& mesh) {
-  // Triangles are joined through shared vertices. (Solids that touch at a vertex, an edge or a
-  // face stay one part: the mesh checks then name the edge that more than two triangles use.)
-  const std::size_t nt = mesh.triangles.size();
-  std::vector<std::size_t> parent(mesh.vertices.size());
-  std::iota(parent.begin(), parent.end(), std::size_t{0});
-  auto find = [&](std::size_t v) {
-    while (parent[v] != v) v = parent[v] = parent[parent[v]];
-    return v;
-  };
-  for (const auto& t : mesh.triangles) {
-    for (int c = 1; c < 3; ++c) {
-      const std::size_t a = find(static_cast<std::size_t>(t[0]));
-      const std::size_t b = find(static_cast<std::size_t>(t[c]));
-      if (a != b) parent[std::max(a, b)] = std::min(a, b);
-    }
-  }
-  // Components in the order of their first triangles.
-  std::map<std::size_t, std::size_t> component_of_root;
-  std::vector<std::size_t> component(nt);
-  for (std::size_t i = 0; i < nt; ++i) {
-    const std::size_t r = find(static_cast<std::size_t>(mesh.triangles[i][0]));
-    component[i] = component_of_root.emplace(r, component_of_root.size()).first->second;
-  }
-  const std::size_t nc = component_of_root.size();
-  if (nc <= 1) return {mesh};
+  std::vector<Mesh3> parts = mesh_components_3d(mesh);
+  const std::size_t nc = parts.size();
+  if (nc <= 1) return parts;
 
   struct Info {
     double volume = 0;
     Vec3 lo{HUGE_VAL, HUGE_VAL, HUGE_VAL}, hi{-HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
-    bool have_origin = false;
-    Vec3 origin;
   };
   std::vector<Info> info(nc);
-  for (std::size_t i = 0; i < mesh.triangles.size(); ++i) {
-    Info& c = info[component[i]];
-    const auto& t = mesh.triangles[i];
-    const Vec3& o = c.have_origin ? c.origin : mesh.vertices[static_cast<std::size_t>(t[0])];
-    if (!c.have_origin) c = Info{0, c.lo, c.hi, true, o};
-    const Vec3& a = mesh.vertices[static_cast<std::size_t>(t[0])];
-    const Vec3& b = mesh.vertices[static_cast<std::size_t>(t[1])];
-    const Vec3& d = mesh.vertices[static_cast<std::size_t>(t[2])];
-    const double ax = a.x - o.x, ay = a.y - o.y, az = a.z - o.z;
-    const double bx = b.x - o.x, by = b.y - o.y, bz = b.z - o.z;
-    const double dx = d.x - o.x, dy = d.y - o.y, dz = d.z - o.z;
-    c.volume +=
-        (ax * (by * dz - bz * dy) + ay * (bz * dx - bx * dz) + az * (bx * dy - by * dx)) / 6;
-    for (const Vec3* p : {&a, &b, &d}) {
-      c.lo = {std::min(c.lo.x, p->x), std::min(c.lo.y, p->y), std::min(c.lo.z, p->z)};
-      c.hi = {std::max(c.hi.x, p->x), std::max(c.hi.y, p->y), std::max(c.hi.z, p->z)};
+  for (std::size_t k = 0; k < nc; ++k) {
+    Info& c = info[k];
+    const Mesh3& m = parts[k];
+    const Vec3& o = m.vertices.front();  // differences from a vertex keep the sum accurate
+    for (const auto& t : m.triangles) {
+      const Vec3& a = m.vertices[static_cast<std::size_t>(t[0])];
+      const Vec3& b = m.vertices[static_cast<std::size_t>(t[1])];
+      const Vec3& d = m.vertices[static_cast<std::size_t>(t[2])];
+      const double ax = a.x - o.x, ay = a.y - o.y, az = a.z - o.z;
+      const double bx = b.x - o.x, by = b.y - o.y, bz = b.z - o.z;
+      const double dx = d.x - o.x, dy = d.y - o.y, dz = d.z - o.z;
+      c.volume +=
+          (ax * (by * dz - bz * dy) + ay * (bz * dx - bx * dz) + az * (bx * dy - by * dx)) / 6;
+    }
+    for (const Vec3& p : m.vertices) {
+      c.lo = {std::min(c.lo.x, p.x), std::min(c.lo.y, p.y), std::min(c.lo.z, p.z)};
+      c.hi = {std::max(c.hi.x, p.x), std::max(c.hi.y, p.y), std::max(c.hi.z, p.z)};
     }
   }
   auto box_volume = [](const Info& c) {
@@ -501,29 +478,20 @@ std::vector<Mesh3> split_solids(const Mesh3& mesh) {
       }
     }
   }
-  const std::size_t nv = mesh.vertices.size();
+  // Cavities join their solid (appended with their vertices renumbered).
   std::vector<Mesh3> out;
   std::vector<std::size_t> slot(nc, SIZE_MAX);
-  std::vector<std::vector<int>> renumber;
-  for (std::size_t i = 0; i < mesh.triangles.size(); ++i) {
-    const std::size_t s = solid[component[i]];
+  for (std::size_t k = 0; k < nc; ++k) {
+    const std::size_t s = solid[k];
     if (slot[s] == SIZE_MAX) {
       slot[s] = out.size();
       out.emplace_back();
-      renumber.emplace_back(nv, -1);
     }
     Mesh3& m = out[slot[s]];
-    std::vector<int>& map = renumber[slot[s]];
-    std::array<int, 3> t{};
-    for (int k = 0; k < 3; ++k) {
-      int& v = map[static_cast<std::size_t>(mesh.triangles[i][k])];
-      if (v < 0) {
-        v = static_cast<int>(m.vertices.size());
-        m.vertices.push_back(mesh.vertices[static_cast<std::size_t>(mesh.triangles[i][k])]);
-      }
-      t[k] = v;
-    }
-    m.triangles.push_back(t);
+    const int offset = static_cast<int>(m.vertices.size());
+    m.vertices.insert(m.vertices.end(), parts[k].vertices.begin(), parts[k].vertices.end());
+    for (const auto& t : parts[k].triangles)
+      m.triangles.push_back({t[0] + offset, t[1] + offset, t[2] + offset});
   }
   return out;
 }
