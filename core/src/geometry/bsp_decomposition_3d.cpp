@@ -186,18 +186,13 @@ struct Face {
 };
 using Cell = std::vector<Face>;
 
-// The outward face plane of a cell on the negative side of h (flip: on the positive side).
-std::pair<QPoint3, Q> face_plane(const Plane& h, bool flip) {
+// The outward face plane of a cell on the negative side of h (the cell on the positive side has
+// its opposite).
+std::pair<QPoint3, Q> face_plane(const Plane& h) {
   const QVector n = primitive_integer_vector({h.a, h.b, h.c});
   // n = lambda (a, b, c) with lambda > 0; the offset scales alike.
   const Q lambda = sgn(h.a) != 0 ? n[0] / h.a : (sgn(h.b) != 0 ? n[1] / h.b : n[2] / h.c);
-  Q offset = lambda * h.d;
-  QPoint3 normal{n[0], n[1], n[2]};
-  if (flip) {
-    normal = {-normal.x, -normal.y, -normal.z};
-    offset = -offset;
-  }
-  return {std::move(normal), std::move(offset)};
+  return {QPoint3{n[0], n[1], n[2]}, lambda * h.d};
 }
 
 // The cell's parts on the two sides of h; a side is empty when the cell has no volume there.
@@ -229,10 +224,9 @@ void split_cell(const Cell& cell, const Plane& h, Cell& back, Cell& front) {
   }
   Polygon cap = cap_polygon(std::move(on), h);
   if (cap.size() < 3) throw InternalError("bsp_decomposition_3d: a cut without a cap");
-  auto [bn, bc] = face_plane(h, false);
-  auto [fn, fc] = face_plane(h, true);
-  back.push_back({cap, std::move(bn), std::move(bc)});
-  front.push_back({std::move(cap), std::move(fn), std::move(fc)});
+  auto [normal, offset] = face_plane(h);
+  back.push_back({cap, normal, offset});
+  front.push_back({std::move(cap), {-normal.x, -normal.y, -normal.z}, -offset});
 }
 
 struct Fragment {

@@ -229,31 +229,14 @@ std::vector<QPoint3> validated_mesh(const Mesh3& mesh, const std::string& name, 
   return v;
 }
 
-// Every vertex on or inside every triangle's plane (outward orientation, exact).
-bool is_convex(const Mesh3& mesh, const std::vector<QPoint3>& v) {
-  for (const auto& tri : mesh.triangles) {
-    const QPoint3 n = cross(sub(v[tri[1]], v[tri[0]]), sub(v[tri[2]], v[tri[0]]));
-    const Q c = dot3(n, v[tri[0]]);
-    for (const QPoint3& p : v)
-      if (cmp(dot3(n, p), c) > 0) return false;
-  }
-  return true;
-}
-
 std::vector<ConvexPolyhedron3> mesh_pieces(const Mesh3& mesh, const std::string& name,
                                            const std::function<void()>& tick) {
   Q volume;
-  const std::vector<QPoint3> v = validated_mesh(mesh, name, volume);
-  std::vector<ConvexPolyhedron3> out;
+  validated_mesh(mesh, name, volume);
+  // A convex mesh comes out as one piece (every triangle's plane leaves the solid on one side),
+  // so it needs no test of its own (an exact one costs triangles x vertices).
   Q total = 0;
-  if (is_convex(mesh, v)) {
-    std::optional<ConvexPolyhedron3> hull = convex_hull_3d(v);
-    if (!hull) throw InternalError(name + ": the convex mesh has no volume");
-    total = volume_3d(*hull);
-    out.push_back(std::move(*hull));
-  } else {
-    out = bsp_decomposition_3d(mesh, tick, &total);
-  }
+  std::vector<ConvexPolyhedron3> out = bsp_decomposition_3d(mesh, tick, &total);
   // The pieces tile the mesh: equal volumes is a cheap exact check of the decomposition.
   if (total != volume)
     throw InternalError(name + ": the convex pieces' volume " + to_string(total) +

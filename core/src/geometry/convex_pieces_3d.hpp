@@ -34,9 +34,9 @@ std::optional<ConvexPolyhedron3> convex_hull_3d(const std::vector<QPoint3>& poin
 Q volume_3d(const ConvexPolyhedron3& piece);
 
 // The part's set as convex polyhedra: one per box of `boxes3` (its 8 corners), one per entry of
-// `convex_pieces` (the hull of its vertices), and for a mesh: its hull when it is convex, else
-// the cells of bsp_decomposition_3d (their volumes must add up to the mesh volume exactly, else
-// InternalError). Input doubles are taken exactly. BadInputError
+// `convex_pieces` (the hull of its vertices), and for a mesh the cells of bsp_decomposition_3d,
+// one for a convex mesh; their volumes must add up to the mesh volume exactly, else
+// InternalError. Input doubles are taken exactly. BadInputError
 // naming the part and the piece index when a piece has no volume (flat box, coplanar vertices)
 // or a coordinate is not finite; for a mesh naming the part and the first defect: index out of
 // range, zero-area triangle, open edge, inconsistent orientation, inward-facing normals

@@ -397,7 +397,6 @@ void parse_mesh_file(const json& g, const std::string& base_dir, Part& part) {
     for (const auto& t : m.mesh.triangles)
       part.mesh.triangles.push_back({t[0] + offset, t[1] + offset, t[2] + offset});
   }
-  if (part.mesh.triangles.empty()) throw BadInputError(file.string() + " holds no triangle");
 }
 
 void parse_geometry_3d(const json& p, const std::string& key, const std::string& base_dir,

@@ -351,8 +351,8 @@ std::vector<MeshObject> parse_obj(std::string_view text) {
     }
   }
   auto close_object = [&] {
-    if (!builder.empty()) out.push_back({name, builder.take()});
-    builder.take();
+    Mesh3 mesh = builder.take();  // also clears the merge index for the next object
+    if (!mesh.triangles.empty()) out.push_back({name, std::move(mesh)});
     std::fill(merged.begin(), merged.end(), -1);
   };
   Lines lines(text);
@@ -371,10 +371,7 @@ std::vector<MeshObject> parse_obj(std::string_view text) {
       line = joined;
     }
     const std::string where = "OBJ line " + std::to_string(lines.number());
-    std::vector<std::string_view> t = tokens(line);
-    if (const std::size_t hash = line.find('#'); hash != std::string_view::npos) {
-      t = tokens(line.substr(0, hash));
-    }
+    const std::vector<std::string_view> t = tokens(line.substr(0, line.find('#')));
     if (!t.empty()) {
       const std::string_view key = t[0];
       if (key == "v") {
@@ -496,27 +493,37 @@ std::vector<Mesh3> split_solids(const Mesh3& mesh) {
   return out;
 }
 
-std::vector<MeshObject> read_mesh_objects(const std::string& path) {
-  const std::string bytes = read_text_file(path);
-  const MeshFormat format = sniff_mesh_format(bytes, bytes.size());
-  try {
-    if (format == MeshFormat::kStl) return parse_stl(bytes);
-    if (format == MeshFormat::kObj) return parse_obj(bytes);
-  } catch (const BadInputError& e) {
-    throw BadInputError(path + ": " + e.what());
-  }
-  throw BadInputError(path + ": not an STL or OBJ mesh file");
-}
+namespace {
 
-Assembly mesh_file_assembly(const std::string& path, std::string_view bytes, MeshFormat format) {
+// The objects with triangles of a mesh file's bytes; errors prefixed with the path.
+std::vector<MeshObject> parse_mesh(const std::string& path, std::string_view bytes,
+                                   MeshFormat format) {
   std::vector<MeshObject> objects;
   try {
-    objects = format == MeshFormat::kStl ? parse_stl(bytes) : parse_obj(bytes);
+    if (format == MeshFormat::kStl) {
+      objects = parse_stl(bytes);
+    } else if (format == MeshFormat::kObj) {
+      objects = parse_obj(bytes);
+    } else {
+      throw BadInputError("not an STL or OBJ mesh file");
+    }
   } catch (const BadInputError& e) {
     throw BadInputError(path + ": " + e.what());
   }
   std::erase_if(objects, [](const MeshObject& o) { return o.mesh.triangles.empty(); });
   if (objects.empty()) throw BadInputError(path + ": the file holds no triangle");
+  return objects;
+}
+
+}  // namespace
+
+std::vector<MeshObject> read_mesh_objects(const std::string& path) {
+  const std::string bytes = read_text_file(path);
+  return parse_mesh(path, bytes, sniff_mesh_format(bytes, bytes.size()));
+}
+
+Assembly mesh_file_assembly(const std::string& path, std::string_view bytes, MeshFormat format) {
+  std::vector<MeshObject> objects = parse_mesh(path, bytes, format);
   Assembly a;
   a.dimension = 3;
   a.units = "mm";

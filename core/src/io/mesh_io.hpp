@@ -45,8 +45,8 @@ std::vector<Mesh3> split_solids(const Mesh3& mesh);
 // else the file's stem), or one part named so when it is one solid. Units "mm", tolerance 0.
 Assembly mesh_file_assembly(const std::string& path, std::string_view bytes, MeshFormat format);
 
-// The objects of a mesh file; IoError when it cannot be read, BadInputError (with the path) when
-// it is not an STL or OBJ file or is malformed.
+// The objects with triangles of a mesh file; IoError when it cannot be read, BadInputError (with
+// the path) when it is not an STL or OBJ file, is malformed or holds no triangle.
 std::vector<MeshObject> read_mesh_objects(const std::string& path);
 
 }  // namespace tsep::detail
