@@ -2,6 +2,7 @@
 // plan before it is returned.
 #include "tsep/query.hpp"
 
+#include <chrono>
 #include <stdexcept>
 
 #include "cspace/pair_space_3d.hpp"
@@ -55,10 +56,30 @@ void bound_oneshot_hands(QueryResult& r, const QueryOptions& options) {
   r.hands = -1;
 }
 
-QueryResult check_3d_limited(const Assembly& a, const QueryOptions& options) {
-  // The geometry and the placement are validated first, whatever is asked.
-  const detail::Scene3 scene = detail::build_scene_3d(a, options);
+QueryResult check_3d_scene(const Assembly& a, const detail::Scene3& scene,
+                           const QueryOptions& options);
+
+QueryResult check_3d_limited(const Assembly& a, const QueryOptions& given) {
+  // The geometry and the placement are validated first, whatever is asked. The time limit
+  // holds for the whole check: the convex pieces of large meshes and the initial overlap test
+  // count against it, and the query gets what is left.
+  const auto start = std::chrono::steady_clock::now();
+  const detail::Scene3 scene = detail::build_scene_3d(a, given);
+  const double built =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  QueryOptions options = given;
+  if (given.time_limit > 0.0) {
+    if (built >= given.time_limit) throw detail::BuildStopped{"time_limit"};
+    options.time_limit = given.time_limit - built;
+  }
   check_oneshot_options(options);
+  QueryResult r = check_3d_scene(a, scene, options);
+  r.stats.seconds += built;
+  return r;
+}
+
+QueryResult check_3d_scene(const Assembly& a, const detail::Scene3& scene,
+                           const QueryOptions& options) {
   QueryResult r;
   switch (options.query) {
     case Query::kSingle:
@@ -99,14 +120,17 @@ QueryResult check_3d_limited(const Assembly& a, const QueryOptions& options) {
 }
 
 QueryResult check_3d(const Assembly& a, const QueryOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
   try {
     return check_3d_limited(a, options);
   } catch (const detail::BuildStopped& stopped) {
-    // The pair spaces were not finished within the limits: no verdict, and no plan.
+    // The pieces or the pair spaces were not finished within the limits: no verdict, no plan.
     QueryResult r;
     r.query = options.query;
     r.verdict = Verdict::kUndecided;
     r.reason = stopped.reason;
+    r.stats.seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return r;
   }
 }

@@ -338,7 +338,7 @@ if(TSEP_BUILD_OCCT)
     add_test(NAME cli.step.${mode}
       COMMAND ${_step_driver} ${mode} ${_tsep} $<TARGET_FILE:tsep_make_cad_fixture>)
   endforeach()
-  foreach(mode IN ITEMS motor as1_limit as1_disassemble as1_oc_disassemble joystick)
+  foreach(mode IN ITEMS motor as1_limit bearing_limit as1_disassemble as1_oc_disassemble joystick)
     add_test(NAME cli.step.${mode}
       COMMAND ${_step_driver} ${mode} ${_tsep} $<TARGET_FILE:tsep_make_cad_fixture>
               "${PROJECT_SOURCE_DIR}/tests/data/cad")

@@ -14,6 +14,7 @@ import os
 import subprocess
 import sys
 import tempfile
+import time
 
 
 def fail(message):
@@ -169,6 +170,24 @@ def mode_as1_limit(tsep, tool, tmp, data_dir):
     expect(len(doc["parts"]) == 18, f"{len(doc['parts'])} parts")
 
 
+def mode_bearing_limit(tsep, tool, tmp, data_dir):
+    # Axis_of_bearing: the convex pieces of its 17 tessellated solids take seconds, the pair
+    # spaces of the shaft and the housing far longer. The limit holds for the whole check, the
+    # decomposition and the initial overlap test included: undecided soon after it, never a
+    # verdict guessed.
+    path = os.path.join(data_dir, "Axis_of_bearing.brep")
+    limit = 2.0
+    start = time.monotonic()
+    doc = check_json(tsep, path, 2, "--time-limit", str(limit))
+    wall = time.monotonic() - start
+    expect(doc["verdict"] == "undecided" and doc["reason"] == "time_limit",
+           f"{doc['verdict']} {doc['reason']}")
+    expect(len(doc["parts"]) == 17, f"{len(doc['parts'])} parts")
+    # The query's seconds count the decomposition too; reading and tessellating come before.
+    expect(doc["stats"]["seconds"] < limit + 1.0, f"query time {doc['stats']['seconds']}")
+    expect(wall < limit + 6.0, f"stopped after {wall:.1f} s")
+
+
 def tree_moves(node, out):
     """The moves of a disassembly tree in the order they happen, with the group they move in:
     a node's plan, then its children's (each group goes on from where its parent's plan left
@@ -277,6 +296,8 @@ def main(argv):
             mode_motor(tsep, tool, tmp, argv[4])
         elif mode == "as1_limit":
             mode_as1_limit(tsep, tool, tmp, argv[4])
+        elif mode == "bearing_limit":
+            mode_bearing_limit(tsep, tool, tmp, argv[4])
         elif mode == "as1_disassemble":
             mode_as1_disassemble(tsep, tool, tmp, argv[4])
         elif mode == "as1_oc_disassemble":

@@ -465,6 +465,7 @@ class Builder {
   }
 
   void split(const Region& r, const std::vector<int>& blockers) {
+    tick();
     if (blockers.empty()) {
       leaves_.push_back(r);
       return;
@@ -528,6 +529,7 @@ class Builder {
   }
 
   void grow(Region& r) const {
+    tick();
     if (boxes_) {
       grow_box(r);
       return;
@@ -656,8 +658,12 @@ class Builder {
       }
     } else {
       std::vector<QVector> witness;
-      for (const Region& r : cells) witness.push_back(*point_in(r));
+      for (const Region& r : cells) {
+        tick();
+        witness.push_back(*point_in(r));
+      }
       for (std::size_t a = 0; a < cells.size(); ++a) {
+        tick();
         for (std::size_t b = 0; b < cells.size(); ++b) {
           if (b == a || !alive[b]) continue;
           if (inside(cells[a], witness[a], cells[b])) {
@@ -698,6 +704,10 @@ class Builder {
       if (decide_feasible(lp, solves_)) return false;
     }
     return true;
+  }
+
+  void tick() const {
+    if (options_.tick) options_.tick();
   }
 
   Floorgraph3Options options_;

@@ -2,6 +2,7 @@
 // placements of a pair of parts, with their adjacency. Exact rationals; no CGAL.
 #pragma once
 
+#include <functional>
 #include <vector>
 
 #include "cspace/pair_space_3d.hpp"
@@ -40,6 +41,9 @@ struct Floorgraph3 {
 struct Floorgraph3Options {
   bool grow = true;
   bool prune = true;
+  // Called once per region of the partition, per grown cell and per cell compared while
+  // pruning; it may throw to stop the construction (a time limit, a cancel).
+  std::function<void()> tick;
 };
 
 // Builds the floorgraph of a pair space (its pieces as given: relaxed by the pair's tolerance,

@@ -314,6 +314,7 @@ bool LazyObstacles3::enters_ordered(int i, int j, const QPoint3& from, const QPo
   if (!meets(part_box_[j], part_box_[i])) return false;
   const std::vector<Box>& boxes_j = piece_box_[j];
   const std::vector<Box>& boxes_i = piece_box_[i];
+  std::size_t tested = 0;
   for (std::size_t a = 0; a < boxes_j.size(); ++a) {
     if (!meets(boxes_j[a], part_box_[i])) {
       culled_ += static_cast<long>(boxes_i.size());
@@ -324,6 +325,8 @@ bool LazyObstacles3::enters_ordered(int i, int j, const QPoint3& from, const QPo
         ++culled_;
         continue;
       }
+      // The facet tests of many pieces add up too (curved parts meet thousands of them).
+      if (tick && (++tested & 63) == 0) tick();
       if (!built_piece(i, j, a, b) &&
           ((cull && facets_rule_out(approx_[j][a], approx_[i][b], x0, u, ray, tolerance_)) ||
            !facets_allow(pieces_[j][a], pieces_[i][b], from, dir, ray, tol_q_))) {
@@ -355,10 +358,12 @@ PairSpace3 LazyObstacles3::initial_overlap(int i, int j, const std::function<voi
   };
   if (!overlap(part_box_[j], part_box_[i])) return out;
   const QPoint3 origin{Q(0), Q(0), Q(0)};
+  std::size_t tested = 0;
   for (std::size_t a = 0; a < pieces_[j].size(); ++a) {
     if (!overlap(piece_box_[j][a], part_box_[i])) continue;
     for (std::size_t b = 0; b < pieces_[i].size(); ++b) {
       if (!overlap(piece_box_[j][a], piece_box_[i][b])) continue;
+      if (tick && (++tested & 63) == 0) tick();
       if (facets_rule_out(approx_[j][a], approx_[i][b], zero, zero, false, tolerance_) ||
           !facets_allow(pieces_[j][a], pieces_[i][b], origin, origin, false, tol_q_)) {
         ++spared_;

@@ -36,7 +36,8 @@ class LazyObstacles3 {
   // Whether the relative motion x(t) = from + t dir of part i against part j (x = p_i - p_j,
   // i != j) enters the interior of CO(i, j) relaxed by the tolerance: for some t in [0, 1]
   // (ray false: the segment from `from` to from + dir) or some t > 0 (ray true; dir not zero).
-  // Exact. `tick`, when set, is called after every piece built (it may throw to stop).
+  // Exact. `tick`, when set, is called after every piece built and every 64 pieces tested (it
+  // may throw to stop).
   bool enters(int i, int j, const QPoint3& from, const QPoint3& dir, bool ray,
               const std::function<void()>& tick = {}) const;
 

@@ -205,10 +205,10 @@ void throw_if_boxes_overlap_3d(const Assembly& a, const std::vector<std::vector<
 
 }  // namespace
 
-std::function<void()> build_tick_3d(const QueryOptions& opt) {
+std::function<void()> build_tick_3d(const QueryOptions& opt,
+                                    std::chrono::steady_clock::time_point start) {
   if (!(opt.time_limit > 0.0) && !opt.progress) return {};
   // Checked about every 0.2 s of building, as the searches report progress.
-  const auto start = std::chrono::steady_clock::now();
   auto last = std::make_shared<std::chrono::steady_clock::time_point>(start);
   const double limit = opt.time_limit;
   const auto progress = opt.progress;
@@ -274,7 +274,7 @@ Scene3 build_scene_3d(const Assembly& a, const QueryOptions& opt) {
   return sc;
 }
 
-Floorgraph3 scene_floorgraph_3d(const Scene3& sc, int i, int j) {
+Floorgraph3 scene_floorgraph_3d(const Scene3& sc, int i, int j, const std::function<void()>& tick) {
   const int ri = sc.root[i], rj = sc.root[j];
   if (ri >= rj) throw InternalError("scene_floorgraph_3d: group parts out of root order");
   const int rk = sc.cache->k;
@@ -291,7 +291,9 @@ Floorgraph3 scene_floorgraph_3d(const Scene3& sc, int i, int j) {
         piece.offsets[f] += dot3(piece.normals[f], d);
       }
     }
-    cached = build_floorgraph_3d(at_root);
+    Floorgraph3Options options;
+    options.tick = tick;
+    cached = build_floorgraph_3d(at_root, options);
   }
   if (is_zero3(d)) return *cached;
   // Root relative position X = x + d: a row n . X >= c is n . x >= c - n . d.

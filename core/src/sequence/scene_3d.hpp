@@ -2,6 +2,7 @@
 // the configuration obstacle of every pair (2.2.7), the counterpart of oneshot/scene_2d.hpp.
 #pragma once
 
+#include <chrono>
 #include <functional>
 #include <memory>
 #include <optional>
@@ -58,8 +59,11 @@ struct Scene3 {
 };
 
 // The build_tick of a query's options: throws BuildStopped once the time limit has passed
-// (counted from this call) or the progress callback cancels; empty when neither is set.
-std::function<void()> build_tick_3d(const QueryOptions& options);
+// (counted from `start`, by default this call) or the progress callback cancels; empty when
+// neither is set.
+std::function<void()> build_tick_3d(
+    const QueryOptions& options,
+    std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now());
 
 // The row n.(p_i - p_j) (sense t, right-hand side b) in the composite coordinates (p_q at 3q,
 // 3q + 1, 3q + 2).
@@ -103,7 +107,10 @@ Scene3 build_scene_3d(const Assembly& assembly, const QueryOptions& options);
 
 // The floorgraph of pair (i, j) of the scene: the root pair's (built on first use) translated
 // by the parts' offsets. Exactly what build_floorgraph_3d would give for the translated pair.
-Floorgraph3 scene_floorgraph_3d(const Scene3& scene, int i, int j);
+// `tick`, when set, is called while a floorgraph is built and may throw (BuildStopped) to stop;
+// nothing is cached then.
+Floorgraph3 scene_floorgraph_3d(const Scene3& scene, int i, int j,
+                                const std::function<void()>& tick = {});
 
 // Single-handed (one subset along one direction) and m-handed one-shot separability of polyhedra
 // (2.2.7, oneshot/oneshot_3d.cpp). The result's plan is one step; velocities and hands are set.

@@ -260,22 +260,20 @@ QueryResult sequence_3d(const Assembly& assembly, const Scene3& sc, const QueryO
     }
     if (own_tick) sc.build_tick = nullptr;
   }
-  for (const PairSpace3& pr : sc.pairs) {
-    const double used = std::chrono::duration<double>(Clock::now() - t0).count();
-    std::string stop;
-    if (opt.time_limit > 0.0 && used >= opt.time_limit) stop = "time_limit";
-    if (stop.empty() && opt.progress) {
-      QueryStats s;
-      s.seconds = used;
-      if (!opt.progress(s)) stop = "cancelled";
-    }
-    if (!stop.empty()) {
+  // Within a pair's floorgraph the limits hold too (counted from the query's start).
+  {
+    const std::function<void()> tick = build_tick_3d(opt, t0);
+    try {
+      for (const PairSpace3& pr : sc.pairs) {
+        if (tick) tick();
+        problem.pairs.push_back(embed_floorgraph(pr, scene_floorgraph_3d(sc, pr.i, pr.j, tick)));
+      }
+    } catch (const BuildStopped& stopped) {
       res.verdict = Verdict::kUndecided;
-      res.reason = stop;
-      res.stats.seconds = used;
+      res.reason = stopped.reason;
+      res.stats.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
       return res;
     }
-    problem.pairs.push_back(embed_floorgraph(pr, scene_floorgraph_3d(sc, pr.i, pr.j)));
   }
   problem.reducible = true;
   problem.segment_free = [&sc](const QVector& from, const QVector& to) {
