@@ -294,6 +294,7 @@ PairSpace3 build_pair_space_3d(int i, int j, const std::vector<ConvexPolyhedron3
   };
   for (const ConvexPolyhedron3& a : pieces_j) {
     for (const ConvexPolyhedron3& b : pieces_i) {
+      if (tick) tick();  // before each piece: relaxing may drop many in a row
       ObstaclePiece3 piece = obstacle_piece_3d(a, b);
       // The depth is that of the unrelaxed piece, reported in units.
       if (inside(piece)) out.overlap_depth = std::max(out.overlap_depth, depth_up(piece));
@@ -304,7 +305,6 @@ PairSpace3 build_pair_space_3d(int i, int j, const std::vector<ConvexPolyhedron3
       }
       out.overlapping = out.overlapping || inside(piece);
       out.obstacle.push_back(std::move(piece));
-      if (tick) tick();
     }
   }
   return out;

@@ -224,7 +224,7 @@ QueryResult sequence_3d(const Assembly& assembly, const Scene3& sc, const QueryO
     // every pair (far beyond the limits on large CAD models) would be needed for otherwise.
     // None found proves nothing: the exact search follows.
     const bool own_tick = !sc.build_tick;
-    if (own_tick) sc.build_tick = build_tick_3d(opt);
+    if (own_tick) sc.build_tick = build_tick_3d(opt, t0);
     std::optional<QueryResult> straight;
     try {
       straight = straight_removal_3d(assembly, sc, opt);
@@ -248,7 +248,7 @@ QueryResult sequence_3d(const Assembly& assembly, const Scene3& sc, const QueryO
   // scene of a disassembly's group has no limit of its own: this query's bounds the building.
   if (!sc.pairs_built) {
     const bool own_tick = !sc.build_tick;
-    if (own_tick) sc.build_tick = build_tick_3d(opt);
+    if (own_tick) sc.build_tick = build_tick_3d(opt, t0);
     try {
       ensure_pair_spaces_3d(sc);
     } catch (const BuildStopped& stopped) {
