@@ -43,7 +43,7 @@ target_link_options(tsep PRIVATE
   "LINKER:--no-undefined")
 tsep_set_warnings(tsep)
 
-install(TARGETS tsep
+install(TARGETS tsep EXPORT tsepTargets
   LIBRARY DESTINATION "${CMAKE_INSTALL_LIBDIR}"
   ARCHIVE DESTINATION "${CMAKE_INSTALL_LIBDIR}"
   RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")

@@ -18,7 +18,10 @@ target_include_directories(tsep_core PRIVATE "${PROJECT_SOURCE_DIR}/occt_adapter
 target_link_libraries(tsep_core PRIVATE ${CMAKE_DL_LIBS})
 set(_tsep_cad_defs "TSEP_OCCT_INSTALL_PATH=\"${CMAKE_INSTALL_FULL_LIBDIR}/libtsep_occt.so.1\"")
 if(TSEP_BUILD_OCCT)
-  list(APPEND _tsep_cad_defs "TSEP_OCCT_BUILD_PATH=\"$<TARGET_FILE:tsep_occt>\"")
+  # Only for the library as built (in the build tree): an installed or packaged copy looks
+  # next to itself, never in the tree it was built in.
+  list(APPEND _tsep_cad_defs "TSEP_OCCT_BUILD_PATH=\"$<TARGET_FILE:tsep_occt>\""
+                             "TSEP_BUILD_TREE=\"${PROJECT_BINARY_DIR}/\"")
 endif()
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/src/io/cad_io.cpp PROPERTIES
                             COMPILE_DEFINITIONS "${_tsep_cad_defs}")

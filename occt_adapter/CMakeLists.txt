@@ -48,4 +48,4 @@ target_link_options(tsep_occt PRIVATE
   "LINKER:--version-script=${CMAKE_CURRENT_SOURCE_DIR}/libtsep_occt.map"
   "LINKER:--no-undefined")
 
-install(TARGETS tsep_occt LIBRARY DESTINATION "${CMAKE_INSTALL_LIBDIR}")
+install(TARGETS tsep_occt LIBRARY DESTINATION "${CMAKE_INSTALL_LIBDIR}" COMPONENT occt)

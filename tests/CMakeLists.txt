@@ -3,6 +3,8 @@ add_subdirectory(core)
 add_subdirectory(capi)
 if(TSEP_BUILD_CLI)
   add_subdirectory(cli)  # the command's tests (and tests/tools) need the command
+  add_subdirectory(install)  # the installed package, its command included
+  add_subdirectory(python)   # the Python package, compared with the command
 endif()
 if(TSEP_BUILD_OCCT)
   add_subdirectory(occt)

@@ -34,20 +34,21 @@ struct Loaded {
 
 // The places libtsep_occt is looked for, in order: TSEP_OCCT_LIBRARY (a full path; nothing else
 // is tried when it is set), next to the library or program that holds this code (an installed
-// libtsep and its plugin share a directory), the build tree, the install directory, and the
-// dynamic linker's search path.
+// libtsep and its plugin share a directory), the build tree (only for code running from it),
+// the install directory, and the dynamic linker's search path.
 std::vector<std::string> candidates() {
   if (const char* env = std::getenv("TSEP_OCCT_LIBRARY"); env != nullptr && *env != '\0') {
     return {env};
   }
   std::vector<std::string> out;
   Dl_info info{};
+  std::string here;
   if (dladdr(reinterpret_cast<void*>(&candidates), &info) != 0 && info.dli_fname != nullptr) {
-    const std::filesystem::path here = std::filesystem::path(info.dli_fname).parent_path();
-    out.push_back((here / "libtsep_occt.so.1").string());
+    here = std::filesystem::absolute(std::filesystem::path(info.dli_fname).parent_path());
+    out.push_back((std::filesystem::path(here) / "libtsep_occt.so.1").string());
   }
-#ifdef TSEP_OCCT_BUILD_PATH
-  out.emplace_back(TSEP_OCCT_BUILD_PATH);
+#if defined(TSEP_OCCT_BUILD_PATH) && defined(TSEP_BUILD_TREE)
+  if ((here + "/").rfind(TSEP_BUILD_TREE, 0) == 0) out.emplace_back(TSEP_OCCT_BUILD_PATH);
 #endif
 #ifdef TSEP_OCCT_INSTALL_PATH
   out.emplace_back(TSEP_OCCT_INSTALL_PATH);
