@@ -1,0 +1,268 @@
+"""The Python package tsep (python/tsep) against the built libtsep: run by ctest with
+TSEP_LIBRARY naming the library, TSEP_CLI the command and PYTHONPATH the package. Every
+verdict is compared with the command's on the same file, plans move for move."""
+import json
+import os
+import subprocess
+import tempfile
+import threading
+import unittest
+
+import tsep
+
+ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
+EXAMPLES = os.path.join(ROOT, "examples")
+CLI = os.environ.get("TSEP_CLI")
+
+
+def example(*parts):
+    return os.path.join(EXAMPLES, *parts)
+
+
+def cli_document(path, *args):
+    p = subprocess.run([CLI, "check", path, "--json", *args], capture_output=True, text=True)
+    if p.returncode not in (0, 1, 2):
+        raise AssertionError(f"tsep check {path}: exit {p.returncode}: {p.stderr}")
+    return json.loads(p.stdout)
+
+
+def comparable(doc):
+    """The fields of a tsep-result document that do not depend on timing."""
+    out = dict(doc)
+    out.pop("stats", None)
+    return out
+
+
+class Versions(unittest.TestCase):
+    def test_versions_and_library(self):
+        self.assertEqual(tsep.abi_version(), 1)
+        self.assertRegex(tsep.version(), r"^\d+\.\d+\.\d+$")
+        self.assertTrue(os.path.exists(tsep.library_path()), tsep.library_path())
+
+
+@unittest.skipUnless(CLI, "TSEP_CLI not set")
+class SameAsCommand(unittest.TestCase):
+    """The package's documents equal the command's (apart from the statistics' timings)."""
+    CASES = [
+        (("2d", "two_hands.json"), "oneshot"),
+        (("2d", "block_on_table.json"), "single"),
+        (("2d", "fig2_6a.json"), "sequence"),
+        (("2d", "boxes_in_slots_3_closed.json"), "disassemble"),
+        (("2d", "fig6_3b_interlocked.json"), "sequence"),
+        (("3d", "box_in_cage.json"), "disassemble"),
+    ]
+
+    def test_examples(self):
+        for parts, query in self.CASES:
+            with self.subTest(file=parts[-1], query=query):
+                path = example(*parts)
+                with tsep.Context() as ctx, ctx.load(path) as a:
+                    r = a.check(query)
+                    self.assertEqual(comparable(r.document),
+                                     comparable(cli_document(path, "--query", query)))
+                    if r.separable:
+                        self.assertTrue(r.plan and r.verified)
+
+    def test_options(self):
+        path = example("2d", "fig2_6a.json")
+        with tsep.Context() as ctx:
+            a = ctx.load(path)
+            names = a.parts
+            r = a.check("sequence", fixed=[names[1]], order="h", dnode_reduction="triples")
+            doc = cli_document(path, "--query", "sequence", "--fixed", names[1], "--order", "h",
+                               "--dnode-reduction", "triples")
+            self.assertEqual(comparable(r.document), comparable(doc))
+            # The moving parts never include the one held.
+            self.assertTrue(all(m["part"] != names[1] for step in r.plan for m in step))
+
+
+class BuiltAssemblies(unittest.TestCase):
+    def test_block_on_table_lifts_off(self):
+        with tsep.Context() as ctx:
+            a = ctx.assembly(2)
+            a.add_polygon("table", [[(0, 0), (10, 0), (10, 1), (0, 1)]], fixed=True)
+            a.add_boxes("block", [(2, 1, 4, 3)])
+            self.assertEqual(a.parts, ["table", "block"])
+            self.assertEqual(a.index("block"), 1)
+            r = a.check("single")
+            self.assertEqual(r.verdict, "separable")
+            (step,) = r.plan
+            (move,) = step
+            self.assertEqual(move["part"], "block")
+            # Up and away from the table: never into it.
+            self.assertGreaterEqual(move["translation"][1], 0)
+            self.assertNotEqual(move["translation"], [0, 0])
+
+    @staticmethod
+    def box_mesh(x0, y0, z0, x1, y1, z1):
+        v = [(x, y, z) for z in (z0, z1) for y in (y0, y1) for x in (x0, x1)]
+        t = [(0, 2, 1), (1, 2, 3), (4, 5, 6), (5, 7, 6), (0, 1, 4), (1, 5, 4),
+             (2, 6, 3), (3, 6, 7), (0, 4, 2), (2, 4, 6), (1, 3, 5), (3, 7, 5)]
+        return v, t
+
+    def test_peg_in_blind_hole_comes_out_upwards_only(self):
+        # A cup (a box with a square well open at the top) and a peg in the well.
+        with tsep.Context() as ctx:
+            a = ctx.assembly(3)
+            a.add_boxes("cup", [(0, 0, 0, 3, 3, 1), (0, 0, 1, 1, 3, 3), (2, 0, 1, 3, 3, 3),
+                                (1, 0, 1, 2, 1, 3), (1, 2, 1, 2, 3, 3)], fixed=True)
+            a.add_mesh("peg", *self.box_mesh(1, 1, 1, 2, 2, 4))
+            r = a.check("single")
+            self.assertEqual(r.verdict, "separable")
+            (move,) = r.plan[0]
+            self.assertEqual(move["part"], "peg")
+            t = move["translation"]
+            self.assertEqual((t[0], t[1]), (0, 0))
+            self.assertGreater(t[2], 0)
+
+    def test_interlocked_is_not_separable(self):
+        with tsep.Context() as ctx:
+            r = ctx.load(example("2d", "fig6_3b_interlocked.json")).check("sequence")
+            self.assertEqual(r.verdict, "not_separable")
+            self.assertEqual(r.plan, [])
+
+
+class Errors(unittest.TestCase):
+    def test_missing_file(self):
+        with tsep.Context() as ctx:
+            with self.assertRaises(tsep.FileError) as e:
+                ctx.load(os.path.join(EXAMPLES, "no such file.json"))
+            self.assertIsInstance(e.exception, OSError)
+            self.assertIn("no such file", str(e.exception))
+
+    def test_bad_document(self):
+        with tsep.Context() as ctx:
+            with self.assertRaises(tsep.BadInputError):
+                ctx.loads('{"schema": "tsep-assembly"')
+
+    def test_overlap_is_bad_input_naming_the_pair(self):
+        with tsep.Context() as ctx:
+            a = ctx.assembly(2)
+            a.add_boxes("left", [(0, 0, 2, 2)])
+            a.add_boxes("right", [(1, 0, 3, 2)])
+            with self.assertRaises(tsep.BadInputError) as e:
+                a.check("single")
+            self.assertIn("left", str(e.exception))
+            self.assertIn("right", str(e.exception))
+
+    def test_bad_arguments(self):
+        with tsep.Context() as ctx:
+            a = ctx.load(example("2d", "two_hands.json"))
+            with self.assertRaises(tsep.InvalidArgumentError):
+                a.check("teleport")
+            with self.assertRaises(tsep.InvalidArgumentError):
+                a.check("sequence", target="nobody")
+            with self.assertRaises(tsep.InvalidArgumentError):
+                a.check("sequence", time_limit=-1)
+            with self.assertRaises(tsep.BadInputError):
+                a.add_boxes("", [(20, 20, 21, 21)])
+
+    def test_closed_objects(self):
+        ctx = tsep.Context()
+        a = ctx.load(example("2d", "two_hands.json"))
+        ctx.close()  # closes the assembly first
+        self.assertTrue(a.closed)
+        with self.assertRaises(tsep.InvalidArgumentError):
+            a.check()
+        ctx.close()  # twice is harmless
+        a.close()
+
+
+class Progress(unittest.TestCase):
+    def test_cancel_from_callback(self):
+        calls = []
+
+        def progress(p):
+            calls.append(p)
+            return len(calls) >= 2  # cancel at the second call
+
+        with tsep.Context() as ctx:
+            a = ctx.load(example("2d", "partition_22266.json"))
+            r = a.check("sequence", progress=progress)
+        self.assertEqual((r.verdict, r.reason), ("undecided", "cancelled"))
+        self.assertEqual(len(calls), 2)
+        self.assertLess(calls[0].seconds, calls[1].seconds)
+        self.assertEqual(r.plan, [])
+
+    def test_exception_in_callback_is_raised(self):
+        def progress(p):
+            raise KeyboardInterrupt
+
+        with tsep.Context() as ctx:
+            a = ctx.load(example("2d", "partition_22266.json"))
+            with self.assertRaises(KeyboardInterrupt):
+                a.check("sequence", progress=progress)
+
+    def test_time_limit(self):
+        with tsep.Context() as ctx:
+            r = ctx.load(example("2d", "partition_22266.json")).check("sequence", time_limit=0.3)
+        self.assertEqual((r.verdict, r.reason), ("undecided", "time_limit"))
+
+
+class Threads(unittest.TestCase):
+    def test_two_contexts_at_once(self):
+        # Separate contexts from two threads at the same time give the single-thread answers.
+        path = example("2d", "boxes_in_slots_3_closed.json")
+        with tsep.Context() as ctx:
+            want = comparable(ctx.load(path).check("disassemble").document)
+        got, errors = [None, None], []
+
+        def work(k):
+            try:
+                with tsep.Context() as ctx:
+                    for _ in range(3):
+                        got[k] = comparable(ctx.load(path).check("disassemble").document)
+            except Exception as e:  # reported below
+                errors.append(e)
+
+        threads = [threading.Thread(target=work, args=(k,)) for k in range(2)]
+        for t in threads:
+            t.start()
+        for t in threads:
+            t.join()
+        self.assertEqual(errors, [])
+        self.assertEqual(got, [want, want])
+
+
+class Cells(unittest.TestCase):
+    def test_cell_file_and_built(self):
+        with tsep.Context() as ctx:
+            c = ctx.load_cell(example("cells", "lemma10_step1.json"))
+            r = c.test()
+            self.assertEqual(r.verdict, "unbounded")
+            self.assertEqual(r.direction, [0.0, 1.0])
+            # x >= 0, y >= 0, x + y <= 1: bounded.
+            b = ctx.cell(2)
+            b.add_row([1, 0], 0)
+            b.add_row([0, 1], 0)
+            b.add_row([-1, -1], -1)
+            self.assertEqual(b.test().verdict, "bounded")
+            self.assertEqual(b.test(method="simple").verdict, "bounded")
+            with self.assertRaises(tsep.InvalidArgumentError):
+                b.add_row([1, 2, 3], 0)
+
+
+@unittest.skipUnless(CLI and tsep.cad_support()[0], "no STEP/BREP adapter")
+class CadFiles(unittest.TestCase):
+    def test_overlapping_brep_names_the_pairs(self):
+        with tsep.Context() as ctx:
+            with self.assertRaises(tsep.BadInputError) as e:
+                ctx.load(os.path.join(ROOT, "tests", "data", "cad", "Motor-c.brep"))
+            self.assertIn('"solid5" and "solid14"', str(e.exception))
+
+    def test_as1_single(self):
+        path = os.path.join(ROOT, "tests", "data", "cad", "as1-tu-203.stp")
+        with tsep.Context() as ctx:
+            a = ctx.load(path)
+            self.assertEqual(a.file_format, "step")
+            self.assertEqual(len(a), 18)
+            info = a.cad_info()
+            self.assertEqual(info["units"], "mm")
+            self.assertGreater(info["tolerance"], 0)
+            r = a.check("single")
+            self.assertEqual(comparable(r.document),
+                             comparable(cli_document(path, "--query", "single")))
+
+
+if __name__ == "__main__":
+    unittest.main()
