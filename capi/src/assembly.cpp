@@ -300,6 +300,41 @@ int32_t tsep_assembly_add_mesh_part(tsep_assembly* assembly, const char* name, i
   });
 }
 
+int32_t tsep_assembly_add_convex_part(tsep_assembly* assembly, const char* name, int32_t fixed,
+                                      int32_t piece_count, const int32_t* vertex_counts,
+                                      const double* xyz) {
+  return guard([&] {
+    constexpr const char* kFn = "tsep_assembly_add_convex_part";
+    require(assembly != nullptr, kFn, "assembly is NULL");
+    require(name != nullptr, kFn, "name is NULL");
+    require(assembly->assembly.dimension == 3, kFn, "the assembly is not 3D");
+    require(piece_count >= 1, kFn, "piece_count must be >= 1");
+    require(vertex_counts != nullptr, kFn, "vertex_counts is NULL");
+    size_t total = 0;
+    for (int32_t k = 0; k < piece_count; ++k) {
+      require(vertex_counts[k] >= 0, kFn, "a vertex count is negative");
+      total += static_cast<size_t>(vertex_counts[k]);
+    }
+    require(total == 0 || xyz != nullptr, kFn, "xyz is NULL");
+    tsep::Part part;
+    part.name = name;
+    part.fixed = fixed_flag(fixed, kFn);
+    part.kind = tsep::GeometryKind::kConvexPieces;
+    size_t at = 0;
+    for (int32_t k = 0; k < piece_count; ++k) {
+      tsep::ConvexPiece3 piece;
+      for (int32_t v = 0; v < vertex_counts[k]; ++v, at += 3) {
+        piece.vertices.push_back({xyz[at], xyz[at + 1], xyz[at + 2]});
+      }
+      part.convex_pieces.push_back(std::move(piece));
+    }
+    // Counts and finite coordinates as the file reader checks them (normalize_assembly); the
+    // hulls' volumes with the 3D geometry (tsep_assembly_check).
+    append_part(assembly, std::move(part), kFn);
+    return TSEP_OK;
+  });
+}
+
 int32_t tsep_assembly_set_tolerance(tsep_assembly* assembly, double tolerance) {
   return guard([&] {
     constexpr const char* kFn = "tsep_assembly_set_tolerance";

@@ -341,6 +341,15 @@ class Assembly(_Handle):
             self._h(), name.encode("utf-8"), int(bool(fixed)), len(vertices), xyz,
             len(triangles), tri))
 
+    def add_convex(self, name: str, pieces: Sequence[Sequence[Sequence[float]]],
+                   fixed: bool = False) -> None:
+        """A 3D part that is the union of convex polyhedra, each given by its (x, y, z)
+        vertices (the piece is their hull; pieces may touch or overlap)."""
+        counts, n = _ints(len(p) for p in pieces)
+        xyz, _ = _doubles(c for p in pieces for v in p for c in v)
+        _check(_native.lib().tsep_assembly_add_convex_part(
+            self._h(), name.encode("utf-8"), int(bool(fixed)), n, counts, xyz))
+
     def check(self, query: str = "disassemble", *, tolerance: Optional[float] = None,
               time_limit: Optional[float] = None, max_cells: Optional[int] = None,
               target: Union[str, int, None] = None, fixed: Iterable[Union[str, int]] = (),

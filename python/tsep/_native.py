@@ -111,6 +111,7 @@ _FUNCTIONS = {
     "tsep_assembly_add_polygon_part": (i32, [vp, ctypes.c_char_p, i32, i32, P(i32), P(dbl)]),
     "tsep_assembly_add_boxes_part": (i32, [vp, ctypes.c_char_p, i32, i32, P(dbl)]),
     "tsep_assembly_add_mesh_part": (i32, [vp, ctypes.c_char_p, i32, i32, P(dbl), i32, P(i32)]),
+    "tsep_assembly_add_convex_part": (i32, [vp, ctypes.c_char_p, i32, i32, P(i32), P(dbl)]),
     "tsep_assembly_set_tolerance": (i32, [vp, dbl]),
     "tsep_assembly_dimension": (i32, [P(i32), vp]),
     "tsep_assembly_part_count": (i32, [P(i32), vp]),

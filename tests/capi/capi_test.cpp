@@ -2608,6 +2608,88 @@ TEST(MeshParts, ArgumentsAndGeometryAreChecked) {
   EXPECT_INVALID(tsep_assembly_add_mesh_part(plane.get(), "t", 0, 4, xyz, 4, tri));
 }
 
+// ---- 3D convex-piece parts built through the C ABI -------------------------------------------
+
+TEST(ConvexParts, WedgeOnASlopeSlidesOnlyAlongOrAwayFromIt) {
+  // A fixed ramp (one convex piece: the prism under the plane z = x over [0,2] x [0,1]) and a
+  // block resting on its slope made of two convex pieces (an upper box and a wedge filling the
+  // gap down to the slope). The block leaves the ramp along a direction that does not go into
+  // the slope: n . t >= 0 for the slope's outward normal n = (-1, 0, 1).
+  ContextPtr context = make_context();
+  tsep_assembly* raw = nullptr;
+  ASSERT_EQ(tsep_assembly_create(&raw, context.get(), 3), TSEP_OK);
+  AssemblyPtr a(raw);
+  const int32_t ramp_counts[1] = {6};
+  const double ramp[18] = {0, 0, 0, 2, 0, 0, 2, 0, 2, 0, 1, 0, 2, 1, 0, 2, 1, 2};
+  ASSERT_EQ(tsep_assembly_add_convex_part(a.get(), "ramp", 1, 1, ramp_counts, ramp), TSEP_OK)
+      << tsep_last_error_message();
+  // Wedge: between z = x and z = 1.5 over x in [0.5, 1.5]; box above it up to z = 2.
+  const int32_t block_counts[2] = {6, 8};
+  const double block[42] = {0.5, 0, 0.5, 0.5, 0, 1.5, 1.5, 0, 1.5,               // wedge at y = 0
+                            0.5, 1, 0.5, 0.5, 1, 1.5, 1.5, 1, 1.5,               // and at y = 1
+                            0.5, 0, 1.5, 1.5, 0, 1.5, 0.5, 1, 1.5, 1.5, 1, 1.5,  // box bottom
+                            0.5, 0, 2,   1.5, 0, 2,   0.5, 1, 2,   1.5, 1, 2};   // box top
+  ASSERT_EQ(tsep_assembly_add_convex_part(a.get(), "block", 0, 2, block_counts, block), TSEP_OK)
+      << tsep_last_error_message();
+  const QueryResultPtr result = run_query(a.get(), TSEP_QUERY_SINGLE);
+  ASSERT_TRUE(result) << tsep_last_error_message();
+  const tsep_result* r = result.get();
+  EXPECT_EQ(int_of(tsep_result_verdict, r), TSEP_VERDICT_SEPARABLE);
+  EXPECT_EQ(int_of(tsep_result_verified, r), 1);
+  int32_t part = -1;
+  double t[3] = {0, 0, 0};
+  ASSERT_EQ(tsep_result_step_move(&part, t, 3, r, 0, 0), TSEP_OK);
+  EXPECT_EQ(part, 1);
+  EXPECT_GE(-t[0] + t[2], 0.0) << "into the slope";
+  EXPECT_GT(t[0] * t[0] + t[1] * t[1] + t[2] * t[2], 0.0);
+  // The same block pushed 0.25 into the ramp overlaps it: bad input naming both.
+  tsep_assembly* raw2 = nullptr;
+  ASSERT_EQ(tsep_assembly_create(&raw2, context.get(), 3), TSEP_OK);
+  AssemblyPtr sunk(raw2);
+  ASSERT_EQ(tsep_assembly_add_convex_part(sunk.get(), "ramp", 1, 1, ramp_counts, ramp), TSEP_OK);
+  double lower[42];
+  for (int k = 0; k < 42; ++k) lower[k] = block[k] - (k % 3 == 2 ? 0.25 : 0.0);
+  ASSERT_EQ(tsep_assembly_add_convex_part(sunk.get(), "block", 0, 2, block_counts, lower), TSEP_OK);
+  tsep_query_options o = query_options(TSEP_QUERY_SINGLE);
+  tsep_result* bad = nullptr;
+  EXPECT_EQ(tsep_assembly_check(&bad, sunk.get(), &o), TSEP_ERROR_BAD_INPUT);
+  EXPECT_EQ(bad, nullptr);
+  const std::string message = tsep_last_error_message();
+  EXPECT_NE(message.find("ramp"), std::string::npos) << message;
+  EXPECT_NE(message.find("block"), std::string::npos) << message;
+}
+
+TEST(ConvexParts, ArgumentsAndGeometryAreChecked) {
+  ContextPtr context = make_context();
+  tsep_assembly* raw = nullptr;
+  ASSERT_EQ(tsep_assembly_create(&raw, context.get(), 3), TSEP_OK);
+  AssemblyPtr a(raw);
+  const int32_t four[1] = {4}, three[1] = {3}, negative[1] = {-1};
+  const double tet[12] = {0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1};
+  const double nan_tet[12] = {0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, std::nan("")};
+  EXPECT_INVALID(tsep_assembly_add_convex_part(nullptr, "t", 0, 1, four, tet));
+  EXPECT_INVALID(tsep_assembly_add_convex_part(a.get(), nullptr, 0, 1, four, tet));
+  EXPECT_INVALID(tsep_assembly_add_convex_part(a.get(), "t", 0, 0, four, tet));
+  EXPECT_INVALID(tsep_assembly_add_convex_part(a.get(), "t", 0, 1, nullptr, tet));
+  EXPECT_INVALID(tsep_assembly_add_convex_part(a.get(), "t", 0, 1, four, nullptr));
+  EXPECT_INVALID(tsep_assembly_add_convex_part(a.get(), "t", 0, 1, negative, tet));
+  EXPECT_INVALID(tsep_assembly_add_convex_part(a.get(), "t", 2, 1, four, tet));
+  EXPECT_EQ(tsep_assembly_add_convex_part(a.get(), "t", 0, 1, three, tet), TSEP_ERROR_BAD_INPUT);
+  EXPECT_NE(std::string(tsep_last_error_message()).find("at least 4"), std::string::npos)
+      << tsep_last_error_message();
+  EXPECT_EQ(tsep_assembly_add_convex_part(a.get(), "t", 0, 1, four, nan_tet), TSEP_ERROR_BAD_INPUT);
+  int32_t parts = -1;
+  ASSERT_EQ(tsep_assembly_part_count(&parts, a.get()), TSEP_OK);
+  EXPECT_EQ(parts, 0);  // rejected parts leave no trace
+  EXPECT_EQ(tsep_assembly_add_convex_part(a.get(), "t", 0, 1, four, tet), TSEP_OK)
+      << tsep_last_error_message();
+  EXPECT_EQ(tsep_assembly_add_convex_part(a.get(), "t", 0, 1, four, tet), TSEP_ERROR_BAD_INPUT);
+  tsep_assembly* flat = nullptr;
+  ASSERT_EQ(tsep_assembly_create(&flat, context.get(), 2), TSEP_OK);
+  AssemblyPtr plane(flat);
+  EXPECT_INVALID(tsep_assembly_add_convex_part(plane.get(), "t", 0, 1, four, tet));
+}
+
 namespace {
 
 std::vector<int32_t> blockers_of(const tsep_result* r, int32_t index, int32_t direction) {

@@ -115,6 +115,32 @@ class BuiltAssemblies(unittest.TestCase):
             self.assertEqual((t[0], t[1]), (0, 0))
             self.assertGreater(t[2], 0)
 
+    def test_convex_pieces_as_the_file_gives_them(self):
+        # The same part as convex pieces built here and read from a tsep-assembly document:
+        # the same answer.
+        cage = [[(x, y, z) for x in (x0, x1) for y in (y0, y1) for z in (z0, z1)]
+                for x0, y0, z0, x1, y1, z1 in [(0, 0, 0, 3, 3, 1), (0, 0, 1, 1, 3, 3),
+                                               (2, 0, 1, 3, 3, 3), (1, 0, 1, 2, 1, 3)]]
+        peg = [[(x, y, z) for x in (1, 2) for y in (1, 2) for z in (1, 4)]]
+        doc = {"format": "tsep-assembly", "version": 1, "dimension": 3, "parts": [
+            {"name": "cage", "fixed": True,
+             "convex_pieces": [{"vertices": [list(v) for v in p]} for p in cage]},
+            {"name": "peg", "convex_pieces": [{"vertices": [list(v) for v in p]} for p in peg]}]}
+        with tsep.Context() as ctx:
+            a = ctx.assembly(3)
+            a.add_convex("cage", cage, fixed=True)
+            a.add_convex("peg", peg)
+            built = a.check("single").document
+            read = ctx.loads(doc).check("single").document
+            self.assertEqual(comparable(built), comparable(read))
+            self.assertEqual(built["verdict"], "separable")
+            # The wall at y in [0, 1] is there, y in [2, 3] is open: the peg may leave along +y.
+            (move,) = built["plan"]["steps"][0]["moves"]
+            self.assertEqual(move["part"], "peg")
+            self.assertGreaterEqual(move["translation"][1], 0)
+            with self.assertRaises(tsep.BadInputError):
+                a.add_convex("flat", [[(0, 0, 0), (1, 0, 0), (0, 1, 0)]])
+
     def test_interlocked_is_not_separable(self):
         with tsep.Context() as ctx:
             r = ctx.load(example("2d", "fig6_3b_interlocked.json")).check("sequence")

@@ -248,6 +248,17 @@ TSEP_API int32_t tsep_assembly_add_boxes_part(tsep_assembly* assembly, const cha
 TSEP_API int32_t tsep_assembly_add_mesh_part(tsep_assembly* assembly, const char* name,
                                              int32_t fixed, int32_t vertex_count, const double* xyz,
                                              int32_t triangle_count, const int32_t* triangles);
+/* Appends a 3D part that is the union of piece_count >= 1 convex polyhedra (added in 0.3), each
+ * the convex hull of its vertices: piece k has vertex_counts[k] vertices, and xyz holds x, y, z
+ * of every vertex of every piece in order (3 * the sum of vertex_counts doubles); the pieces
+ * may touch or overlap (the "convex_pieces" geometry of a tsep-assembly file). The data are
+ * copied. TSEP_ERROR_INVALID_ARGUMENT: NULL pointers, a 2D assembly, piece_count < 1 or a
+ * negative vertex count. TSEP_ERROR_BAD_INPUT: an empty or already used name, non-finite
+ * coordinates, a piece with fewer than 4 vertices; a piece without volume (coplanar vertices)
+ * is reported by tsep_assembly_check, as for a file. */
+TSEP_API int32_t tsep_assembly_add_convex_part(tsep_assembly* assembly, const char* name,
+                                               int32_t fixed, int32_t piece_count,
+                                               const int32_t* vertex_counts, const double* xyz);
 /* Contact tolerance in the assembly's units: finite and >= 0 (else INVALID_ARGUMENT). */
 TSEP_API int32_t tsep_assembly_set_tolerance(tsep_assembly* assembly, double tolerance);
 TSEP_API int32_t tsep_assembly_dimension(int32_t* out, const tsep_assembly* assembly);
