@@ -427,6 +427,7 @@ class Result(_Handle):
     def __init__(self, handle: int, context: Context):
         super().__init__(handle, context)
         self.document = json.loads(_text(_native.lib().tsep_result_json, handle))
+        self._blocking = None
 
     def to_dict(self) -> dict:
         return self.document
@@ -472,6 +473,37 @@ class Result(_Handle):
     @property
     def stats(self) -> dict:
         return self.document.get("stats") or {}
+
+    AXES = ("+x", "-x", "+y", "-y", "+z", "-z")
+
+    @property
+    def axis_blocking(self) -> "dict[str, dict[str, list[str]]]":
+        """What blocks what along the axes (3D answers of single, sequence and disassemble that
+        are not separable; docs/capi.md): for every part of the group that stayed together,
+        per axis direction ("+x", "-x", ...) the parts that block its straight motion out for
+        ever, the others resting (an empty list: free that way). {} when there is no such
+        answer."""
+        if self._blocking is None:
+            lib = _native.lib()
+            names = self.parts
+            n = _native.i32()
+            _check(lib.tsep_result_axis_blocking_count(ctypes.byref(n), self._h()))
+            out = {}
+            for k in range(n.value):
+                part = _native.i32()
+                _check(lib.tsep_result_axis_blocking_part(ctypes.byref(part), self._h(), k))
+                row = {}
+                for d, axis in enumerate(self.AXES):
+                    count = _native.i32()
+                    _check(lib.tsep_result_axis_blockers(ctypes.byref(count), None, 0,
+                                                         self._h(), k, d))
+                    buf = (_native.i32 * max(count.value, 1))()
+                    _check(lib.tsep_result_axis_blockers(ctypes.byref(count), buf, count.value,
+                                                         self._h(), k, d))
+                    row[axis] = [names[buf[i]] for i in range(count.value)]
+                out[names[part.value]] = row
+            self._blocking = out
+        return self._blocking
 
     def svg(self) -> str:
         """An SVG drawing of a 2D result (UnsupportedError for 3D)."""

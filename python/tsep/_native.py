@@ -129,6 +129,9 @@ _FUNCTIONS = {
     "tsep_result_verified": (i32, [P(i32), vp]),
     "tsep_result_get_stats": (i32, [P(ResultStats), vp]),
     "tsep_result_json": (i32, [P(size_t), ctypes.c_char_p, size_t, vp]),
+    "tsep_result_axis_blocking_count": (i32, [P(i32), vp]),
+    "tsep_result_axis_blocking_part": (i32, [P(i32), vp, i32]),
+    "tsep_result_axis_blockers": (i32, [P(i32), P(i32), i32, vp, i32, i32]),
     "tsep_result_svg": (i32, [P(size_t), ctypes.c_char_p, size_t, vp]),
     "tsep_result_write_exploded_step": (i32, [vp, ctypes.c_char_p]),
 }

@@ -141,6 +141,27 @@ class BuiltAssemblies(unittest.TestCase):
             with self.assertRaises(tsep.BadInputError):
                 a.add_convex("flat", [[(0, 0, 0), (1, 0, 0), (0, 1, 0)]])
 
+    def test_axis_blocking_of_a_stuck_assembly(self):
+        # Two cubes stacked in a tube closed at both ends: nothing comes out, and along z each
+        # cube meets the other or the tube's end.
+        with tsep.Context() as ctx:
+            a = ctx.assembly(3)
+            a.add_boxes("tube", [(0, 0, 0, 3, 3, 1), (0, 0, 5, 3, 3, 6), (0, 0, 1, 1, 3, 5),
+                                 (2, 0, 1, 3, 3, 5), (1, 0, 1, 2, 1, 5), (1, 2, 1, 2, 3, 5)])
+            a.add_boxes("low", [(1, 1, 1, 2, 2, 3)])
+            a.add_boxes("high", [(1, 1, 3, 2, 2, 5)])
+            r = a.check("single")
+            self.assertEqual(r.verdict, "not_separable")
+            b = r.axis_blocking
+            self.assertEqual(sorted(b), ["high", "low", "tube"])
+            self.assertEqual(b["low"]["+z"], ["tube", "high"])
+            self.assertEqual(b["low"]["-z"], ["tube"])
+            self.assertEqual(b["high"]["-z"], ["tube", "low"])
+            self.assertTrue(all(b["low"][d] == ["tube"] for d in ("+x", "-x", "+y", "-y")))
+            # A separable answer has none.
+            ok = ctx.load(example("3d", "box_in_cage.json")).check("single")
+            self.assertEqual(ok.axis_blocking, {})
+
     def test_interlocked_is_not_separable(self):
         with tsep.Context() as ctx:
             r = ctx.load(example("2d", "fig6_3b_interlocked.json")).check("sequence")

@@ -1,0 +1,1 @@
+"""The workbench's commands, one per file (registered by init_gui)."""

@@ -1,0 +1,111 @@
+"""Helpers of the commands: the selection, messages, colours."""
+import FreeCAD
+import FreeCADGui
+
+from .. import _native, api
+
+
+def icon(name):
+    import os
+    return os.path.join(os.path.dirname(os.path.dirname(__file__)), "resources", "icons",
+                        name + ".svg")
+
+
+def message(title, text, warning=False):
+    from PySide import QtGui
+    box = QtGui.QMessageBox.warning if warning else QtGui.QMessageBox.information
+    box(FreeCADGui.getMainWindow(), title, text)
+
+
+def library_or_message():
+    """The tsep package, or None after telling the user what is missing."""
+    try:
+        return _native.load()
+    except _native.TsepMissing as e:
+        message("tsep", str(e), warning=True)
+        return None
+
+
+def selected_or_all():
+    """The selected objects, or None (meaning: the visible solids of the document)."""
+    sel = FreeCADGui.Selection.getSelection()
+    return sel or None
+
+
+class Colours:
+    """Temporarily recoloured objects (ShapeColor), put back by restore()."""
+
+    def __init__(self):
+        self._saved = {}
+
+    def paint(self, obj, rgb):
+        vo = getattr(obj, "ViewObject", None)
+        if vo is None or not hasattr(vo, "ShapeColor"):
+            return
+        self._saved.setdefault(obj.Name, (obj, vo.ShapeColor))
+        vo.ShapeColor = rgb
+
+    def restore(self):
+        for obj, colour in self._saved.values():
+            try:
+                obj.ViewObject.ShapeColor = colour
+            except Exception:  # the object was deleted meanwhile
+                pass
+        self._saved.clear()
+
+
+GREEN, RED, ORANGE = (0.2, 0.75, 0.3), (0.85, 0.15, 0.15), (0.95, 0.6, 0.1)
+
+
+def active_document():
+    doc = FreeCAD.ActiveDocument
+    if doc is None:
+        message("tsep", "No document is open.", warning=True)
+    return doc
+
+
+def report(text):
+    FreeCAD.Console.PrintMessage(text.rstrip("\n") + "\n")
+
+
+def format_move(m):
+    t = m["translation"]
+    return f"{m['part']} by ({t[0]:g}, {t[1]:g}, {t[2]:g})"
+
+
+def describe(result):
+    """The result as lines of text: verdict, steps, the stuck group."""
+    lines = [f"verdict: {result['verdict'].replace('_', ' ')}"
+             + (f" ({result['reason']})" if result.get("reason") else "")]
+    for k, moves in enumerate(api.plan_steps(result), 1):
+        lines.append(f"step {k}: " + ", ".join(format_move(m) for m in moves))
+    stuck = api.stuck_group(result)
+    if stuck:
+        lines.append("stuck together: " + ", ".join(stuck))
+    return lines
+
+
+def run_with_progress(title, fn):
+    """fn(progress) in a thread (session.Job) behind a progress dialog that stays live and can
+    cancel; returns fn's value or raises its exception. progress is tsep's callback."""
+    import time
+    from PySide import QtCore, QtGui
+    from ..session import Job
+    dialog = QtGui.QProgressDialog(title, "Cancel", 0, 0, FreeCADGui.getMainWindow())
+    dialog.setWindowTitle("tsep")
+    dialog.setWindowModality(QtCore.Qt.WindowModal)
+    dialog.setMinimumDuration(300)
+    job = Job(fn)
+    while not job.done:
+        QtGui.QApplication.processEvents(QtCore.QEventLoop.AllEvents, 50)
+        if dialog.wasCanceled():
+            job.cancel()
+        p = job.progress
+        dialog.setLabelText(title if p is None else
+                            f"{title}\n{p.seconds:.1f} s, {p.cells} cells, {p.door_tests} "
+                            "door tests")
+        time.sleep(0.02)
+    dialog.close()
+    if job.error is not None:
+        raise job.error
+    return job.result

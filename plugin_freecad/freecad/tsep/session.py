@@ -1,0 +1,53 @@
+"""What the commands share: the last analysis of each document (its model and result), and a
+runner that computes in a thread so that the GUI stays live, with progress and cancel."""
+import threading
+import time
+
+_last = {}  # document name -> (api.Model, result document)
+
+
+def remember(doc_name, model, result):
+    _last[doc_name] = (model, result)
+
+
+def last(doc_name):
+    """(model, result) of the document's last analysis, or None."""
+    return _last.get(doc_name)
+
+
+def forget(doc_name):
+    _last.pop(doc_name, None)
+
+
+class Job:
+    """fn(progress) run in a thread; progress is a callback for tsep (it returns True to
+    cancel). Poll `done`, read `result` / `error`, call cancel() to stop soon."""
+
+    def __init__(self, fn):
+        self.progress = None  # the last tsep.Progress
+        self.result = None
+        self.error = None
+        self.started = time.monotonic()
+        self._cancel = False
+        self._thread = threading.Thread(target=self._run, args=(fn,), daemon=True)
+        self._thread.start()
+
+    def _on_progress(self, p):
+        self.progress = p
+        return self._cancel
+
+    def _run(self, fn):
+        try:
+            self.result = fn(self._on_progress)
+        except BaseException as e:  # reported by the caller, on the GUI thread
+            self.error = e
+
+    def cancel(self):
+        self._cancel = True
+
+    @property
+    def done(self):
+        return not self._thread.is_alive()
+
+    def wait(self):
+        self._thread.join()

@@ -1,0 +1,71 @@
+"""GUI test of the workbench under Xvfb (tests/freecad/run_gui.sh): activates the workbench,
+builds a cup with a slab and a bar across its rim, runs Plan disassembly in its task panel,
+plays the plan in the Animate panel, saves screenshots (TSEP_SCREENSHOTS), and checks that the
+placements are back where they were. Exit status through os._exit (FreeCAD ignores
+exceptions)."""
+import os
+import traceback
+
+import FreeCAD
+import FreeCADGui as Gui
+import Part
+
+out = os.environ.get("TSEP_SCREENSHOTS", "/tmp")
+code = 1
+try:
+    Gui.activateWorkbench("TsepWorkbench")
+    wb = Gui.activeWorkbench()
+    assert wb.name() == "TsepWorkbench", wb.name()
+    for c in ("Tsep_CheckRemovability", "Tsep_PlanDisassembly", "Tsep_Animate",
+              "Tsep_ExplodedView", "Tsep_WhyStuck"):
+        assert c in Gui.listCommands(), c
+    doc = FreeCAD.newDocument("gui")
+
+    def feature(label, shape, rgb):
+        o = doc.addObject("Part::Feature", label)
+        o.Label = label
+        o.Shape = shape
+        o.ViewObject.ShapeColor = rgb
+        return o
+    cup = feature("cup", Part.makeBox(10, 10, 6).cut(
+        Part.makeBox(8, 8, 6, FreeCAD.Vector(1, 1, 1))), (0.6, 0.6, 0.65))
+    slab = feature("slab", Part.makeBox(8, 8, 2, FreeCAD.Vector(1, 1, 1)), (0.9, 0.6, 0.2))
+    bar = feature("bar", Part.makeBox(10, 2, 1, FreeCAD.Vector(0, 4, 6)), (0.2, 0.5, 0.9))
+    doc.recompute()
+    view = Gui.ActiveDocument.ActiveView
+    view.viewIsometric()
+    Gui.SendMsgToActiveView("ViewFit")
+    before = {o.Name: tuple(o.Placement.toMatrix().A) for o in (cup, slab, bar)}
+
+    from freecad.tsep.commands import animate, plan_disassembly
+    from freecad.tsep import session
+    panel = plan_disassembly.PlanPanel(doc)
+    panel.form.fixed.setText("cup")
+    Gui.Control.showDialog(panel)
+    panel.run(wait=True)
+    items = [panel.form.steps.item(k).text() for k in range(panel.form.steps.count())]
+    print("plan:", panel.form.status.text(), items, flush=True)
+    assert panel.result["verdict"] == "separable", panel.result["verdict"]
+    assert items and items[0].startswith("step 1: bar"), items
+    Gui.Control.closeDialog()
+    assert session.last(doc.Name) is not None
+    view.saveImage(os.path.join(out, "tsep_gui_start.png"), 1024, 768, "White")
+
+    model, result = session.last(doc.Name)
+    anim = animate.AnimatePanel(doc, model, result)
+    Gui.Control.showDialog(anim)
+    steps = len(anim.motion.steps)
+    anim.form.slider.setValue(anim.form.slider.maximum() // 2 + 5)
+    Gui.updateGui()
+    view.saveImage(os.path.join(out, "tsep_gui_animate.png"), 1024, 768, "White")
+    moved = tuple(bar.Placement.toMatrix().A) != before[bar.Name]
+    assert moved, "the bar did not move"
+    anim.reject()  # closes the panel: the placements go back
+    Gui.updateGui()
+    after = {o.Name: tuple(o.Placement.toMatrix().A) for o in (cup, slab, bar)}
+    assert after == before, "placements not restored"
+    print(f"ok: {steps} steps animated and restored; screenshots in {out}", flush=True)
+    code = 0
+except Exception:
+    traceback.print_exc()
+os._exit(code)
