@@ -175,7 +175,7 @@ def _load():
             raise LibraryNotFound(f"{path} has C ABI {abi}; this package needs {ABI_VERSION}")
         return lib, path
     raise LibraryNotFound("libtsep.so.1 not found; tried: " + "; ".join(tried) +
-                          ". Set TSEP_LIBRARY to its full path.")
+                          " (TSEP_LIBRARY may name its full path)")
 
 
 _lib = None

@@ -47,6 +47,8 @@ try:
     print("plan:", panel.form.status.text(), items, flush=True)
     assert panel.result["verdict"] == "separable", panel.result["verdict"]
     assert items and items[0].startswith("step 1: bar"), items
+    panel.form.resize(340, 400)
+    panel.form.grab().save(os.path.join(out, "tsep_gui_plan_panel.png"))
     Gui.Control.closeDialog()
     assert session.last(doc.Name) is not None
     view.saveImage(os.path.join(out, "tsep_gui_start.png"), 1024, 768, "White")

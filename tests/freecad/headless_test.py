@@ -114,6 +114,20 @@ def test_three_boxes_one_order():
     check(bar_moved and slab_z > 3, moves_of(r))
     after = api.offsets_after(r)
     check(after["cup"] == (0.0, 0.0, 0.0), after)
+    # The same geometry exported as STEP and checked by the command: the same verdict and the
+    # same plan (the tessellations differ; the answer does not).
+    if CLI:
+        import Import
+        with tempfile.TemporaryDirectory() as tmp:
+            path = os.path.join(tmp, "cup.step")
+            Import.export([doc.getObject(n) for n in ("cup", "slab", "bar")], path)
+            p = subprocess.run([CLI, "check", path, "--json", "--fixed", "cup"],
+                               capture_output=True, text=True)
+            want = json.loads(p.stdout)
+        check(want["verdict"] == r["verdict"], f"command: {want['verdict']}")
+        got_moves = [(m["part"], m["translation"]) for m in moves_of(r)]
+        want_moves = [(m["part"], m["translation"]) for m in moves_of(want)]
+        check(got_moves == want_moves, f"{got_moves} vs the command's {want_moves}")
     # Without the bar the slab comes straight out.
     r = ftsep.analyze([doc.getObject("cup"), doc.getObject("slab")], query="single",
                       fixed=["cup"])
@@ -195,6 +209,35 @@ def test_plan_motion_restores_and_exploded_view():
     check(abs(copy.Shape.BoundBox.YMin - pin_box.YMin - t[1]) < 1e-6, "copy not moved")
     doc.undo()
     check(len(doc.Objects) == n, "the exploded view is not one undo step")
+    FreeCAD.closeDocument(doc.Name)
+
+
+def test_links_are_parts_where_they_are_placed():
+    # A link to a hidden peg, placed by the link over a second hole: the original does not
+    # count (hidden), the link does, at the link's placement.
+    doc = new_doc("links")
+    block = Part.makeBox(40, 20, 20).cut(
+        Part.makeCylinder(5, 11, FreeCAD.Vector(10, 10, 10))).cut(
+        Part.makeCylinder(5, 11, FreeCAD.Vector(30, 10, 10)))
+    feature(doc, "block", block)
+    peg = feature(doc, "peg", Part.makeCylinder(5, 30, FreeCAD.Vector(10, 10, 10)))
+    first = doc.addObject("App::Link", "first")
+    first.Label = "first"
+    first.LinkedObject = peg
+    second = doc.addObject("App::Link", "second")
+    second.Label = "second"
+    second.LinkedObject = peg
+    second.Placement = FreeCAD.Placement(FreeCAD.Vector(20, 0, 0), FreeCAD.Rotation())
+    peg.Visibility = False
+    doc.recompute()
+    model = api.collect(None, doc)
+    check(model.names() == ["block", "first", "second"], model.names())
+    check(abs(model.parts[2].solid.BoundBox.XMin - 25) < 1e-6, model.parts[2].solid.BoundBox)
+    r = ftsep.analyze(query="disassemble", fixed=["block"])
+    check(r["verdict"] == "separable", r["verdict"])
+    for m in moves_of(r):
+        t = m["translation"]
+        check(m["part"] in ("first", "second") and t[0] == 0 and t[1] == 0 and t[2] > 0, m)
     FreeCAD.closeDocument(doc.Name)
 
 

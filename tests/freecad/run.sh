@@ -14,3 +14,16 @@ export PYTHONPATH=${src}/python${PYTHONPATH:+:${PYTHONPATH}}
 freecadcmd "${src}/tests/freecad/headless_test.py" 2>&1 | tee "${tmp}/log.txt"
 # FreeCADCmd's own exit status is that of os._exit in the script; make sure the script ran.
 grep -q '^failures: none$' "${tmp}/log.txt"
+# Without libtsep: one clear error naming what is missing and how to fix it.
+cat > "${tmp}/missing.py" <<'PY'
+import os
+from freecad.tsep import _native
+try:
+    _native.load()
+except _native.TsepMissing as e:
+    print("missing:", e, flush=True)
+    os._exit(0 if "TSEP_LIBRARY" in str(e) and "libtsep" in str(e) else 1)
+os._exit(1)
+PY
+TSEP_LIBRARY=${tmp}/nowhere/libtsep.so.1 freecadcmd "${tmp}/missing.py" > "${tmp}/missing.txt" 2>&1
+grep -a '^missing: ' "${tmp}/missing.txt"

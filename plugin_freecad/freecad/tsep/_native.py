@@ -58,8 +58,8 @@ def load():
     try:
         tsep.version()
     except OSError as e:  # tsep.LibraryNotFound
-        raise TsepMissing(f"libtsep cannot be loaded: {e}. Set the preference {PREFERENCES}/"
-                          "LibraryPath or the environment variable TSEP_LIBRARY to the full "
-                          "path of libtsep.so.1.") from e
+        raise TsepMissing(f"libtsep cannot be loaded: {e}. Install the Debian package tsep, "
+                          f"or set the preference {PREFERENCES}/LibraryPath to the full path "
+                          "of libtsep.so.1.") from e
     _module = tsep
     return tsep
