@@ -91,9 +91,10 @@ def default_objects(doc) -> list:
 
 
 def collect(objects: Optional[Iterable] = None, doc=None,
-            fixed: Iterable = ()) -> Model:
+            fixed: Iterable = (), minimum: int = 2) -> Model:
     """The solids of `objects` (default: default_objects of `doc`, the active document), each a
-    part. `fixed`: objects (or their Labels) whose solids never move."""
+    part. `fixed`: objects (or their Labels) whose solids never move. ValueError when fewer
+    than `minimum` solids are found."""
     doc = doc or FreeCAD.ActiveDocument
     if objects is None:
         if doc is None:
@@ -103,10 +104,12 @@ def collect(objects: Optional[Iterable] = None, doc=None,
     model = Model()
     for obj in objects:
         if _is_container(obj):
-            # A selected container: its visible descendants with solids.
-            members = [o for o in obj.OutListRecursive
-                       if not _is_container(o) and getattr(o, "Visibility", True)]
-            inner = collect(members, doc, fixed)
+            # A selected container: its visible members with solids, in the container's order
+            # (sub-containers in turn).
+            members = [o for o in getattr(obj, "Group", []) if getattr(o, "Visibility", True)]
+            if not members:
+                continue
+            inner = collect(members, doc, fixed, minimum=0)
             for p in inner.parts:
                 p.fixed = p.fixed or obj.Label in fixed_labels
             model.parts.extend(inner.parts)
@@ -118,7 +121,7 @@ def collect(objects: Optional[Iterable] = None, doc=None,
         for k, solid in enumerate(solids):
             name = obj.Label if len(solids) == 1 else f"{obj.Label}#{k + 1}"
             model.parts.append(SolidPart(name, obj, solid, obj.Label in fixed_labels))
-    if len(model.parts) < 2:
+    if len(model.parts) < minimum:
         raise ValueError(f"{len(model.parts)} solid(s) selected: an assembly needs two or more")
     return model
 
