@@ -66,7 +66,43 @@ try:
     Gui.updateGui()
     after = {o.Name: tuple(o.Placement.toMatrix().A) for o in (cup, slab, bar)}
     assert after == before, "placements not restored"
-    print(f"ok: {steps} steps animated and restored; screenshots in {out}", flush=True)
+    # The other commands through FreeCAD's command system, their message boxes recorded
+    # instead of shown (a modal box would wait for a click).
+    from freecad.tsep.commands import common
+    shown = []
+    common.message = lambda title, text, warning=False: shown.append((title, text, warning))
+    Gui.Selection.clearSelection()
+    Gui.Selection.addSelection(doc.Name, "bar")
+    Gui.runCommand("Tsep_CheckRemovability")
+    assert shown and "bar: removable now" in shown[-1][1], shown
+    colour = tuple(bar.ViewObject.ShapeColor[:3])
+    assert all(abs(a - b) < 0.01 for a, b in zip(colour, (0.2, 0.5, 0.9))), \
+        f"colours not restored: {colour}"
+    Gui.Selection.clearSelection()
+    n = len(doc.Objects)
+    Gui.runCommand("Tsep_ExplodedView")
+    assert len(doc.Objects) == n + 4, [o.Label for o in doc.Objects]
+    Gui.runCommand("Tsep_WhyStuck")
+    assert "nothing is stuck" in shown[-1][1], shown[-1]
+    # A stuck document: two cubes in a closed tube.
+    stuck = FreeCAD.newDocument("stuck")
+    for label, shape in (("tube", Part.makeBox(3, 3, 6).cut(
+            Part.makeBox(1, 1, 4, FreeCAD.Vector(1, 1, 1)))),
+            ("low", Part.makeBox(1, 1, 2, FreeCAD.Vector(1, 1, 1))),
+            ("high", Part.makeBox(1, 1, 2, FreeCAD.Vector(1, 1, 3)))):
+        o = stuck.addObject("Part::Feature", label)
+        o.Label = label
+        o.Shape = shape
+    stuck.recompute()
+    splan = plan_disassembly.PlanPanel(stuck)
+    splan.run(wait=True)
+    assert splan.result["verdict"] == "not_separable", splan.result["verdict"]
+    Gui.runCommand("Tsep_WhyStuck")
+    title, text, _ = shown[-1]
+    assert "these parts stay together: tube, low, high" in text and "low +z: tube, high" in text, \
+        text
+    print(f"ok: {steps} steps animated and restored; removability, exploded view and why "
+          f"stuck run; screenshots in {out}", flush=True)
     code = 0
 except Exception:
     traceback.print_exc()
