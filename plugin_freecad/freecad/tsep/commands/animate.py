@@ -2,10 +2,9 @@
 the steps (ten frames a step), play/pause; closing the panel puts every placement back."""
 import os
 
-import FreeCAD
 import FreeCADGui
 
-from .. import api, session
+from .. import api
 from . import common
 
 FRAMES_PER_STEP = 10
@@ -79,17 +78,13 @@ class Animate:
                            "the placements are restored afterwards"}
 
     def IsActive(self):
-        doc = FreeCAD.ActiveDocument
-        return doc is not None and session.last(doc.Name) is not None \
-            and not FreeCADGui.Control.activeDialog()
+        return common.has_last_result() and not FreeCADGui.Control.activeDialog()
 
     def Activated(self):
-        doc = common.active_document()
-        last = session.last(doc.Name) if doc else None
-        if last is None:
-            common.message("tsep", "Run Plan disassembly first.", warning=True)
+        found = common.last_result()
+        if found is None:
             return
-        model, result = last
+        doc, model, result = found
         if not api.plan_steps(result):
             common.message("tsep", "The last result has no plan to play.", warning=True)
             return

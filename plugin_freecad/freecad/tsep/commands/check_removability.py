@@ -25,17 +25,18 @@ class CheckRemovability:
         selection = common.selected_or_all()
         try:
             model = api.collect(None, doc)
-            names = None
-            if selection:
-                wanted = {o.Name for o in selection}
-                names = [p.name for p in model.parts if p.obj.Name in wanted]
-                if not names:
-                    common.message("tsep", "The selection has no solids.", warning=True)
-                    return
-            rem = common.run_with_progress("Checking removability...",
-                                           lambda _progress: api.removability(model, names))
         except Exception as e:
             common.message("tsep: check removability", str(e), warning=True)
+            return
+        names = None
+        if selection:
+            wanted = {o.Name for o in selection}
+            names = [p.name for p in model.parts if p.obj.Name in wanted]
+            if not names:
+                common.message("tsep", "The selection has no solids.", warning=True)
+                return
+        rem = common.removability_or_message("tsep: check removability", model, names)
+        if rem is None:
             return
         colours = common.Colours()
         objects = model.objects_by_name()

@@ -109,3 +109,33 @@ def run_with_progress(title, fn):
     if job.error is not None:
         raise job.error
     return job.result
+
+
+def has_last_result():
+    """For IsActive: a document with an analysis to show."""
+    from ..session import last
+    doc = FreeCAD.ActiveDocument
+    return doc is not None and last(doc.Name) is not None
+
+
+def last_result():
+    """(document, model, result) of the active document's last analysis, or None after
+    telling the user to run Plan disassembly first."""
+    from ..session import last
+    doc = active_document()
+    found = last(doc.Name) if doc is not None else None
+    if found is None:
+        if doc is not None:
+            message("tsep", "Run Plan disassembly first.", warning=True)
+        return None
+    return (doc,) + tuple(found)
+
+
+def removability_or_message(title, model, names=None):
+    """api.removability behind a progress dialog, or None after showing the error."""
+    try:
+        return run_with_progress("Checking what blocks what...",
+                                 lambda _progress: api.removability(model, names))
+    except Exception as e:
+        message(title, str(e), warning=True)
+        return None

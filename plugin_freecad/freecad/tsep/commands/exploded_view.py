@@ -1,9 +1,8 @@
 """Tsep_ExplodedView: a new group in the document with a copy of every part moved by its total
 translation in the last plan (one undo step)."""
-import FreeCAD
 import FreeCADGui
 
-from .. import api, session
+from .. import api
 from . import common
 
 
@@ -15,16 +14,13 @@ class ExplodedView:
                            "the last plan takes it"}
 
     def IsActive(self):
-        doc = FreeCAD.ActiveDocument
-        return doc is not None and session.last(doc.Name) is not None
+        return common.has_last_result()
 
     def Activated(self):
-        doc = common.active_document()
-        last = session.last(doc.Name) if doc else None
-        if last is None:
-            common.message("tsep", "Run Plan disassembly first.", warning=True)
+        found = common.last_result()
+        if found is None:
             return
-        model, result = last
+        doc, model, result = found
         group = api.exploded_view(model, result, doc)
         common.report(f"tsep: exploded view in the group {group.Label}")
 

@@ -2,10 +2,9 @@
 each of its parts, what blocks it along each axis (painted: the group orange, until the report
 is closed). The minimal overlap that would free it comes with the overlap query (a later
 version)."""
-import FreeCAD
 import FreeCADGui
 
-from .. import api, session
+from .. import api
 from . import common
 
 
@@ -17,25 +16,19 @@ class WhyStuck:
                            "each of them"}
 
     def IsActive(self):
-        doc = FreeCAD.ActiveDocument
-        return doc is not None and session.last(doc.Name) is not None
+        return common.has_last_result()
 
     def Activated(self):
-        doc = common.active_document()
-        last = session.last(doc.Name) if doc else None
-        if last is None:
-            common.message("tsep", "Run Plan disassembly first.", warning=True)
+        found = common.last_result()
+        if found is None:
             return
-        model, result = last
+        _doc, model, result = found
         group = api.stuck_group(result)
         if not group:
             common.message("tsep", "The last result came apart completely: nothing is stuck.")
             return
-        try:
-            rem = common.run_with_progress("What blocks what...",
-                                           lambda _p: api.removability(model, group))
-        except Exception as e:
-            common.message("tsep: why is it stuck?", str(e), warning=True)
+        rem = common.removability_or_message("tsep: why is it stuck?", model, group)
+        if rem is None:
             return
         objects = model.objects_by_name()
         colours = common.Colours()
