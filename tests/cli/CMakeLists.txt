@@ -514,3 +514,7 @@ add_test(NAME cli.check.help_puzzle_options COMMAND ${_tsep} check --help)
 set_tests_properties(cli.check.help_puzzle_options PROPERTIES PASS_REGULAR_EXPRESSION
   "--problem N.*BurrTools.*--solution N.*BurrTools")
 include(${PROJECT_SOURCE_DIR}/tests/tools/tools.cmake)
+# Determinism: two runs of the same check give the same JSON (all but the seconds).
+add_test(NAME cli.determinism
+  COMMAND "${Python3_EXECUTABLE}" -B "${CMAKE_CURRENT_SOURCE_DIR}/determinism_test.py" ${_tsep}
+          "${PROJECT_SOURCE_DIR}" 2)
