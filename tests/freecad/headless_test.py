@@ -160,6 +160,11 @@ def test_removability_and_the_stuck_group():
         check({"tube", other} <= set(e["blocking"]["+z"] + e["blocking"]["-z"]), e)
         check(e["blocking"]["-z"] == (["tube"] if name == "low" else ["tube", "low"]), e)
     check(rem["tube"]["removable"] is False, rem["tube"])
+    # Stopped after the first part: the others are undecided, cancelled.
+    asked = []
+    rem = api.removability(model, should_stop=lambda: asked.append(1) or len(asked) > 1)
+    check(rem["tube"]["removable"] is False and all(
+        rem[n]["reason"] == "cancelled" for n in ("low", "high", "lid")), rem)
     # Disassembly: the lid comes off, then {tube, low, high} is stuck: not separable.
     r = ftsep.analyze(query="disassemble")
     check(r["verdict"] == "not_separable", r["verdict"])

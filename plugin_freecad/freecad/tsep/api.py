@@ -232,16 +232,23 @@ def offsets_after(doc: dict, steps: Optional[int] = None) -> Dict[str, Tuple[flo
 # ---- Removability of single parts -------------------------------------------------------------
 
 def removability(model: Model, names: Optional[Sequence[str]] = None,
-                 time_limit: Optional[float] = None, tsep_module=None) -> Dict[str, dict]:
+                 time_limit: Optional[float] = None, tsep_module=None,
+                 should_stop=None) -> Dict[str, dict]:
     """Per part (default: every part): whether it comes off alone in one straight motion now
     (query single with the part as target), in which direction (the part's own translation),
     and when it does not, the parts that block it along each axis direction. Values:
     {"removable": True/False/None (undecided), "translation": [x, y, z] or None,
-     "blocking": {"+x": [names], ...} (stuck parts), "reason": why undecided or None}."""
+     "blocking": {"+x": [names], ...} (stuck parts), "reason": why undecided or None}.
+    should_stop(), when given, is asked before each part: once true, the parts left are
+    undecided, reason "cancelled"."""
     ctx, assembly = build(model, tsep_module, model.deflection or None, model.tolerance or None)
     out = {}
     with ctx:
         for name in names or model.names():
+            if should_stop is not None and should_stop():
+                out[name] = {"removable": None, "translation": None, "blocking": {},
+                             "reason": "cancelled"}
+                continue
             r = assembly.check("single", target=name, time_limit=time_limit)
             entry = {"removable": None, "translation": None, "blocking": {}, "reason": r.reason}
             if r.verdict == "separable":

@@ -21,7 +21,8 @@ def forget(doc_name):
 
 class Job:
     """fn(progress) run in a thread; progress is a callback for tsep (it returns True to
-    cancel). Poll `done`, read `result` / `error`, call cancel() to stop soon."""
+    cancel; progress(None) only asks whether to stop). Poll `done`, read `result` / `error`,
+    call cancel() to stop soon."""
 
     def __init__(self, fn):
         self.progress = None  # the last tsep.Progress
@@ -33,7 +34,9 @@ class Job:
         self._thread.start()
 
     def _on_progress(self, p):
-        self.progress = p
+        # tsep's callback (p a tsep.Progress), or p None: only whether to stop.
+        if p is not None:
+            self.progress = p
         return self._cancel
 
     def _run(self, fn):

@@ -135,7 +135,8 @@ def removability_or_message(title, model, names=None):
     """api.removability behind a progress dialog, or None after showing the error."""
     try:
         return run_with_progress("Checking what blocks what...",
-                                 lambda _progress: api.removability(model, names))
+                                 lambda progress: api.removability(
+                                     model, names, should_stop=lambda: progress(None)))
     except Exception as e:
         message(title, str(e), warning=True)
         return None
