@@ -4,6 +4,7 @@ verdict is compared with the command's on the same file, plans move for move."""
 import json
 import os
 import subprocess
+import sys
 import tempfile
 import threading
 import unittest
@@ -287,6 +288,39 @@ class Cells(unittest.TestCase):
             self.assertEqual(b.test(method="simple").verdict, "bounded")
             with self.assertRaises(tsep.InvalidArgumentError):
                 b.add_row([1, 2, 3], 0)
+
+
+class WithoutOpenCascade(unittest.TestCase):
+    def test_meshes_and_json_never_load_opencascade(self):
+        # Run in a process of its own: whether this one has read a STEP file already does not
+        # matter. JSON, meshes and a check of them leave OpenCASCADE unloaded; a STEP file
+        # loads it (so the probe can see it).
+        # (Not importing this module: its CadFiles decorator asks tsep.cad_support(), which
+        # loads the adapter by design.)
+        code = (
+            "import sys, tsep\n"
+            "def occt_loaded():\n"
+            "    with open('/proc/self/maps') as f:\n"
+            "        return 'libTKernel' in f.read()\n"
+            "with tsep.Context() as ctx:\n"
+            "    ctx.load(sys.argv[2]).check('disassemble')\n"
+            "    a = ctx.assembly(3)\n"
+            "    a.add_boxes('cage', [(0, 0, 0, 3, 3, 1)])\n"
+            "    a.add_boxes('lid', [(0, 0, 1, 3, 3, 2)])\n"
+            "    a.check('single')\n"
+            "    print('before', occt_loaded())\n"
+            "    try:\n"
+            "        ctx.load(sys.argv[1]).check('single')\n"
+            "        print('after', occt_loaded())\n"
+            "    except tsep.UnsupportedError:\n"
+            "        pass  # built without the adapter\n")
+        step = os.path.join(ROOT, "tests", "data", "cad", "as1-tu-203.stp")
+        p = subprocess.run([sys.executable, "-c", code, step, example("3d", "box_in_cage.json")],
+                           capture_output=True, text=True)
+        self.assertEqual(p.returncode, 0, p.stderr)
+        self.assertIn("before False", p.stdout)
+        if "after" in p.stdout:
+            self.assertIn("after True", p.stdout)
 
 
 @unittest.skipUnless(CLI and tsep.cad_support()[0], "no STEP/BREP adapter")
