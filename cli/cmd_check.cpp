@@ -202,6 +202,7 @@ std::string not_separable_sentence(const std::string& query, const CheckCommandO
 std::string reason_sentence(const std::string& reason) {
   if (reason == "time_limit") return "the time limit (--time-limit) was reached";
   if (reason == "cell_limit") return "the cell budget (--max-cells) was used up";
+  if (reason == "memory_limit") return "the memory limit (--max-memory) was reached";
   if (reason == "cancelled") return "the run was cancelled (Ctrl-C)";
   if (reason == "group_bound") {
     return "the parts come apart, but no plan with at most --max-groups moving groups per step "
@@ -685,6 +686,12 @@ CLI::App* setup_check(CLI::App& app, CheckCommandOptions& options) {
       ->check(kFiniteNonNegative)
       ->type_name("N")
       ->capture_default_str();
+  cmd->add_option("--max-memory", options.max_memory,
+                  "Give up (undecided, exit 2) once the process holds more than MB megabytes "
+                  "of resident memory, checked where the time limit is (0: no limit)")
+      ->check(kFiniteNonNegative)
+      ->type_name("MB")
+      ->capture_default_str();
   cmd->add_option_function<std::string>(
          "--target",
          [&options](const std::string& name) {
@@ -825,6 +832,7 @@ int run_check(const CheckCommandOptions& options) {
     query.tolerance = options.tolerance;
     query.time_limit = options.time_limit;
     query.max_cells = options.max_cells;
+    query.max_memory = static_cast<int64_t>(options.max_memory * 1024.0 * 1024.0);
     query.min_hands = options.min_hands ? 1 : 0;
     query.reduction = options.no_reduction ? 0 : 1;
     // The parser admits only the names of kOrders.

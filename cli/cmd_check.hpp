@@ -17,6 +17,7 @@ struct CheckCommandOptions {
   double tolerance = -1.0;  // < 0: the file's own
   double time_limit = 0.0;  // 0: none
   int64_t max_cells = 0;    // 0: none
+  double max_memory = 0.0;  // MB of resident memory; 0: none
   std::string target;
   bool has_target = false;  // --target "" names a part too (and fails): "given" is kept apart
   std::vector<std::string> fixed;

@@ -2,6 +2,7 @@
 # verification.
 target_sources(tsep_core PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/src/query.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/limits.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/oneshot/oneshot_2d.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/oneshot/oneshot_3d.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/sequence/dgraph_search.cpp

@@ -92,6 +92,8 @@ tsep::QueryOptions query_options(const tsep_query_options& o, int32_t part_count
   q.grid_search = o.grid_search == 1;
   require(o.max_groups >= 0, function, "options->max_groups is negative");
   q.max_groups = o.max_groups;
+  require(o.max_memory >= 0, function, "options->max_memory is negative");
+  q.max_memory = static_cast<long long>(o.max_memory);
   require(o.before_count >= 0, function, "options->before_count is negative");
   require(o.before_count == 0 || o.before_parts != nullptr, function,
           "options->before_parts is NULL");
@@ -227,6 +229,7 @@ int32_t tsep_query_options_init(tsep_query_options* options, size_t struct_size)
     defaults.before_count = 0;
     defaults.grid_search = 1;
     defaults.max_groups = 0;
+    defaults.max_memory = 0;
     std::memcpy(options, &defaults, std::min(struct_size, sizeof(tsep_query_options)));
     return TSEP_OK;
   });
@@ -283,6 +286,9 @@ int32_t tsep_assembly_check(tsep_result** out, const tsep_assembly* assembly,
       }
       if (size < TSEP_FIELD_END(tsep_query_options, max_groups)) {
         given.max_groups = defaults.max_groups;
+      }
+      if (size < TSEP_FIELD_END(tsep_query_options, max_memory)) {
+        given.max_memory = defaults.max_memory;
       }
     }
     tsep::QueryOptions q = query_options(given, part_count, kFn);

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "cspace/pair_space_3d.hpp"
+#include "limits.hpp"
 #include "oneshot/scene_2d.hpp"
 #include "sequence/scene_3d.hpp"
 #include "tsep/error.hpp"
@@ -48,7 +49,12 @@ void bound_oneshot_hands(QueryResult& r, const QueryOptions& options) {
     r.verdict = Verdict::kUndecided;
     const bool timed = options.time_limit > 0.0 && r.stats.seconds >= options.time_limit;
     const bool cells = options.max_cells > 0 && r.stats.unboundedness_tests >= options.max_cells;
-    if (r.reason.empty()) r.reason = timed ? "time_limit" : cells ? "cell_limit" : "cancelled";
+    if (r.reason.empty()) {
+      r.reason = timed                        ? "time_limit"
+                 : cells                      ? "cell_limit"
+                 : detail::memory_limit_hit() ? "memory_limit"
+                                              : "cancelled";
+    }
   }
   r.plan.steps.clear();
   r.groups.clear();
@@ -138,6 +144,8 @@ QueryResult check_3d(const Assembly& a, const QueryOptions& options) {
 }  // namespace
 
 QueryResult check_assembly(const Assembly& input, const QueryOptions& options) {
+  if (options.max_memory < 0) throw std::invalid_argument("max_memory is negative");
+  detail::reset_memory_limit();
   Assembly a = input;
   normalize_assembly(a);
   if (a.dimension != 2 && a.dimension != 3) {

@@ -352,7 +352,7 @@ class Assembly(_Handle):
 
     def check(self, query: str = "disassemble", *, tolerance: Optional[float] = None,
               time_limit: Optional[float] = None, max_cells: Optional[int] = None,
-              target: Union[str, int, None] = None, fixed: Iterable[Union[str, int]] = (),
+              max_memory: Optional[int] = None, target: Union[str, int, None] = None, fixed: Iterable[Union[str, int]] = (),
               before: Iterable["tuple[Union[str, int], Union[str, int]]"] = (),
               min_hands: bool = False, order: str = "depth_first",
               dnode_reduction: str = "auto", max_groups: Optional[int] = None,
@@ -360,7 +360,8 @@ class Assembly(_Handle):
               progress: Optional[Callable[[Progress], object]] = None) -> "Result":
         """Checks the geometry and the initial placement and runs the query (CONTRACT.md
         section 3): "disassemble" (default), "single", "oneshot", "sequence", "expand".
-        Options as the command's (docs/cli.md). `progress`, when given, is called about every
+        Options as the command's (docs/cli.md); max_memory in bytes of the process's resident
+        memory. `progress`, when given, is called about every
         0.2 s of a search with a Progress; a true return value cancels (the result is then
         undecided, reason "cancelled"). Raises BadInputError for invalid geometry or an
         overlapping placement."""
@@ -378,6 +379,8 @@ class Assembly(_Handle):
             opts.time_limit = float(time_limit)
         if max_cells is not None:
             opts.max_cells = int(max_cells)
+        if max_memory is not None:
+            opts.max_memory = int(max_memory)
         if target is not None:
             opts.target = self.index(target)
         fixed_parts, fixed_count = _ints(self.index(p) for p in fixed)

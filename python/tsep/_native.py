@@ -56,7 +56,7 @@ class QueryOptions(ctypes.Structure):
                 ("progress", PROGRESS_CALLBACK), ("progress_user_data", vp), ("order", i32),
                 ("dnode_reduction", i32), ("decouple", i32), ("difference_constraints", i32),
                 ("before_parts", P(i32)), ("before_count", i32), ("grid_search", i32),
-                ("max_groups", i32)]
+                ("max_groups", i32), ("max_memory", i64)]
 
 
 class LoadOptions(ctypes.Structure):

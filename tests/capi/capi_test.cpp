@@ -2000,6 +2000,42 @@ void expect_calls_in_order(const ProgressLog& log) {
   }
 }
 
+TEST(AssemblyLimits, MemoryLimitGivesUndecidedMemoryLimit) {
+  // 1 byte: far below what the process holds, so the first check of the search stops it.
+  ContextPtr context = make_context();
+  AssemblyPtr a = load_example(context.get(), kLongSearch);
+  tsep_query_options defaults = query_options(TSEP_QUERY_SEQUENCE);
+  EXPECT_EQ(defaults.max_memory, 0);
+  for (int32_t q : {TSEP_QUERY_SEQUENCE, TSEP_QUERY_DISASSEMBLE, TSEP_QUERY_EXPAND}) {
+    SCOPED_TRACE(q);
+    tsep_query_options o = query_options(q);
+    o.max_memory = 1;
+    QueryResultPtr r = run_query(a.get(), o);
+    ASSERT_NE(r, nullptr);
+    EXPECT_EQ(int_of(tsep_result_verdict, r.get()), TSEP_VERDICT_UNDECIDED);
+    EXPECT_EQ(
+        text_of([&](size_t* l, char* b, size_t c) { return tsep_result_reason(l, b, c, r.get()); }),
+        "memory_limit");
+    EXPECT_EQ(int_of(tsep_result_step_count, r.get()), 0);
+  }
+  // A generous limit (1 TiB) changes nothing; a negative one is an invalid argument.
+  tsep_query_options o = query_options(TSEP_QUERY_SEQUENCE);
+  o.max_cells = 50;
+  QueryResultPtr plain = run_query(a.get(), o);
+  o.max_memory = int64_t{1} << 40;
+  QueryResultPtr limited = run_query(a.get(), o);
+  EXPECT_EQ(text_of([&](size_t* l, char* b, size_t c) {
+              return tsep_result_reason(l, b, c, limited.get());
+            }),
+            text_of([&](size_t* l, char* b, size_t c) {
+              return tsep_result_reason(l, b, c, plain.get());
+            }));
+  o.max_memory = -1;
+  tsep_result* bad = nullptr;
+  EXPECT_INVALID(tsep_assembly_check(&bad, a.get(), &o));
+  EXPECT_NE(std::string(tsep_last_error_message()).find("max_memory"), std::string::npos);
+}
+
 TEST(AssemblyProgress, CallbackThatCancelsGivesUndecidedCancelled) {
   ContextPtr context = make_context();
   AssemblyPtr a = load_example(context.get(), kLongSearch);

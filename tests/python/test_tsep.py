@@ -241,6 +241,11 @@ class Progress(unittest.TestCase):
             with self.assertRaises(KeyboardInterrupt):
                 a.check("sequence", progress=progress)
 
+    def test_memory_limit(self):
+        with tsep.Context() as ctx:
+            r = ctx.load(example("2d", "partition_22266.json")).check("sequence", max_memory=1)
+        self.assertEqual((r.verdict, r.reason), ("undecided", "memory_limit"))
+
     def test_time_limit(self):
         with tsep.Context() as ctx:
             r = ctx.load(example("2d", "partition_22266.json")).check("sequence", time_limit=0.3)

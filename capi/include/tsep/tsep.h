@@ -378,6 +378,10 @@ typedef struct tsep_query_options {
    * the bound can start (the contacts at the start), else undecided, reason "group_bound";
    * not_separable stays a proof (docs/sequence.md). Added in 0.2. */
   int32_t max_groups;
+  /* Bytes of resident memory of the whole process, >= 0; 0 (default): no limit. Checked where
+   * the time limit is (about every 0.2 s while pieces and floorgraphs are built, every search
+   * step): past it the answer is undecided, reason "memory_limit". Added in 0.3. */
+  int64_t max_memory;
 } tsep_query_options;
 
 /* Expansion orders of the sequence search (3.5.1; docs/sequence.md). */
@@ -410,7 +414,7 @@ typedef struct tsep_result tsep_result;
  * names every overlapping pair and by how much). TSEP_ERROR_UNSUPPORTED: a query or dimension
  * this version cannot answer yet (overlap; the message says which are available).
  * TSEP_ERROR_INVALID_ARGUMENT: an unknown query, a NaN or infinite tolerance or time limit, a
- * negative limit, a part index out of range, min_hands, reduction, decouple,
+ * negative limit (time, cells, memory), a part index out of range, min_hands, reduction, decouple,
  * difference_constraints or grid_search neither 0 nor 1, a negative max_groups, an unknown order or
  * dnode_reduction, a precedence pair with a part out of range or twice the same part.
  * TSEP_ERROR_STRUCT_SIZE: options not initialised. TSEP_ERROR_INTERNAL: a plan failed its
@@ -423,7 +427,8 @@ TSEP_API void tsep_result_destroy(tsep_result* result);
 TSEP_API int32_t tsep_result_query(int32_t* out, const tsep_result* result);
 /* TSEP_VERDICT_*. */
 TSEP_API int32_t tsep_result_verdict(int32_t* out, const tsep_result* result);
-/* Why the result is undecided: "time_limit", "cell_limit", "cancelled" or "group_bound"
+/* Why the result is undecided: "time_limit", "cell_limit", "memory_limit", "cancelled" or
+ * "group_bound"
  * (max_groups); "" otherwise.
  * Count-then-fill on bytes as in tsep_cell_result_direction_exact. */
 TSEP_API int32_t tsep_result_reason(size_t* length, char* buffer, size_t capacity,

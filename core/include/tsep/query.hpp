@@ -94,9 +94,12 @@ std::optional<VisitedStore> visited_store_from_string(const std::string& name);
 
 struct QueryOptions {
   Query query = Query::kDisassemble;
-  double tolerance = -1.0;       // < 0: the assembly's own
-  double time_limit = 0.0;       // seconds; 0 = none
-  long max_cells = 0;            // 0 = none
+  double tolerance = -1.0;  // < 0: the assembly's own
+  double time_limit = 0.0;  // seconds; 0 = none
+  long max_cells = 0;       // 0 = none
+  // Bytes of resident memory of the whole process; 0 = none. Checked where the time limit is:
+  // past it the query ends undecided, reason "memory_limit".
+  long long max_memory = 0;
   std::vector<int> extra_fixed;  // parts held still in addition to the file's
   int target = -1;               // --target: only this part must come free
   // --before A:B (sequence, disassemble, expand): B may leave the group of the fixed parts

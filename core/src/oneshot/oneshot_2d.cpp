@@ -9,6 +9,7 @@
 #include <map>
 #include <sstream>
 
+#include "limits.hpp"
 #include "lp/linear_program.hpp"
 #include "oneshot/fewest_hands.hpp"
 #include "oneshot/scene_2d.hpp"
@@ -112,9 +113,12 @@ void fill_motion(const Scene2& sc, const std::vector<QPoint2>& vel, QueryResult&
   res.groups = groups_by_velocity(vel);
 }
 
+// The time limit, or the memory limit (limits.hpp: limit_reason tells them apart).
 bool out_of_time(const QueryOptions& o, Clock::time_point t0) {
-  return o.time_limit > 0.0 && since(t0) > o.time_limit;
+  return (o.time_limit > 0.0 && since(t0) > o.time_limit) || memory_exceeded(o);
 }
+
+const char* time_or_memory() { return memory_limit_hit() ? "memory_limit" : "time_limit"; }
 
 }  // namespace
 
@@ -187,7 +191,7 @@ QueryResult single_2d(const Assembly&, const Scene2& sc, const QueryOptions& opt
   for (const Candidate& c : cand) {
     if (out_of_time(opt, t0)) {
       res.verdict = Verdict::kUndecided;
-      res.reason = "time_limit";
+      res.reason = time_or_memory();
       res.stats.seconds = since(t0);
       return res;
     }
@@ -764,7 +768,7 @@ QueryResult oneshot_2d(const Assembly& assembly, const Scene2& sc, const QueryOp
       res.verdict = Verdict::kUndecided;
       res.reason = opt.max_cells > 0 && res.stats.unboundedness_tests >= opt.max_cells
                        ? "cell_limit"
-                       : "time_limit";
+                       : time_or_memory();
     } else {
       res.verdict = Verdict::kNotSeparable;
     }

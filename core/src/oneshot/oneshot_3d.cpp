@@ -13,6 +13,7 @@
 #include <string>
 
 #include "cspace/separate_3d.hpp"
+#include "limits.hpp"
 #include "lp/linear_program.hpp"
 #include "oneshot/fewest_hands.hpp"
 #include "plan/motion.hpp"
@@ -47,6 +48,7 @@ struct Limits {
     if (opt.time_limit > 0.0 && std::chrono::duration<double>(now - t0).count() > opt.time_limit) {
       reason = "time_limit";
     }
+    if (reason.empty() && memory_exceeded(opt)) reason = "memory_limit";
     if (reason.empty() && opt.progress &&
         std::chrono::duration<double>(now - last).count() >= 0.2) {
       last = now;

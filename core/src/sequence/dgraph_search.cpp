@@ -12,6 +12,7 @@
 #include <queue>
 #include <unordered_map>
 
+#include "limits.hpp"
 #include "lp/linear_program.hpp"
 #include "sequence/difference_constraints.hpp"
 #include "sequence/goal_direction.hpp"
@@ -876,6 +877,7 @@ class Search {
       }
     }
     if (opt_.time_limit > 0.0 && t > opt_.time_limit) return true;
+    if (memory_exceeded(opt_)) return true;
     return opt_.max_cells > 0 && res_.stats.cells >= opt_.max_cells;
   }
 
@@ -883,6 +885,7 @@ class Search {
     res_.status = DgraphResult::Status::kLimit;
     res_.reason = cancelled_                                                 ? "cancelled"
                   : opt_.max_cells > 0 && res_.stats.cells >= opt_.max_cells ? "cell_limit"
+                  : memory_limit_hit()                                       ? "memory_limit"
                                                                              : "time_limit";
     return res_;
   }

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "exact/rational.hpp"
+#include "limits.hpp"
 #include "sequence/dgraph_search.hpp"
 #include "tsep/error.hpp"
 #include "tsep/query.hpp"
@@ -70,6 +71,7 @@ class Disassembler {
       }
     }
     const double used = std::chrono::duration<double>(Clock::now() - t0_).count();
+    if (memory_exceeded(opt_)) return undecided(std::move(n), "memory_limit");
     if (opt_.time_limit > 0.0) {
       if (used >= opt_.time_limit) return undecided(std::move(n), "time_limit");
       sub.time_limit = opt_.time_limit - used;

@@ -26,7 +26,7 @@ struct FloorgraphCache {
 
 // A limit hit while the pair spaces were built; check_3d answers undecided with the reason.
 struct BuildStopped {
-  std::string reason;  // time_limit or cancelled
+  std::string reason;  // time_limit, memory_limit or cancelled
 };
 
 struct Scene3 {

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "cspace/floorgraph_3d.hpp"
+#include "limits.hpp"
 #include "plan/group_bound.hpp"
 #include "sequence/dgraph_search.hpp"
 #include "sequence/disassembler.hpp"
@@ -207,6 +208,7 @@ QueryResult sequence_3d(const Assembly& assembly, const Scene3& sc, const QueryO
     auto stop = [&] {
       const double used = std::chrono::duration<double>(Clock::now() - t0).count();
       if (opt.time_limit > 0.0 && used >= opt.time_limit) return true;
+      if (memory_exceeded(opt)) return true;
       if (!opt.progress) return false;
       QueryStats s;
       s.seconds = used;

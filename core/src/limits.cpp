@@ -1,0 +1,45 @@
+// QueryOptions::max_memory: the resident memory of the process (limits.hpp).
+#include "limits.hpp"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+
+namespace tsep::detail {
+
+namespace {
+thread_local bool g_hit = false;
+thread_local std::chrono::steady_clock::time_point g_last{};
+thread_local bool g_last_answer = false;
+}  // namespace
+
+std::int64_t resident_bytes() {
+  std::FILE* f = std::fopen("/proc/self/statm", "r");
+  if (f == nullptr) return 0;
+  long long size = 0, resident = 0;
+  const int read = std::fscanf(f, "%lld %lld", &size, &resident);
+  std::fclose(f);
+  if (read != 2) return 0;
+  return static_cast<std::int64_t>(resident) * static_cast<std::int64_t>(sysconf(_SC_PAGESIZE));
+}
+
+bool memory_exceeded(std::int64_t max_memory) {
+  if (max_memory <= 0) return false;
+  const auto now = std::chrono::steady_clock::now();
+  if (!g_hit && now - g_last < std::chrono::milliseconds(20)) return g_last_answer;
+  g_last = now;
+  g_last_answer = g_hit || resident_bytes() > max_memory;
+  g_hit = g_hit || g_last_answer;
+  return g_last_answer;
+}
+
+bool memory_limit_hit() { return g_hit; }
+
+void reset_memory_limit() {
+  g_hit = false;
+  g_last_answer = false;
+  g_last = {};
+}
+
+}  // namespace tsep::detail
