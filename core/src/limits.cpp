@@ -5,6 +5,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <memory>
 
 namespace tsep::detail {
 
@@ -35,6 +36,30 @@ bool memory_exceeded(std::int64_t max_memory) {
 }
 
 bool memory_limit_hit() { return g_hit; }
+
+std::function<void()> build_tick(const QueryOptions& opt,
+                                 std::chrono::steady_clock::time_point start) {
+  if (!(opt.time_limit > 0.0) && !opt.progress && opt.max_memory <= 0) return {};
+  // Checked about every 0.2 s of building, as the searches report progress.
+  auto last = std::make_shared<std::chrono::steady_clock::time_point>(start);
+  const double limit = opt.time_limit;
+  const long long max_memory = opt.max_memory;
+  const auto progress = opt.progress;
+  return [start, last, limit, max_memory, progress] {
+    const auto now = std::chrono::steady_clock::now();
+    if (now - *last < std::chrono::milliseconds(200)) return;
+    *last = now;
+    if (limit > 0.0 && std::chrono::duration<double>(now - start).count() > limit) {
+      throw BuildStopped{"time_limit"};
+    }
+    if (memory_exceeded(max_memory)) throw BuildStopped{"memory_limit"};
+    if (progress) {
+      QueryStats s;
+      s.seconds = std::chrono::duration<double>(now - start).count();
+      if (!progress(s)) throw BuildStopped{"cancelled"};
+    }
+  };
+}
 
 void reset_memory_limit() {
   g_hit = false;

@@ -2,11 +2,27 @@
 // from /proc/self/statm where the time limit is checked, at most every 20 ms.
 #pragma once
 
+#include <chrono>
 #include <cstdint>
+#include <functional>
+#include <string>
 
 #include "tsep/query.hpp"
 
 namespace tsep::detail {
+
+// A limit hit while pieces, pair spaces or floorgraphs were built (before a search could
+// report it): the query answers undecided with the reason.
+struct BuildStopped {
+  std::string reason;  // time_limit, memory_limit or cancelled
+};
+
+// A tick for long constructions: throws BuildStopped once the options' time limit has passed
+// (counted from `start`), their memory limit is exceeded, or their progress callback cancels
+// (called about every 0.2 s); empty when the options set none of these.
+std::function<void()> build_tick(
+    const QueryOptions& options,
+    std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now());
 
 // Resident memory of this process in bytes; 0 when it cannot be read.
 std::int64_t resident_bytes();

@@ -186,35 +186,54 @@ QueryResult check_assembly(const Assembly& input, const QueryOptions& options) {
   }
   if (a.dimension == 3) return check_3d(a, options);
   // The placement is validated first, so that a bad file is reported as such whatever is asked.
-  detail::Scene2 scene = detail::build_scene_2d(a, options);
+  // The limits hold for the pair spaces too (500,000 of them for 1,000 parts), and the query
+  // gets the time left.
+  const auto start = std::chrono::steady_clock::now();
+  detail::Scene2 scene;
+  try {
+    scene = detail::build_scene_2d(a, options);
+  } catch (const detail::BuildStopped& stopped) {
+    r.query = options.query;
+    r.verdict = Verdict::kUndecided;
+    r.reason = stopped.reason;
+    r.stats.seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return r;
+  }
+  const double built =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  QueryOptions options_left = options;
+  if (options.time_limit > 0.0)
+    options_left.time_limit = std::max(options.time_limit - built, 1e-9);
   if (options.query == Query::kOverlap) {
     throw UnsupportedError(std::string("query '") + to_string(options.query) +
                            "' is not available yet (available: single, oneshot, sequence, "
                            "disassemble, expand)");
   }
-  check_oneshot_options(options);
-  switch (options.query) {
+  check_oneshot_options(options_left);
+  switch (options_left.query) {
     case Query::kSingle:
-      r = detail::single_2d(a, scene, options);
+      r = detail::single_2d(a, scene, options_left);
       break;
     case Query::kOneshot:
-      r = detail::oneshot_2d(a, scene, oneshot_options(options));
-      bound_oneshot_hands(r, options);
+      r = detail::oneshot_2d(a, scene, oneshot_options(options_left));
+      bound_oneshot_hands(r, options_left);
       break;
     case Query::kDisassemble:
-      if (options.target >= 0) {
+      if (options_left.target >= 0) {
         // With a target the question is that part alone: the sequence query that frees it.
-        QueryOptions sequence = options;
+        QueryOptions sequence = options_left;
         sequence.query = Query::kSequence;
         r = detail::sequence_2d(a, scene, sequence);
       } else {
-        r = detail::disassemble_2d(a, scene, options);
+        r = detail::disassemble_2d(a, scene, options_left);
       }
       break;
     default:
-      r = detail::sequence_2d(a, scene, options);
+      r = detail::sequence_2d(a, scene, options_left);
       break;
   }
+  r.stats.seconds += built;
   // A single-handed motion has the fewest hands there are.
   if (options.min_hands && options.query == Query::kSingle && r.verdict == Verdict::kSeparable) {
     r.hands_minimal = 1;

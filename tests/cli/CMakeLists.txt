@@ -518,7 +518,7 @@ include(${PROJECT_SOURCE_DIR}/tests/tools/tools.cmake)
 add_test(NAME cli.determinism
   COMMAND "${Python3_EXECUTABLE}" -B "${CMAKE_CURRENT_SOURCE_DIR}/determinism_test.py" ${_tsep}
           "${PROJECT_SOURCE_DIR}" 2)
-# --max-memory on every kind of query (tests/cli/limits_test.py).
-add_test(NAME cli.max_memory
+# --max-memory on every kind of query, --time-limit on 1,000 parts (tests/cli/limits_test.py).
+add_test(NAME cli.limits
   COMMAND "${Python3_EXECUTABLE}" -B "${CMAKE_CURRENT_SOURCE_DIR}/limits_test.py" ${_tsep}
           "${PROJECT_SOURCE_DIR}")

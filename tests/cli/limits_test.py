@@ -1,7 +1,7 @@
-"""--max-memory: a limit below what the process holds already ends every kind of query
-undecided, reason memory_limit, exit 2 (the 2D search, the 2D one-shot proof of the fewest
-hands, the 3D pieces of a STEP file, a voxel puzzle's disassembly); a generous one changes
-nothing.
+"""Limits that hold. --max-memory: a limit below what the process holds already ends every
+kind of query undecided, reason memory_limit, exit 2 (the 2D search, the 2D one-shot proof of
+the fewest hands, the 3D pieces of a STEP file, a voxel puzzle's disassembly); a generous one
+changes nothing. --time-limit on 1,000 parts: undecided soon after it.
 
     limits_test.py TSEP SOURCE_DIR
 """
@@ -49,6 +49,26 @@ def main():
             d["stats"].pop("seconds")
         if (a[0], a[1]) != (b[0], b[1]):
             fail(f"{rel}: a generous memory limit changed the answer")
+    # 1,000 parts (500,000 pairs, whose pair spaces alone take longer than the limit): the
+    # time limit holds while they are built, for the root and in the disassembly's groups.
+    import tempfile
+    import time
+    with tempfile.TemporaryDirectory() as tmp:
+        path = os.path.join(tmp, "k1000.json")
+        parts = [{"name": f"p{i}", "boxes": [[2.0 * i, 0.0, 2.0 * i + 1, 1.0]]}
+                 for i in range(1000)]
+        with open(path, "w") as f:
+            json.dump({"format": "tsep-assembly", "version": 1, "dimension": 2,
+                       "parts": parts}, f)
+        for query in ("single", "disassemble"):
+            start = time.monotonic()
+            rc, doc, err = run(tsep, path, ["--query", query, "--time-limit", "2"])
+            wall = time.monotonic() - start
+            if rc != 2 or doc["reason"] != "time_limit" or len(doc["parts"]) != 1000:
+                fail(f"1,000 parts, {query}: exit {rc}: {err}")
+            if wall > 10:
+                fail(f"1,000 parts, {query}: stopped after {wall:.1f} s for a 2 s limit")
+            print(f"ok 1,000 parts, {query}: undecided after {wall:.1f} s")
     # A negative or non-numeric limit is a usage error.
     p = subprocess.run([tsep, "check", os.path.join(src, CASES[0][0]), "--max-memory", "-1"],
                        capture_output=True, text=True)

@@ -830,13 +830,14 @@ ExactCellRow pair_row_2d(int i, int j, const QPoint2& n, const Q& b, RowType t) 
   return r;
 }
 
-void add_pair_spaces_2d(Scene2& sc) {
+void add_pair_spaces_2d(Scene2& sc, const std::function<void()>& tick) {
   sc.pairs.clear();
   if (std::none_of(sc.fixed.begin(), sc.fixed.end(), [](char f) { return f != 0; }) && sc.k > 0) {
     sc.fixed[0] = 1;
   }
   for (int i = 0; i < sc.k; ++i) {
     for (int j = i + 1; j < sc.k; ++j) {
+      if (tick) tick();
       sc.pairs.push_back(build_pair_space_2d(i, j, sc.pieces[i], sc.pieces[j], sc.tolerance));
     }
   }
@@ -853,7 +854,7 @@ Scene2 build_scene_2d(const Assembly& a, const QueryOptions& opt) {
     sc.fixed[i] = 1;
   }
   for (const Part& p : a.parts) sc.pieces.push_back(convex_pieces_2d(p));
-  add_pair_spaces_2d(sc);
+  add_pair_spaces_2d(sc, build_tick(opt));
   std::ostringstream overlaps;
   int n_overlap = 0;
   for (const PairSpace2& pr : sc.pairs) {

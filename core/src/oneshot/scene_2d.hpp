@@ -2,6 +2,8 @@
 // the configuration space of every pair (2.2.1).
 #pragma once
 
+#include <functional>
+
 #include <vector>
 
 #include "cspace/pair_space_2d.hpp"
@@ -38,7 +40,8 @@ std::vector<std::vector<int>> groups_by_velocity(const std::vector<QPoint2>& vel
 
 // The pair spaces of every pair of sc.pieces (with sc.tolerance), replacing sc.pairs; when no
 // part is fixed, the first one is held still (only relative motion matters).
-void add_pair_spaces_2d(Scene2& sc);
+// `tick` (may be empty) is called before each pair and may throw (BuildStopped) to stop.
+void add_pair_spaces_2d(Scene2& sc, const std::function<void()>& tick = {});
 
 // Pieces and pair spaces of a normalized 2D assembly. The file's fixed parts and
 // options.extra_fixed are held still; when none is, the first part is (only relative motion

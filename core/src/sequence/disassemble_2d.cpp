@@ -15,7 +15,8 @@ namespace {
 // pieces moved exactly, pair spaces rebuilt. Fixed: the user's fixed parts of the group, else
 // its first part (only relative motion matters).
 Scene2 group_scene_2d(const Scene2& root, const std::vector<char>& user_fixed,
-                      const std::vector<int>& parts, const std::vector<QVector>& pos) {
+                      const std::vector<int>& parts, const std::vector<QVector>& pos,
+                      const QueryOptions& opt) {
   Scene2 sc;
   sc.k = static_cast<int>(parts.size());
   sc.tolerance = root.tolerance;
@@ -27,7 +28,7 @@ Scene2 group_scene_2d(const Scene2& root, const std::vector<char>& user_fixed,
     }
     sc.pieces.push_back(std::move(moved));
   }
-  add_pair_spaces_2d(sc);
+  add_pair_spaces_2d(sc, build_tick(opt));
   for (const PairSpace2& pr : sc.pairs) {
     if (pr.overlapping)
       throw InternalError("disassemble: a verified plan left two parts overlapping");
@@ -39,8 +40,9 @@ struct Geo2 {
   static constexpr int kDim = 2;
   using Scene = Scene2;
   static Scene2 group_scene(const Scene2& root, const std::vector<char>& user_fixed,
-                            const std::vector<int>& parts, const std::vector<QVector>& pos) {
-    return group_scene_2d(root, user_fixed, parts, pos);
+                            const std::vector<int>& parts, const std::vector<QVector>& pos,
+                            const QueryOptions& opt) {
+    return group_scene_2d(root, user_fixed, parts, pos, opt);
   }
   static QueryResult sequence(const Assembly& a, const Scene2& sc, const QueryOptions& o) {
     return sequence_2d(a, sc, o);

@@ -2,7 +2,8 @@
 // recursively on every group it leaves, each from the placement the plan left it in; every plan
 // of the tree verified independently. Geo gives the dimension's scene and functions:
 //   Geo::kDim, Geo::Scene (with k, the number of parts),
-//   Geo::group_scene(root, user_fixed, parts, pos): the scene of a group, part p of the root
+//   Geo::group_scene(root, user_fixed, parts, pos, options): the scene of a group, built under the
+//   options' limits (BuildStopped when one is hit), part p of the root
 //     translated by pos[p] (kDim rationals), its pair spaces rebuilt;
 //   Geo::sequence(assembly, scene, options), Geo::verify(scene, result).
 #pragma once
@@ -90,7 +91,14 @@ class Disassembler {
       };
     }
     Scene local;
-    if (!given) local = Geo::group_scene(root_, user_fixed_, parts, pos);
+    if (!given) {
+      try {
+        local = Geo::group_scene(root_, user_fixed_, parts, pos, sub);
+      } catch (const BuildStopped& stopped) {
+        cancelled_ = cancelled_ || stopped.reason == "cancelled";
+        return undecided(std::move(n), stopped.reason);
+      }
+    }
     const Scene& sc = given ? *given : local;
     Assembly part_names;
     part_names.dimension = Geo::kDim;
@@ -128,7 +136,7 @@ class Disassembler {
     return n;
   }
 
-  static DisassemblyNode undecided(DisassemblyNode n, const char* reason) {
+  static DisassemblyNode undecided(DisassemblyNode n, const std::string& reason) {
     n.verdict = Verdict::kUndecided;
     n.reason = reason;
     return n;

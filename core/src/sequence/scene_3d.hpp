@@ -12,6 +12,7 @@
 #include "cspace/floorgraph_3d.hpp"
 #include "cspace/lazy_obstacle_3d.hpp"
 #include "cspace/pair_space_3d.hpp"
+#include "limits.hpp"
 #include "tsep/query.hpp"
 #include "unbounded/exact_cell.hpp"
 
@@ -22,11 +23,6 @@ namespace tsep::detail {
 struct FloorgraphCache {
   int k = 0;  // parts of the root
   std::vector<std::optional<Floorgraph3>> pairs;
-};
-
-// A limit hit while the pair spaces were built; check_3d answers undecided with the reason.
-struct BuildStopped {
-  std::string reason;  // time_limit, memory_limit or cancelled
 };
 
 struct Scene3 {

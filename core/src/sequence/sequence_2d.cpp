@@ -6,6 +6,7 @@
 #include <string>
 
 #include "cspace/floorgraph_2d.hpp"
+#include "limits.hpp"
 #include "oneshot/scene_2d.hpp"
 #include "plan/group_bound.hpp"
 #include "sequence/dgraph_search.hpp"
@@ -130,7 +131,19 @@ QueryResult sequence_2d(const Assembly& assembly, const Scene2& sc, const QueryO
   // dilate_floorgraph_2d), not the floorgraph of the pieces relaxed one by one (unsound where an
   // overlap straddles two pieces).
   const Q tol = to_rational(sc.tolerance);
+  // The floorgraphs under the query's limits (counted from its start): many parts have many.
+  const std::function<void()> tick = build_tick(opt, t0);
   for (const PairSpace2& pr : sc.pairs) {
+    if (tick) {
+      try {
+        tick();
+      } catch (const BuildStopped& stopped) {
+        res.verdict = Verdict::kUndecided;
+        res.reason = stopped.reason;
+        res.stats.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+        return res;
+      }
+    }
     if (sgn(tol) == 0) {
       problem.pairs.push_back(embed_floorgraph(pr, build_floorgraph_2d(pr)));
       continue;

@@ -180,7 +180,8 @@ struct Geo3 {
   static constexpr int kDim = 3;
   using Scene = Scene3;
   static Scene3 group_scene(const Scene3& root, const std::vector<char>& user_fixed,
-                            const std::vector<int>& parts, const std::vector<QVector>& pos) {
+                            const std::vector<int>& parts, const std::vector<QVector>& pos,
+                            const QueryOptions& /*opt: pair spaces wait for the query*/) {
     return group_scene_3d(root, user_fixed, parts, pos);
   }
   static QueryResult sequence(const Assembly& a, const Scene3& sc, const QueryOptions& o) {
