@@ -125,19 +125,24 @@ QueryResult check_3d_scene(const Assembly& a, const detail::Scene3& scene,
   return r;
 }
 
+// The answer when pieces or pair spaces were not finished within the limits: no verdict, no
+// plan, the time spent since `start`.
+QueryResult stopped_result(Query query, const detail::BuildStopped& stopped,
+                           std::chrono::steady_clock::time_point start) {
+  QueryResult r;
+  r.query = query;
+  r.verdict = Verdict::kUndecided;
+  r.reason = stopped.reason;
+  r.stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return r;
+}
+
 QueryResult check_3d(const Assembly& a, const QueryOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   try {
     return check_3d_limited(a, options);
   } catch (const detail::BuildStopped& stopped) {
-    // The pieces or the pair spaces were not finished within the limits: no verdict, no plan.
-    QueryResult r;
-    r.query = options.query;
-    r.verdict = Verdict::kUndecided;
-    r.reason = stopped.reason;
-    r.stats.seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    return r;
+    return stopped_result(options.query, stopped, start);
   }
 }
 
@@ -193,12 +198,7 @@ QueryResult check_assembly(const Assembly& input, const QueryOptions& options) {
   try {
     scene = detail::build_scene_2d(a, options);
   } catch (const detail::BuildStopped& stopped) {
-    r.query = options.query;
-    r.verdict = Verdict::kUndecided;
-    r.reason = stopped.reason;
-    r.stats.seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    return r;
+    return stopped_result(options.query, stopped, start);
   }
   const double built =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
