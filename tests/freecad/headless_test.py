@@ -39,6 +39,20 @@ def feature(doc, label, shape):
     return obj
 
 
+def plate_and_pin_in_container(doc, rotation):
+    """A plate with a through hole and a pin in it, both in an App::Part placed at (100, 0, 0)
+    with the given rotation: (container, plate, pin)."""
+    container = doc.addObject("App::Part", "Assembly")
+    plate = feature(doc, "plate", Part.makeBox(40, 40, 5).cut(
+        Part.makeCylinder(4, 7, FreeCAD.Vector(20, 20, -1))))
+    pin = feature(doc, "pin", Part.makeCylinder(4, 25, FreeCAD.Vector(20, 20, -10)))
+    container.addObject(plate)
+    container.addObject(pin)
+    container.Placement = FreeCAD.Placement(FreeCAD.Vector(100, 0, 0), rotation)
+    doc.recompute()
+    return container, plate, pin
+
+
 def moves_of(doc):
     return [m for step in api.plan_steps(doc) for m in step]
 
@@ -70,14 +84,7 @@ def test_peg_through_plate_in_a_container():
     # A plate with a through hole and a pin, both inside an App::Part moved by (100, 0, 0):
     # placements are composed, and the pin leaves along the hole's axis (either way).
     doc = new_doc("through")
-    container = doc.addObject("App::Part", "Assembly")
-    plate = feature(doc, "plate", Part.makeBox(40, 40, 5).cut(
-        Part.makeCylinder(4, 7, FreeCAD.Vector(20, 20, -1))))
-    pin = feature(doc, "pin", Part.makeCylinder(4, 25, FreeCAD.Vector(20, 20, -10)))
-    container.addObject(plate)
-    container.addObject(pin)
-    container.Placement = FreeCAD.Placement(FreeCAD.Vector(100, 0, 0), FreeCAD.Rotation())
-    doc.recompute()
+    container, plate, pin = plate_and_pin_in_container(doc, FreeCAD.Rotation())
     model = api.collect(None, doc)
     check(model.names() == ["plate", "pin"], model.names())
     box = model.parts[1].solid.BoundBox
@@ -149,8 +156,8 @@ def test_removability_and_the_stuck_group():
     model = api.collect(None, doc)
     rem = api.removability(model)
     check(rem["lid"]["removable"] is True, rem["lid"])
-    check(rem["lid"]["translation"][2] > 0 or rem["lid"]["translation"][:2] != [0, 0],
-          rem["lid"])
+    t = rem["lid"]["translation"]
+    check(t[2] >= 0 and any(c != 0 for c in t), f"the lid goes into the tube: {t}")
     for name, other in (("low", "high"), ("high", "low")):
         e = rem[name]
         check(e["removable"] is False, e)
@@ -178,17 +185,10 @@ def test_plan_motion_restores_and_exploded_view():
     # exploded view is a new group of moved copies, undone in one step.
     doc = new_doc("motion")
     doc.UndoMode = 1
-    container = doc.addObject("App::Part", "Assembly")
-    plate = feature(doc, "plate", Part.makeBox(40, 40, 5).cut(
-        Part.makeCylinder(4, 7, FreeCAD.Vector(20, 20, -1))))
-    pin = feature(doc, "pin", Part.makeCylinder(4, 25, FreeCAD.Vector(20, 20, -10)))
-    container.addObject(plate)
-    container.addObject(pin)
     # Turned about x: the pin's axis (local z) is global y, and so is the plan's motion, which
     # the pin's local placement must express along its local z.
-    container.Placement = FreeCAD.Placement(FreeCAD.Vector(100, 0, 0),
-                                            FreeCAD.Rotation(FreeCAD.Vector(1, 0, 0), 90))
-    doc.recompute()
+    container, plate, pin = plate_and_pin_in_container(
+        doc, FreeCAD.Rotation(FreeCAD.Vector(1, 0, 0), 90))
     model = api.collect(None, doc)
     r = ftsep.analyze(query="disassemble")
     (move,) = moves_of(r)

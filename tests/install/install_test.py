@@ -82,11 +82,11 @@ def client_moves(out):
     return moves
 
 
-def same_answers(check_exe, prefix, src):
+def same_answers(check_exe, prefix, src, env=None):
     for rel, query in EXAMPLES:
         path = os.path.join(src, rel)
         rc, verdict, moves = cli_answer(prefix, path, query)
-        crc, out, err = run([check_exe, path, query])
+        crc, out, err = run([check_exe, path, query], env=env)
         expect(crc == rc, f"{rel} {query}: client exit {crc}, command exit {rc}: {out} {err}")
         words = {0: "separable", 1: "not separable", 2: "undecided"}
         expect(words[crc] in out and verdict.replace("_", " ") in out,
@@ -144,27 +144,7 @@ def mode_pkg_config(build, src, prefix, libdir):
         must([cc, "-std=c99", "-pedantic", "-Wall", "-Wextra", "-Werror",
               os.path.join(src, "examples", "capi", "check.c"), "-o", exe] + flags)
         env = dict(os.environ, LD_LIBRARY_PATH=libdir)
-        same_answers_env(exe, prefix, src, env)
-
-
-def same_answers_env(exe, prefix, src, env):
-    old = os.environ.get("LD_LIBRARY_PATH")
-    os.environ["LD_LIBRARY_PATH"] = env["LD_LIBRARY_PATH"]
-    try:
-        same_answers(exe, prefix, src)
-    finally:
-        if old is None:
-            del os.environ["LD_LIBRARY_PATH"]
-        else:
-            os.environ["LD_LIBRARY_PATH"] = old
-
-
-PY_CHECK = '''
-import json, sys, tsep
-with tsep.Context() as ctx:
-    r = ctx.load(sys.argv[1]).check(sys.argv[2])
-    print(json.dumps({"library": tsep.library_path(), "document": r.document}))
-'''
+        same_answers(exe, prefix, src, env)
 
 
 def python_answer(site, path, query):

@@ -15,10 +15,6 @@ def last(doc_name):
     return _last.get(doc_name)
 
 
-def forget(doc_name):
-    _last.pop(doc_name, None)
-
-
 class Job:
     """fn(progress) run in a thread; progress is a callback for tsep (it returns True to
     cancel; progress(None) only asks whether to stop). Poll `done`, read `result` / `error`,
