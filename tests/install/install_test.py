@@ -147,6 +147,14 @@ def mode_pkg_config(build, src, prefix, libdir):
         same_answers(exe, prefix, src, env)
 
 
+PY_CHECK = '''
+import json, sys, tsep
+with tsep.Context() as ctx:
+    r = ctx.load(sys.argv[1]).check(sys.argv[2])
+    print(json.dumps({"library": tsep.library_path(), "document": r.document}))
+'''
+
+
 def python_answer(site, path, query):
     env = {k: v for k, v in os.environ.items() if k not in ("TSEP_LIBRARY", "LD_LIBRARY_PATH")}
     env["PYTHONPATH"] = site
