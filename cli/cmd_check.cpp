@@ -10,6 +10,8 @@
 #include <csignal>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
+#include <map>
 #include <sstream>
 #include <string>
 #include <system_error>
@@ -136,7 +138,8 @@ int32_t resolve_part(const tsep_assembly* assembly, const std::string& name, con
 // --before A:B: the colon that splits the text into two part names of the file (names may hold
 // colons themselves; exactly one split must name two parts).
 std::pair<int32_t, int32_t> resolve_pair(const tsep_assembly* assembly, const std::string& text,
-                                         const std::string& file) {
+                                         const std::string& file,
+                                         const char* option = "--before") {
   std::vector<std::pair<int32_t, int32_t>> found;
   for (std::size_t at = text.find(':'); at != std::string::npos; at = text.find(':', at + 1)) {
     int32_t a = -1, b = -1;
@@ -145,7 +148,7 @@ std::pair<int32_t, int32_t> resolve_pair(const tsep_assembly* assembly, const st
     if (a >= 0 && b >= 0) found.emplace_back(a, b);
   }
   // Appended piece by piece (GCC 12 warns falsely on the chained operator+ here).
-  std::string message = "--before: \"";
+  std::string message = std::string(option) + ": \"";
   message += text;
   if (found.size() != 1) {
     message += "\" is not A:B with two part names of ";
@@ -459,6 +462,58 @@ std::string disassembly_report(const tsep_result* result, const std::vector<std:
   return out;
 }
 
+// The overlap query's answer: how much overlap the plan needs, where, and what is proven.
+std::string overlap_report(const tsep_result* result, const std::vector<std::string>& names) {
+  tsep_overlap_info info{};
+  info.struct_size = sizeof info;
+  check(tsep_result_overlap(&info, result));
+  if (info.available == 0) return "";
+  std::string out;
+  if (info.found == 0) {
+    out += "no plan within the overlap bound " + short_number(info.bound);
+    if (info.lower >= info.bound) out += " (proven: none needs at most it)";
+    return out + "\n";
+  }
+  if (info.pair_count == 0) return "no overlap needed\n";
+  out += "overlap needed: total " + short_number(info.total) + " in " +
+         std::to_string(info.pair_count) + (info.pair_count == 1 ? " pair" : " pairs") +
+         "; every contact within " + short_number(info.contact_max) +
+         (info.minimal != 0 ? ", the least possible (proven)"
+                            : " (the least possible is more than " + short_number(info.lower) +
+                                  ": a limit stopped the proof)") +
+         "; bound " + short_number(info.bound) + "\n";
+  for (int32_t p = 0; p < info.pair_count; ++p) {
+    int32_t a = -1, b = -1, step = -1, contacts = 0, features = 0;
+    double amount = 0.0;
+    check(tsep_result_overlap_pair(&a, &b, &amount, &step, &contacts, &features, result, p));
+    out += "  " + names.at(static_cast<size_t>(a)) + " / " + names.at(static_cast<size_t>(b)) +
+           ": " + short_number(amount);
+    if (step >= 0) out += ", deepest in step " + std::to_string(step + 1);
+    for (int32_t c = 0; c < contacts; ++c) {
+      double depth = 0.0;
+      int32_t at = -1;
+      double direction[3] = {0.0, 0.0, 0.0};
+      check(tsep_result_overlap_contact(&depth, &at, direction, 3, result, p, c));
+      out += (c == 0 ? "; contacts: " : ", ") + short_number(depth);
+    }
+    out += "\n";
+    std::map<int32_t, std::vector<std::string>> by_part;
+    for (int32_t f = 0; f < features; ++f) {
+      int32_t part = -1, kind = 0, index = 0;
+      check(tsep_result_overlap_feature(&part, &kind, &index, result, p, f));
+      static const char* const kKinds[] = {"edge", "triangle", "box face", "piece"};
+      by_part[part].push_back(std::string(kKinds[std::clamp(kind, 0, 3)]) + " " +
+                              std::to_string(index));
+    }
+    for (const auto& [part, list] : by_part) {
+      out += "    " + names.at(static_cast<size_t>(part)) + ":";
+      for (std::size_t k = 0; k < list.size(); ++k) out += (k == 0 ? " " : ", ") + list[k];
+      out += "\n";
+    }
+  }
+  return out;
+}
+
 std::string human_report(const tsep_result* result, const std::vector<std::string>& names,
                          const std::string& query, const CheckCommandOptions& options) {
   int32_t verdict = 0;
@@ -525,6 +580,7 @@ std::string human_report(const tsep_result* result, const std::vector<std::strin
   check(tsep_result_verified(&verified, result));
   if (steps > 0) out += verified ? "plan verified exactly\n" : "plan NOT verified\n";
   if (verdict == TSEP_VERDICT_SEPARABLE) out += moves_line(result);
+  out += overlap_report(result, names);
   out += blocking_report(result, names);
 
   tsep_result_stats stats{};
@@ -665,7 +721,8 @@ CLI::App* setup_check(CLI::App& app, CheckCommandOptions& options) {
                   "parts or stuck groups; single: one subset along one direction; oneshot: every "
                   "part its own velocity; sequence: any sequence of translations until two groups "
                   "are apart; expand: the whole reachable component, then the cell tests; "
-                  "overlap: a later version")
+                  "overlap: sequence allowing the smallest overlap that separates, with the pairs "
+                  "and features that carry it")
       ->check(CLI::IsMember(names))
       ->type_name("QUERY")
       ->capture_default_str();
@@ -779,8 +836,55 @@ CLI::App* setup_check(CLI::App& app, CheckCommandOptions& options) {
                   "(sequence, disassemble, expand, oneshot; 1: one group at a time)")
       ->check(CLI::Range(1, 1 << 30))
       ->type_name("N");
+  cmd->add_option("--max-overlap", options.max_overlap,
+                  "overlap: the largest overlap (penetration depth, file units) a pair may be "
+                  "given (default: 1% of the assembly's largest extent)")
+      ->check(kFiniteNonNegative)
+      ->type_name("X");
+  cmd->add_option("--pair-tolerance", options.pair_tolerance,
+                  "The pair's own contact tolerance T >= 0 (a press fit), replacing the file's "
+                  "rule for it (repeatable)")
+      ->allow_extra_args(false)
+      ->type_name("A:B=T");
+  cmd->add_option("--no-overlap", options.no_overlap,
+                  "overlap: the pair must stay within its contact tolerance (repeatable)")
+      ->allow_extra_args(false)
+      ->type_name("A:B");
   return cmd;
 }
+
+namespace {
+
+// --pair-tolerance and --no-overlap as pair rules (one per pair; they replace the file's).
+void apply_pair_rules(tsep_assembly* assembly, const CheckCommandOptions& options) {
+  std::map<std::pair<int32_t, int32_t>, std::pair<double, int32_t>> rules;
+  for (const std::string& text : options.pair_tolerance) {
+    const std::size_t eq = text.rfind('=');
+    double t = -1.0;
+    bool ok = eq != std::string::npos;
+    if (ok) {
+      const std::string number = text.substr(eq + 1);
+      char* end = nullptr;
+      t = std::strtod(number.c_str(), &end);
+      ok = !number.empty() && end == number.c_str() + number.size() && std::isfinite(t) && t >= 0;
+    }
+    if (!ok) {
+      throw UsageError{"--pair-tolerance: \"" + text + "\" is not A:B=T with a number T >= 0"};
+    }
+    auto [a, b] = resolve_pair(assembly, text.substr(0, eq), options.file, "--pair-tolerance");
+    auto& rule = rules.try_emplace({std::min(a, b), std::max(a, b)}, -1.0, 1).first->second;
+    rule.first = t;
+  }
+  for (const std::string& text : options.no_overlap) {
+    auto [a, b] = resolve_pair(assembly, text, options.file, "--no-overlap");
+    rules.try_emplace({std::min(a, b), std::max(a, b)}, -1.0, 1).first->second.second = 0;
+  }
+  for (const auto& [pair, rule] : rules) {
+    check(tsep_assembly_set_pair_rule(assembly, pair.first, pair.second, rule.first, rule.second));
+  }
+}
+
+}  // namespace
 
 int run_check(const CheckCommandOptions& options) {
   try {
@@ -826,9 +930,18 @@ int run_check(const CheckCommandOptions& options) {
                        std::to_string(dimension) + "D assembly (use --json or --plan-out)"};
     }
 
+    apply_pair_rules(assembly.get(), options);
+    if (options.max_overlap >= 0.0 && options.query != "overlap") {
+      throw UsageError{"--max-overlap applies to --query overlap only"};
+    }
+    if (!options.no_overlap.empty() && options.query != "overlap") {
+      throw UsageError{"--no-overlap applies to --query overlap only"};
+    }
+
     tsep_query_options query;
     check(tsep_query_options_init(&query, sizeof query));
     query.query = query_code(options.query);
+    query.max_overlap = options.max_overlap;
     query.tolerance = options.tolerance;
     query.time_limit = options.time_limit;
     query.max_cells = options.max_cells;
@@ -867,7 +980,8 @@ int run_check(const CheckCommandOptions& options) {
     // Only the searches (sequence, disassemble, expand) call the progress callback, so only
     // they take over Ctrl-C; single and oneshot end on it as any program does.
     const bool searches = query.query == TSEP_QUERY_SEQUENCE ||
-                          query.query == TSEP_QUERY_DISASSEMBLE || query.query == TSEP_QUERY_EXPAND;
+                          query.query == TSEP_QUERY_DISASSEMBLE ||
+                          query.query == TSEP_QUERY_EXPAND || query.query == TSEP_QUERY_OVERLAP;
     ProgressLine progress;
     progress.show = isatty(STDERR_FILENO) == 1;
     if (searches) {

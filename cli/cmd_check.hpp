@@ -31,6 +31,9 @@ struct CheckCommandOptions {
   bool no_decouple = false;              // one search over all parts
   bool no_grid_search = false;           // 3D integer boxes: the exact search only
   int32_t max_groups = 0;                // moving groups per plan step; 0: no bound
+  double max_overlap = -1.0;             // overlap: the bound; < 0: the default
+  std::vector<std::string> pair_tolerance;  // "A:B=T": the pair's own contact tolerance
+  std::vector<std::string> no_overlap;      // "A:B": the overlap query keeps it within tolerance
   // BurrTools puzzles: the problem and its stored solution to read (docs/puzzles.md). "Given" is
   // kept apart: either option with any other kind of file is a usage error.
   int32_t problem = 0;

@@ -3,6 +3,7 @@
 target_sources(tsep_core PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/src/query.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/limits.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/pair_rules.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/oneshot/oneshot_2d.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/oneshot/oneshot_3d.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/sequence/dgraph_search.cpp
@@ -16,6 +17,7 @@ target_sources(tsep_core PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/src/sequence/scene_3d.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/sequence/sequence_3d.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/sequence/grid_search_3d.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/sequence/overlap.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/plan/group_bound.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/plan/verify_2d.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/plan/verify_3d.cpp

@@ -345,6 +345,32 @@ int32_t tsep_assembly_set_tolerance(tsep_assembly* assembly, double tolerance) {
   });
 }
 
+int32_t tsep_assembly_set_pair_rule(tsep_assembly* assembly, int32_t a, int32_t b,
+                                    double tolerance, int32_t overlap) {
+  return guard([&] {
+    constexpr const char* kFn = "tsep_assembly_set_pair_rule";
+    require(assembly != nullptr, kFn, "assembly is NULL");
+    const auto k = static_cast<int32_t>(assembly->assembly.parts.size());
+    require(a >= 0 && a < k && b >= 0 && b < k, kFn, "a part index is out of range");
+    require(a != b, kFn, "a pair needs two different parts");
+    require(!std::isnan(tolerance) && !std::isinf(tolerance), kFn, "tolerance is not finite");
+    require(overlap == 0 || overlap == 1, kFn, "overlap is neither 0 nor 1");
+    auto& rules = assembly->assembly.pair_rules;
+    rules.erase(std::remove_if(rules.begin(), rules.end(),
+                               [&](const tsep::PairRule& r) {
+                                 return (r.a == a && r.b == b) || (r.a == b && r.b == a);
+                               }),
+                rules.end());
+    tsep::PairRule rule;
+    rule.a = a;
+    rule.b = b;
+    rule.tolerance = tolerance < 0.0 ? -1.0 : tolerance + 0.0;
+    rule.overlap = overlap == 1;
+    rules.push_back(rule);
+    return TSEP_OK;
+  });
+}
+
 int32_t tsep_assembly_dimension(int32_t* out, const tsep_assembly* assembly) {
   return guard([&] {
     constexpr const char* kFn = "tsep_assembly_dimension";

@@ -94,6 +94,8 @@ tsep::QueryOptions query_options(const tsep_query_options& o, int32_t part_count
   q.max_groups = o.max_groups;
   require(o.max_memory >= 0, function, "options->max_memory is negative");
   q.max_memory = static_cast<long long>(o.max_memory);
+  require(std::isfinite(o.max_overlap), function, "options->max_overlap is not finite");
+  q.max_overlap = o.max_overlap;
   require(o.before_count >= 0, function, "options->before_count is negative");
   require(o.before_count == 0 || o.before_parts != nullptr, function,
           "options->before_parts is NULL");
@@ -230,6 +232,7 @@ int32_t tsep_query_options_init(tsep_query_options* options, size_t struct_size)
     defaults.grid_search = 1;
     defaults.max_groups = 0;
     defaults.max_memory = 0;
+    defaults.max_overlap = -1.0;
     std::memcpy(options, &defaults, std::min(struct_size, sizeof(tsep_query_options)));
     return TSEP_OK;
   });
@@ -289,6 +292,9 @@ int32_t tsep_assembly_check(tsep_result** out, const tsep_assembly* assembly,
       }
       if (size < TSEP_FIELD_END(tsep_query_options, max_memory)) {
         given.max_memory = defaults.max_memory;
+      }
+      if (size < TSEP_FIELD_END(tsep_query_options, max_overlap)) {
+        given.max_overlap = defaults.max_overlap;
       }
     }
     tsep::QueryOptions q = query_options(given, part_count, kFn);
@@ -649,6 +655,106 @@ int32_t tsep_result_write_exploded_step(const tsep_result* result, const char* p
 }
 
 }  // extern "C"
+
+int32_t tsep_result_overlap(tsep_overlap_info* out, const tsep_result* result) {
+  return guard([&] {
+    constexpr const char* kFn = "tsep_result_overlap";
+    require(out != nullptr, kFn, "out is NULL");
+    require(result != nullptr, kFn, "result is NULL");
+    require(out->struct_size >= TSEP_FIELD_END(tsep_overlap_info, available), kFn,
+            "out->struct_size is too small");
+    tsep_overlap_info info{};
+    info.struct_size = out->struct_size;
+    if (const auto& o = result->result.overlap) {
+      info.available = 1;
+      info.found = o->found ? 1 : 0;
+      info.total = o->total;
+      info.max = o->max;
+      info.contact_max = o->contact_max;
+      info.bound = o->bound;
+      info.lower = o->lower;
+      info.minimal = o->minimal ? 1 : 0;
+      info.pair_count = size32(o->pairs.size(), kFn);
+      info.searches = o->searches;
+    }
+    std::memcpy(out, &info, std::min(out->struct_size, sizeof info));
+    return TSEP_OK;
+  });
+}
+
+namespace {
+
+const tsep::PairOverlap& overlap_pair_at(const tsep_result* r, int32_t index,
+                                         const char* function) {
+  require(r->result.overlap.has_value(), function, "the result is not of the overlap query");
+  const auto& pairs = r->result.overlap->pairs;
+  require(index >= 0 && static_cast<size_t>(index) < pairs.size(), function,
+          "index is outside [0, pair_count)");
+  return pairs[static_cast<size_t>(index)];
+}
+
+}  // namespace
+
+int32_t tsep_result_overlap_pair(int32_t* a, int32_t* b, double* amount, int32_t* step,
+                                 int32_t* contact_count, int32_t* feature_count,
+                                 const tsep_result* result, int32_t index) {
+  return guard([&] {
+    constexpr const char* kFn = "tsep_result_overlap_pair";
+    require(a != nullptr && b != nullptr && amount != nullptr && step != nullptr &&
+                contact_count != nullptr && feature_count != nullptr,
+            kFn, "an output pointer is NULL");
+    require(result != nullptr, kFn, "result is NULL");
+    const tsep::PairOverlap& p = overlap_pair_at(result, index, kFn);
+    *a = p.a;
+    *b = p.b;
+    *amount = p.amount;
+    *step = p.step;
+    *contact_count = size32(p.contacts.size(), kFn);
+    *feature_count = size32(p.features.size(), kFn);
+    return TSEP_OK;
+  });
+}
+
+int32_t tsep_result_overlap_contact(double* depth, int32_t* step, double* direction,
+                                    int32_t capacity, const tsep_result* result, int32_t index,
+                                    int32_t contact) {
+  return guard([&] {
+    constexpr const char* kFn = "tsep_result_overlap_contact";
+    require(depth != nullptr && step != nullptr && direction != nullptr, kFn,
+            "an output pointer is NULL");
+    require(result != nullptr, kFn, "result is NULL");
+    const tsep::PairOverlap& p = overlap_pair_at(result, index, kFn);
+    require(contact >= 0 && static_cast<size_t>(contact) < p.contacts.size(), kFn,
+            "contact is outside [0, contact_count)");
+    require(capacity >= result->dimension, kFn, "capacity is smaller than the dimension");
+    const tsep::OverlapContact& c = p.contacts[static_cast<size_t>(contact)];
+    *depth = c.depth;
+    *step = c.step;
+    for (size_t d = 0; d < c.direction.size(); ++d) direction[d] = c.direction[d];
+    return TSEP_OK;
+  });
+}
+
+int32_t tsep_result_overlap_feature(int32_t* part, int32_t* kind, int32_t* feature_index,
+                                    const tsep_result* result, int32_t index, int32_t feature) {
+  return guard([&] {
+    constexpr const char* kFn = "tsep_result_overlap_feature";
+    require(part != nullptr && kind != nullptr && feature_index != nullptr, kFn,
+            "an output pointer is NULL");
+    require(result != nullptr, kFn, "result is NULL");
+    const tsep::PairOverlap& p = overlap_pair_at(result, index, kFn);
+    require(feature >= 0 && static_cast<size_t>(feature) < p.features.size(), kFn,
+            "feature is outside [0, feature_count)");
+    const tsep::OverlapFeature& f = p.features[static_cast<size_t>(feature)];
+    *part = f.part;
+    *kind = f.kind == "edge"       ? TSEP_FEATURE_EDGE
+            : f.kind == "triangle" ? TSEP_FEATURE_TRIANGLE
+            : f.kind == "box_face" ? TSEP_FEATURE_BOX_FACE
+                                   : TSEP_FEATURE_PIECE;
+    *feature_index = f.index;
+    return TSEP_OK;
+  });
+}
 
 int32_t tsep_result_axis_blocking_count(int32_t* out, const tsep_result* result) {
   return guard([&] {

@@ -3,11 +3,13 @@
 #include "tsep/query.hpp"
 
 #include <chrono>
+#include <cmath>
 #include <stdexcept>
 
 #include "cspace/pair_space_3d.hpp"
 #include "limits.hpp"
 #include "oneshot/scene_2d.hpp"
+#include "sequence/overlap.hpp"
 #include "sequence/scene_3d.hpp"
 #include "tsep/error.hpp"
 
@@ -109,10 +111,13 @@ QueryResult check_3d_scene(const Assembly& a, const detail::Scene3& scene,
         r = detail::disassemble_3d(a, scene, options);
       }
       break;
+    case Query::kOverlap:
+      // Verified inside, with each pair at the overlap the plan needs.
+      return detail::overlap_3d(a, scene, options);
     default:
       throw UnsupportedError(std::string("query '") + to_string(options.query) +
                              "' is not available for 3D assemblies yet (available: single, "
-                             "oneshot, sequence, disassemble, expand)");
+                             "oneshot, sequence, disassemble, expand, overlap)");
   }
   if (!r.plan.steps.empty()) {
     const std::string problem = detail::verify_plan_3d(scene, r);
@@ -170,7 +175,7 @@ QueryResult check_assembly(const Assembly& input, const QueryOptions& options) {
   QueryResult r;
   // A lone 3D part's geometry is still validated (a bad mesh is bad input whatever is asked).
   if (a.dimension == 3 && a.parts.size() < 2) detail::check_assembly_3d(a);
-  if (a.parts.size() < 2 && options.query != Query::kOverlap) {
+  if (a.parts.size() < 2) {
     // Nothing to separate: one part (or none) is trivially apart from the rest.
     r.query = options.query;
     r.verdict = Verdict::kSeparable;
@@ -186,8 +191,19 @@ QueryResult check_assembly(const Assembly& input, const QueryOptions& options) {
       leaf.groups = r.groups;
       r.disassembly = std::move(leaf);
     }
+    if (options.query == Query::kOverlap) {
+      OverlapSummary none;
+      none.bound = options.max_overlap >= 0.0 ? options.max_overlap : detail::default_max_overlap(a);
+      none.found = true;
+      none.minimal = true;
+      r.overlap = none;
+    }
     r.verified = true;
     return r;
+  }
+  if (options.query == Query::kOverlap && !(options.max_overlap < 0.0) &&
+      !std::isfinite(options.max_overlap)) {
+    throw std::invalid_argument("max_overlap must be finite");
   }
   if (a.dimension == 3) return check_3d(a, options);
   // The placement is validated first, so that a bad file is reported as such whatever is asked.
@@ -206,9 +222,10 @@ QueryResult check_assembly(const Assembly& input, const QueryOptions& options) {
   if (options.time_limit > 0.0)
     options_left.time_limit = std::max(options.time_limit - built, 1e-9);
   if (options.query == Query::kOverlap) {
-    throw UnsupportedError(std::string("query '") + to_string(options.query) +
-                           "' is not available yet (available: single, oneshot, sequence, "
-                           "disassemble, expand)");
+    // Verified inside, with each pair at the overlap the plan needs.
+    r = detail::overlap_2d(a, scene, options_left);
+    r.stats.seconds += built;
+    return r;
   }
   check_oneshot_options(options_left);
   switch (options_left.query) {

@@ -261,6 +261,14 @@ TSEP_API int32_t tsep_assembly_add_convex_part(tsep_assembly* assembly, const ch
                                                const int32_t* vertex_counts, const double* xyz);
 /* Contact tolerance in the assembly's units: finite and >= 0 (else INVALID_ARGUMENT). */
 TSEP_API int32_t tsep_assembly_set_tolerance(tsep_assembly* assembly, double tolerance);
+/* The tolerance model of the pair of parts a and b (added in 0.3; the "pairs" of the file,
+ * docs/overlap.md): tolerance >= 0 gives the pair its own contact tolerance (a press fit),
+ * < 0 leaves it the assembly's (or the query's); overlap 0 keeps the pair within its tolerance
+ * in the overlap query, 1 lets it overlap more. A later rule for the same pair replaces the
+ * earlier one. TSEP_ERROR_INVALID_ARGUMENT: a part out of range, a == b, a NaN or infinite
+ * tolerance, overlap neither 0 nor 1. */
+TSEP_API int32_t tsep_assembly_set_pair_rule(tsep_assembly* assembly, int32_t a, int32_t b,
+                                             double tolerance, int32_t overlap);
 TSEP_API int32_t tsep_assembly_dimension(int32_t* out, const tsep_assembly* assembly);
 TSEP_API int32_t tsep_assembly_part_count(int32_t* out, const tsep_assembly* assembly);
 /* Name of part i (UTF-8), count-then-fill on bytes as in tsep_cell_result_direction_exact. */
@@ -313,7 +321,7 @@ TSEP_API int32_t tsep_assembly_part_path(size_t* length, char* buffer, size_t ca
 #define TSEP_QUERY_SEQUENCE 2    /* translations in sequence until two groups are apart (Ch. 3) */
 #define TSEP_QUERY_DISASSEMBLE 3 /* sequence, recursively on every group (from 0.2) */
 #define TSEP_QUERY_EXPAND 4      /* the whole reachable component, then cell tests (from 0.2) */
-#define TSEP_QUERY_OVERLAP 5     /* sequence allowing bounded overlap (3.5.2): not available yet */
+#define TSEP_QUERY_OVERLAP 5     /* sequence allowing bounded overlap (3.5.2), from 0.3 */
 
 #define TSEP_VERDICT_SEPARABLE 0
 #define TSEP_VERDICT_NOT_SEPARABLE 1
@@ -382,6 +390,10 @@ typedef struct tsep_query_options {
    * the time limit is (about every 0.2 s while pieces and floorgraphs are built, every search
    * step): past it the answer is undecided, reason "memory_limit". Added in 0.3. */
   int64_t max_memory;
+  /* overlap: the largest overlap (a penetration depth, in the assembly's units) a pair may be
+   * given; < 0 (default -1): 1 % of the largest extent of the assembly's bounding box; finite.
+   * Added in 0.3. */
+  double max_overlap;
 } tsep_query_options;
 
 /* Expansion orders of the sequence search (3.5.1; docs/sequence.md). */
@@ -412,7 +424,7 @@ typedef struct tsep_result tsep_result;
  * (NULL: the defaults). The verdict is in the result, never in the status.
  * TSEP_ERROR_BAD_INPUT: invalid geometry or an overlapping initial placement (the message
  * names every overlapping pair and by how much). TSEP_ERROR_UNSUPPORTED: a query or dimension
- * this version cannot answer yet (overlap; the message says which are available).
+ * this version cannot answer (the message says which are available).
  * TSEP_ERROR_INVALID_ARGUMENT: an unknown query, a NaN or infinite tolerance or time limit, a
  * negative limit (time, cells, memory), a part index out of range, min_hands, reduction, decouple,
  * difference_constraints or grid_search neither 0 nor 1, a negative max_groups, an unknown order or
@@ -533,6 +545,47 @@ TSEP_API int32_t tsep_result_axis_blocking_part(int32_t* part, const tsep_result
 TSEP_API int32_t tsep_result_axis_blockers(int32_t* count, int32_t* parts, int32_t capacity,
                                            const tsep_result* result, int32_t index,
                                            int32_t direction);
+
+/* The overlap query's answer (added in 0.3; CONTRACT.md section 4 "overlap", docs/overlap.md).
+ * available 0: the result is of another query (the other fields are zero). */
+typedef struct tsep_overlap_info {
+  size_t struct_size; /* set by the caller to sizeof(tsep_overlap_info) */
+  int32_t available;
+  int32_t found;      /* 1: a plan within the bound was found (total and max are its) */
+  double total;       /* sum of the pairs' amounts */
+  double max;         /* the largest pair amount */
+  double contact_max; /* the deepest contact: the smallest possible when minimal is 1 */
+  double bound;       /* the largest contact depth allowed */
+  double lower;       /* proven: no plan keeps every contact within it */
+  int32_t minimal;    /* 1: lower is the double just below contact_max */
+  int32_t pair_count; /* pairs that overlap beyond their tolerance */
+  int64_t searches;   /* sequence searches run */
+} tsep_overlap_info;
+
+TSEP_API int32_t tsep_result_overlap(tsep_overlap_info* out, const tsep_result* result);
+/* Pair `index` (in [0, pair_count)): its parts (*a < *b), amount (the sum of its contacts'
+ * depths, in the assembly's units), the plan step where it is deepest, how many contacts and
+ * features it has. */
+TSEP_API int32_t tsep_result_overlap_pair(int32_t* a, int32_t* b, double* amount, int32_t* step,
+                                          int32_t* contact_count, int32_t* feature_count,
+                                          const tsep_result* result, int32_t index);
+/* Contact `contact` of pair `index`, deepest first: its depth, the step where it is deepest and
+ * its outward unit normal in the relative position p_a - p_b (dimension entries; capacity >=
+ * the dimension), along which part a backs out of it. */
+TSEP_API int32_t tsep_result_overlap_contact(double* depth, int32_t* step, double* direction,
+                                             int32_t capacity, const tsep_result* result,
+                                             int32_t index, int32_t contact);
+
+#define TSEP_FEATURE_EDGE 0     /* 2D: an edge of the part's rings */
+#define TSEP_FEATURE_TRIANGLE 1 /* 3D: a triangle of its mesh */
+#define TSEP_FEATURE_BOX_FACE 2 /* 3D: face 6 * box + f of its boxes (-x, +x, -y, +y, -z, +z) */
+#define TSEP_FEATURE_PIECE 3    /* 3D: one of its convex pieces */
+
+/* Feature `feature` of pair `index`: the part it belongs to, its kind (TSEP_FEATURE_*) and its
+ * index in the part (docs/overlap.md; the points are in tsep_result_json). */
+TSEP_API int32_t tsep_result_overlap_feature(int32_t* part, int32_t* kind, int32_t* feature_index,
+                                             const tsep_result* result, int32_t index,
+                                             int32_t feature);
 
 typedef struct tsep_result_stats {
   size_t struct_size;          /* set by the caller to sizeof(tsep_result_stats) */

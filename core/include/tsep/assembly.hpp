@@ -70,11 +70,23 @@ struct CadSource {
   std::shared_ptr<const void> model;  // the adapter's model (its B-rep shapes), opaque
 };
 
+// The tolerance model of one pair of parts (the file's "pairs", docs/overlap.md): its own
+// contact tolerance (a press fit: the two may overlap by up to it), and whether the overlap
+// query may let the pair overlap beyond it.
+struct PairRule {
+  int a = -1, b = -1;       // part indices, a != b
+  double tolerance = -1.0;  // >= 0: this pair's contact tolerance; < 0: the assembly's
+  bool overlap = true;      // false: --query overlap keeps the pair within its tolerance
+};
+
 struct Assembly {
   int dimension = 2;
   std::string units = "mm";
   double tolerance = 0.0;  // contact tolerance, in units
   std::vector<Part> parts;
+  // At most one rule per pair (the last one given counts); pairs without one have the
+  // tolerance of the query (QueryOptions::tolerance) or else the assembly's.
+  std::vector<PairRule> pair_rules;
   std::optional<CadSource> cad;  // set when read from a CAD file
 };
 

@@ -133,6 +133,9 @@ struct QueryOptions {
   // not_separable stays a proof; oneshot asks for the fewest hands and is not_separable when
   // they exceed the bound (docs/sequence.md).
   int max_groups = 0;
+  // overlap: the largest overlap (penetration depth, in the assembly's units) any pair may be
+  // given; < 0: 1 % of the largest extent of the assembly's bounding box (docs/overlap.md).
+  double max_overlap = -1.0;
   bool branch_and_bound = true;  // oneshot: false = test every cell of the disjunctive normal
                                  // form (the naive approach, for benchmarks only)
   // Called about every 0.2 s by long searches with the statistics so far (seconds set);
@@ -163,6 +166,55 @@ struct AxisBlocking {
   std::array<std::vector<int>, 6> blockers;
 };
 
+// A piece of a part's boundary that lies inside the other part of a pair where the overlap
+// query's plan is deepest: in 2D an edge (index over the part's rings after normalisation: each
+// region's outer ring, then its holes), in 3D a triangle of its mesh, a face of one of its
+// boxes (6 * box + face, faces -x, +x, -y, +y, -z, +z) or one of its convex pieces. `points`:
+// the edge's or triangle's vertices (the box face's corners) in the part's coordinates.
+struct OverlapFeature {
+  int part = -1;
+  std::string kind;  // "edge", "triangle", "box_face", "piece"
+  int index = -1;
+  std::vector<std::vector<double>> points;
+};
+
+// A contact that the overlap query's plan penetrates: a facet plane of the pair's
+// configuration obstacle (a face of one part against a vertex or edge of the other), given by
+// its outward unit normal in the relative position p_a - p_b (moving part a along it backs out
+// of the contact), with the greatest depth reached and the step of it.
+struct OverlapContact {
+  double depth = 0.0;
+  int step = -1;
+  std::vector<double> direction;
+};
+
+// A pair that the overlap query's plan lets overlap beyond its contact tolerance.
+struct PairOverlap {
+  int a = -1, b = -1;  // part indices, a < b
+  // The sum of its contacts' depths (how far the parts' features would have to be cut back in
+  // all for this motion), in the assembly's units.
+  double amount = 0.0;
+  int step = -1;  // the plan step where the pair is deepest
+  std::vector<OverlapContact> contacts;
+  std::vector<OverlapFeature> features;  // at the deepest placement, at most 20 per part
+};
+
+struct OverlapSummary {
+  double bound = 0.0;  // the largest contact depth allowed (QueryOptions::max_overlap, resolved)
+  bool found = false;  // a plan within the bound was found (else the sums are 0)
+  double total = 0.0;  // sum of the pairs' amounts
+  double max = 0.0;    // the largest pair amount
+  // The deepest contact of the plan: the smallest depth every contact can be kept within when
+  // `minimal` (a search with the double below it finds no plan).
+  double contact_max = 0.0;
+  // Proven: no plan keeps every contact within `lower` (a search found none); minimal when
+  // `lower` is the double just below contact_max.
+  double lower = 0.0;
+  bool minimal = false;
+  long searches = 0;  // sequence searches run
+  std::vector<PairOverlap> pairs;
+};
+
 struct QueryResult {
   Query query = Query::kDisassemble;
   Verdict verdict = Verdict::kUndecided;
@@ -185,6 +237,8 @@ struct QueryResult {
   // direction. Not part of the tsep-result document; the report shows it.
   std::vector<AxisBlocking> axis_blocking;
   std::vector<int> axis_blocking_group;
+  // overlap: the overlap the plan needs (CONTRACT.md section 4, "overlap").
+  std::optional<OverlapSummary> overlap;
 };
 
 const char* to_string(Query q);

@@ -209,12 +209,21 @@ ApproxPiece3 approx_piece_3d(const ConvexPolyhedron3& piece) {
 }
 
 LazyObstacles3::LazyObstacles3(std::vector<std::vector<ConvexPolyhedron3>> pieces, double tolerance)
-    : pieces_(std::move(pieces)), tolerance_(tolerance) {
-  if (!(tolerance >= 0.0) || !std::isfinite(tolerance)) {
-    throw BadInputError("tolerance must be >= 0");
-  }
-  tol_q_ = to_rational(tolerance);
+    : LazyObstacles3(std::move(pieces), std::vector<double>{}, tolerance) {}
+
+LazyObstacles3::LazyObstacles3(std::vector<std::vector<ConvexPolyhedron3>> pieces,
+                               std::vector<double> pair_tolerances, double tolerance)
+    : pieces_(std::move(pieces)) {
   const std::size_t k = pieces_.size();
+  if (pair_tolerances.empty()) pair_tolerances.assign(k * (k > 0 ? k - 1 : 0) / 2, tolerance);
+  if (pair_tolerances.size() != k * (k > 0 ? k - 1 : 0) / 2) {
+    throw InternalError("LazyObstacles3: one tolerance per pair expected");
+  }
+  for (const double t : pair_tolerances) {
+    if (!(t >= 0.0) || !std::isfinite(t)) throw BadInputError("tolerance must be >= 0");
+    tol_q_.push_back(to_rational(t));
+  }
+  tolerance_ = std::move(pair_tolerances);
   piece_box_.resize(k);
   part_box_.assign(k, Box{{kInf, kInf, kInf}, {-kInf, -kInf, -kInf}});
   for (std::size_t p = 0; p < k; ++p) {
@@ -262,7 +271,7 @@ const ObstaclePiece3& LazyObstacles3::piece(int i, int j, std::size_t a, std::si
   const int slot = pc.slot[a * pieces_[i].size() + b];
   if (slot > 0) return pc.pieces[slot - 1];
   ObstaclePiece3 built = obstacle_piece_3d(pieces_[j][a], pieces_[i][b]);
-  relax_offsets_3d(built, tolerance_);
+  relax_offsets_3d(built, tol(i, j));
   const ObstaclePiece3& kept = store(i, j, a, b, std::move(built));
   if (tick) tick();
   return kept;
@@ -304,7 +313,9 @@ bool LazyObstacles3::enters_ordered(int i, int j, const QPoint3& from, const QPo
     m = 1e-9 * s;
   }
   const double t_max = ray ? kInf : 1.0;
-  const double grow = m - tolerance_;  // the margin, less the erosion by the tolerance
+  const double tolerance = tol(i, j);
+  const Q& tol_q = tol_q_[pair_slot(i, j)];
+  const double grow = m - tolerance;  // the margin, less the erosion by the tolerance
   auto meets = [&](const Box& bj, const Box& bi) {
     if (!cull) return true;
     const std::array<double, 3> lo{bj.lo[0] - bi.hi[0], bj.lo[1] - bi.hi[1], bj.lo[2] - bi.hi[2]};
@@ -328,8 +339,8 @@ bool LazyObstacles3::enters_ordered(int i, int j, const QPoint3& from, const QPo
       // The facet tests of many pieces add up too (curved parts meet thousands of them).
       if (tick && (++tested & 63) == 0) tick();
       if (!built_piece(i, j, a, b) &&
-          ((cull && facets_rule_out(approx_[j][a], approx_[i][b], x0, u, ray, tolerance_)) ||
-           !facets_allow(pieces_[j][a], pieces_[i][b], from, dir, ray, tol_q_))) {
+          ((cull && facets_rule_out(approx_[j][a], approx_[i][b], x0, u, ray, tolerance)) ||
+           !facets_allow(pieces_[j][a], pieces_[i][b], from, dir, ray, tol_q))) {
         ++spared_;
         continue;
       }
@@ -346,11 +357,13 @@ PairSpace3 LazyObstacles3::initial_overlap(int i, int j, const std::function<voi
   out.j = j;
   out.pieces_i = static_cast<int>(pieces_[i].size());
   out.pieces_j = static_cast<int>(pieces_[j].size());
-  out.tolerance = tolerance_;
+  const double tolerance = tol(i, j);
+  const Q& tol_q = tol_q_[pair_slot(i, j)];
+  out.tolerance = tolerance;
   // The origin strictly inside the relaxed A (+) (-B) needs it inside the piece's box shrunk by
   // the tolerance (test 1) and strictly inside the facets of A and -B (test 2).
   const std::array<double, 3> zero{0.0, 0.0, 0.0};
-  const double grow = 1e-9 * scale_ - tolerance_;
+  const double grow = 1e-9 * scale_ - tolerance;
   auto overlap = [&](const Box& bj, const Box& bi) {
     const std::array<double, 3> lo{bj.lo[0] - bi.hi[0], bj.lo[1] - bi.hi[1], bj.lo[2] - bi.hi[2]};
     const std::array<double, 3> hi{bj.hi[0] - bi.lo[0], bj.hi[1] - bi.lo[1], bj.hi[2] - bi.lo[2]};
@@ -364,14 +377,14 @@ PairSpace3 LazyObstacles3::initial_overlap(int i, int j, const std::function<voi
     for (std::size_t b = 0; b < pieces_[i].size(); ++b) {
       if (!overlap(piece_box_[j][a], piece_box_[i][b])) continue;
       if (tick && (++tested & 63) == 0) tick();
-      if (facets_rule_out(approx_[j][a], approx_[i][b], zero, zero, false, tolerance_) ||
-          !facets_allow(pieces_[j][a], pieces_[i][b], origin, origin, false, tol_q_)) {
+      if (facets_rule_out(approx_[j][a], approx_[i][b], zero, zero, false, tolerance) ||
+          !facets_allow(pieces_[j][a], pieces_[i][b], origin, origin, false, tol_q)) {
         ++spared_;
         continue;
       }
       ObstaclePiece3 built = obstacle_piece_3d(pieces_[j][a], pieces_[i][b]);
       out.overlap_depth = std::max(out.overlap_depth, origin_depth_3d(built));
-      relax_offsets_3d(built, tolerance_);
+      relax_offsets_3d(built, tolerance);
       out.overlapping = out.overlapping || std::all_of(built.offsets.begin(), built.offsets.end(),
                                                        [](const Q& c) { return sgn(c) > 0; });
       store(i, j, a, b, std::move(built));

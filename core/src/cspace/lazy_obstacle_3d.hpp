@@ -30,6 +30,10 @@ class LazyObstacles3 {
   // The convex pieces of every part in the placement the relative positions are measured from,
   // and the contact tolerance every piece is relaxed by (>= 0).
   LazyObstacles3(std::vector<std::vector<ConvexPolyhedron3>> pieces, double tolerance);
+  // The same with a tolerance per pair (i < j, upper_pair_index order of pair_rules.hpp; empty:
+  // `tolerance` for every pair).
+  LazyObstacles3(std::vector<std::vector<ConvexPolyhedron3>> pieces,
+                 std::vector<double> pair_tolerances, double tolerance);
 
   int parts() const { return static_cast<int>(pieces_.size()); }
 
@@ -75,8 +79,15 @@ class LazyObstacles3 {
   std::vector<std::vector<ApproxPiece3>> approx_;  // the pieces in doubles (test 2's filter)
   std::vector<std::vector<Box>> piece_box_;
   std::vector<Box> part_box_;
-  double tolerance_;
-  Q tol_q_;
+  // The tolerance of pair (i, j), i < j.
+  std::size_t pair_slot(int i, int j) const {
+    const std::size_t k = pieces_.size();
+    return static_cast<std::size_t>(i) * k - static_cast<std::size_t>(i) * (i + 1) / 2 +
+           static_cast<std::size_t>(j - i - 1);
+  }
+  double tol(int i, int j) const { return tolerance_[pair_slot(i, j)]; }
+  std::vector<double> tolerance_;  // per pair
+  std::vector<Q> tol_q_;
   double scale_ = 1.0;  // 1 + the largest |coordinate|: the culling margin's scale
   mutable std::vector<std::unique_ptr<PairCache>> cache_;  // (i, j), i < j, i * k + j
   mutable long built_ = 0, culled_ = 0, spared_ = 0;

@@ -337,6 +337,8 @@ void throw_if_overlapping_3d(const Assembly& a, const std::vector<PairSpace3>& p
     if (n_overlap++ < 10) {
       overlaps << (n_overlap > 1 ? "; " : "") << '"' << a.parts[pr.i].name << "\" and \""
                << a.parts[pr.j].name << "\" by " << pr.overlap_depth << ' ' << a.units;
+      // A pair with a tolerance of its own (Assembly::pair_rules) says which.
+      if (pr.tolerance != tolerance) overlaps << " (tolerance " << pr.tolerance << ')';
     }
   }
   if (n_overlap > 0) {

@@ -498,6 +498,61 @@ std::string geometry_key(const json& p, int dimension) {
 
 Assembly parse_assembly_json(const std::string& text) { return parse_assembly_json_in(text, ""); }
 
+namespace {
+
+// "pairs": [{"parts": [a, b], "tolerance": t, "overlap": false}, ...] (docs/overlap.md).
+void parse_pair_rules(const json& pairs,
+                      const std::unordered_map<std::string, std::size_t>& index_of,
+                      Assembly& assembly) {
+  if (!pairs.is_array()) {
+    throw BadInputError("\"pairs\" must be an array of pair rules (got " + brief_json(pairs) +
+                        ")");
+  }
+  for (std::size_t r = 0; r < pairs.size(); ++r) {
+    const json& rule = pairs[r];
+    const std::string label = "pair rule " + std::to_string(r);
+    if (!rule.is_object()) {
+      throw BadInputError(label + " must be an object (got " + brief_json(rule) + ")");
+    }
+    check_keys(rule, {"parts", "tolerance", "overlap"}, label);
+    const json* names = member(rule, "parts");
+    if (names == nullptr || !names->is_array() || names->size() != 2 ||
+        !(*names)[0].is_string() || !(*names)[1].is_string()) {
+      throw BadInputError(label + ": \"parts\" must be two part names (got " +
+                          (names ? brief_json(*names) : std::string("nothing")) + ")");
+    }
+    PairRule pr;
+    int ends[2];
+    for (int e = 0; e < 2; ++e) {
+      const std::string n = (*names)[e].get<std::string>();
+      const auto it = index_of.find(n);
+      if (it == index_of.end()) throw BadInputError(label + ": no part is named " + quote(n));
+      ends[e] = static_cast<int>(it->second);
+    }
+    if (ends[0] == ends[1]) throw BadInputError(label + ": a pair needs two different parts");
+    pr.a = ends[0];
+    pr.b = ends[1];
+    if (const json* tol = member(rule, "tolerance")) {
+      const double t = finite_number(*tol, label + ": \"tolerance\"");
+      if (t < 0) {
+        throw BadInputError(label + ": \"tolerance\" must be >= 0 (got " + brief_json(*tol) +
+                            ")");
+      }
+      pr.tolerance = t + 0.0;
+    }
+    if (const json* ov = member(rule, "overlap")) {
+      if (!ov->is_boolean()) {
+        throw BadInputError(label + ": \"overlap\" must be true or false (got " +
+                            brief_json(*ov) + ")");
+      }
+      pr.overlap = ov->get<bool>();
+    }
+    assembly.pair_rules.push_back(pr);
+  }
+}
+
+}  // namespace
+
 Assembly parse_assembly_json_in(const std::string& text, const std::string& base_dir) {
   const json doc = parse_document(text);
   if (!doc.is_object()) throw BadInputError("a tsep-assembly document must be a JSON object");
@@ -579,6 +634,7 @@ Assembly parse_assembly_json_in(const std::string& text, const std::string& base
     }
     assembly.parts.push_back(std::move(part));
   }
+  if (const json* pairs = member(doc, "pairs")) parse_pair_rules(*pairs, index_of, assembly);
   return assembly;
 }
 

@@ -117,6 +117,48 @@ ojson disassembly_json(const Assembly& assembly, const DisassemblyNode& n) {
   return j;
 }
 
+// The "overlap" field (CONTRACT.md section 4, docs/overlap.md): total and max null when no
+// plan within the bound was found.
+ojson overlap_json(const Assembly& assembly, const OverlapSummary& o) {
+  ojson j;
+  j["total"] = o.found ? ojson(o.total) : ojson(nullptr);
+  j["max"] = o.found ? ojson(o.max) : ojson(nullptr);
+  ojson pairs = ojson::array();
+  for (const PairOverlap& p : o.pairs) {
+    ojson pj;
+    pj["parts"] = ojson::array({part_name(assembly, p.a), part_name(assembly, p.b)});
+    pj["amount"] = p.amount;
+    pj["step"] = p.step;
+    ojson contacts = ojson::array();
+    for (const OverlapContact& c : p.contacts) {
+      ojson cj;
+      cj["depth"] = c.depth;
+      cj["step"] = c.step;
+      cj["direction"] = c.direction;
+      contacts.push_back(std::move(cj));
+    }
+    pj["contacts"] = std::move(contacts);
+    ojson features = ojson::array();
+    for (const OverlapFeature& f : p.features) {
+      ojson fj;
+      fj["part"] = part_name(assembly, f.part);
+      fj["kind"] = f.kind;
+      fj["index"] = f.index;
+      fj["points"] = f.points;
+      features.push_back(std::move(fj));
+    }
+    pj["features"] = std::move(features);
+    pairs.push_back(std::move(pj));
+  }
+  j["pairs"] = std::move(pairs);
+  j["contact_max"] = o.found ? ojson(o.contact_max) : ojson(nullptr);
+  j["bound"] = o.bound;
+  j["minimal"] = o.minimal;
+  j["lower"] = o.lower;
+  j["searches"] = o.searches;
+  return j;
+}
+
 }  // namespace
 
 std::string result_json(const Assembly& assembly, const QueryResult& result) {
@@ -162,7 +204,7 @@ std::string result_json(const Assembly& assembly, const QueryResult& result) {
   j["hands_minimal"] = result.hands_minimal < 0 ? ojson(nullptr) : ojson(result.hands_minimal == 1);
   j["disassembly"] =
       result.disassembly ? disassembly_json(assembly, *result.disassembly) : ojson(nullptr);
-  j["overlap"] = nullptr;
+  j["overlap"] = result.overlap ? overlap_json(assembly, *result.overlap) : ojson(nullptr);
   j["verified"] = result.verified;
   ojson stats;
   stats["cells"] = result.stats.cells;

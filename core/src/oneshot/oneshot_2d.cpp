@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "limits.hpp"
+#include "pair_rules.hpp"
 #include "lp/linear_program.hpp"
 #include "oneshot/fewest_hands.hpp"
 #include "oneshot/scene_2d.hpp"
@@ -838,7 +839,8 @@ void add_pair_spaces_2d(Scene2& sc, const std::function<void()>& tick) {
   for (int i = 0; i < sc.k; ++i) {
     for (int j = i + 1; j < sc.k; ++j) {
       if (tick) tick();
-      sc.pairs.push_back(build_pair_space_2d(i, j, sc.pieces[i], sc.pieces[j], sc.tolerance));
+      sc.pairs.push_back(
+          build_pair_space_2d(i, j, sc.pieces[i], sc.pieces[j], sc.tolerance_of(i, j)));
     }
   }
 }
@@ -847,6 +849,7 @@ Scene2 build_scene_2d(const Assembly& a, const QueryOptions& opt) {
   Scene2 sc;
   sc.k = static_cast<int>(a.parts.size());
   sc.tolerance = opt.tolerance >= 0.0 ? opt.tolerance : a.tolerance;
+  if (!a.pair_rules.empty()) sc.pair_tolerance = pair_tolerances(a, sc.tolerance);
   sc.fixed.assign(sc.k, 0);
   for (int i = 0; i < sc.k; ++i) sc.fixed[i] = a.parts[i].fixed;
   for (int i : opt.extra_fixed) {
@@ -861,12 +864,14 @@ Scene2 build_scene_2d(const Assembly& a, const QueryOptions& opt) {
     if (pr.overlapping && n_overlap++ < 10) {
       overlaps << (n_overlap > 1 ? "; " : "") << '"' << a.parts[pr.i].name << "\" and \""
                << a.parts[pr.j].name << "\" by " << pr.overlap_depth << ' ' << a.units;
+      if (!sc.pair_tolerance.empty()) overlaps << " (tolerance " << pr.tolerance << ')';
     }
   }
   if (n_overlap > 0) {
     std::ostringstream msg;
-    msg << "initial placement overlaps beyond the tolerance " << sc.tolerance << ": "
-        << overlaps.str();
+    msg << "initial placement overlaps beyond the tolerance";
+    if (sc.pair_tolerance.empty()) msg << ' ' << sc.tolerance;
+    msg << ": " << overlaps.str();
     if (n_overlap > 10) msg << " (and " << n_overlap - 10 << " more pairs)";
     throw BadInputError(msg.str());
   }

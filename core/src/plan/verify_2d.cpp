@@ -34,7 +34,7 @@ std::string verify_plan_2d(const Scene2& sc, const QueryResult& r) {
     for (const PairSpace2& pr : sc.pairs) {
       const QPoint2 a{pos[pr.i].x - pos[pr.j].x, pos[pr.i].y - pos[pr.j].y};
       const QPoint2 b{next[pr.i].x - next[pr.j].x, next[pr.i].y - next[pr.j].y};
-      if (!segment_avoids_obstacle(pr.obstacle, a, b, sc.tolerance)) {
+      if (!segment_avoids_obstacle(pr.obstacle, a, b, pr.tolerance)) {
         err << "step " << s << ": parts " << pr.i << " and " << pr.j << " collide";
         return err.str();
       }

@@ -57,7 +57,7 @@ std::vector<const PairSpace3*> moving_pairs(const Scene3& sc, const QueryResult&
   } else if (!sc.pairs_built) {
     built.reserve(wanted.size());  // no reallocation: the pointers below stay valid
     for (const auto& [i, j] : wanted) {
-      built.push_back(build_pair_space_3d(i, j, sc.pieces[i], sc.pieces[j], sc.tolerance));
+      built.push_back(build_pair_space_3d(i, j, sc.pieces[i], sc.pieces[j], sc.tolerance_of(i, j)));
     }
     for (const PairSpace3& pr : built) out.push_back(&pr);
   } else {

@@ -1,5 +1,6 @@
 // Complete disassembly of 2D assemblies (query disassemble): sequence/disassembler.hpp on the 2D
 // scene.
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -20,6 +21,15 @@ Scene2 group_scene_2d(const Scene2& root, const std::vector<char>& user_fixed,
   Scene2 sc;
   sc.k = static_cast<int>(parts.size());
   sc.tolerance = root.tolerance;
+  if (!root.pair_tolerance.empty()) {
+    for (std::size_t a = 0; a < parts.size(); ++a) {
+      for (std::size_t b = a + 1; b < parts.size(); ++b) {
+        // Groups list their parts in root order.
+        sc.pair_tolerance.push_back(root.tolerance_of(std::min(parts[a], parts[b]),
+                                                      std::max(parts[a], parts[b])));
+      }
+    }
+  }
   for (int p : parts) {
     sc.fixed.push_back(user_fixed[p]);
     std::vector<ConvexPolygon2> moved = root.pieces[p];

@@ -10,6 +10,7 @@
 
 #include "exact/rounding.hpp"
 #include "limits.hpp"
+#include "pair_rules.hpp"
 #include "plan/motion.hpp"
 #include "tsep/error.hpp"
 
@@ -103,7 +104,7 @@ void ensure_pair_spaces_3d(const Scene3& sc) {
   for (int i = 0; i < sc.k; ++i) {
     for (int j = i + 1; j < sc.k; ++j) {
       sc.pairs.push_back(
-          build_pair_space_3d(i, j, sc.pieces[i], sc.pieces[j], sc.tolerance, sc.build_tick));
+          build_pair_space_3d(i, j, sc.pieces[i], sc.pieces[j], sc.tolerance_of(i, j), sc.build_tick));
     }
   }
   sc.pairs_built = true;
@@ -157,8 +158,7 @@ bool open_boxes_meet(const DBox& a, const DBox& b) {
 // strictly inside the obstacle box relaxed by tol on every face), without building the pair
 // spaces: only parts whose bounding boxes meet are compared.
 void throw_if_boxes_overlap_3d(const Assembly& a, const std::vector<std::vector<DBox>>& boxes,
-                               double tolerance) {
-  const Q tol = to_rational(tolerance);
+                               const Scene3& sc) {
   const int k = static_cast<int>(boxes.size());
   std::vector<DBox> bound(k);
   for (int p = 0; p < k; ++p) {
@@ -174,6 +174,8 @@ void throw_if_boxes_overlap_3d(const Assembly& a, const std::vector<std::vector<
   for (int i = 0; i < k; ++i) {
     for (int j = i + 1; j < k; ++j) {
       if (!open_boxes_meet(bound[i], bound[j])) continue;
+      const double tolerance = sc.tolerance_of(i, j);
+      const Q tol = to_rational(tolerance);
       double depth = 0.0;
       bool overlapping = false;
       for (const DBox& bi : boxes[i]) {
@@ -201,7 +203,7 @@ void throw_if_boxes_overlap_3d(const Assembly& a, const std::vector<std::vector<
       }
     }
   }
-  throw_if_overlapping_3d(a, report, tolerance);
+  throw_if_overlapping_3d(a, report, sc.tolerance);
 }
 
 }  // namespace
@@ -241,10 +243,15 @@ Scene3 build_scene_3d(const Assembly& a, const QueryOptions& opt) {
   // Other parts are checked on the lazy pieces: only the pieces of pairs whose open boxes
   // overlap are built, and the pair spaces wait as well.
   hold_first_if_none_fixed_3d(sc);
-  sc.lazy = std::make_shared<LazyObstacles3>(sc.pieces, tol);
+  if (!a.pair_rules.empty()) {
+    sc.root_tolerance = std::make_shared<const std::vector<double>>(pair_tolerances(a, tol));
+    sc.lazy = std::make_shared<LazyObstacles3>(sc.pieces, *sc.root_tolerance, tol);
+  } else {
+    sc.lazy = std::make_shared<LazyObstacles3>(sc.pieces, tol);
+  }
   sc.pairs_built = false;
   if (const auto boxes = boxes_of(sc)) {
-    throw_if_boxes_overlap_3d(a, *boxes, tol);
+    throw_if_boxes_overlap_3d(a, *boxes, sc);
   } else {
     std::vector<PairSpace3> report;
     for (int i = 0; i < sc.k; ++i) {

@@ -2,6 +2,7 @@
 // the configuration obstacle of every pair (2.2.7), the counterpart of oneshot/scene_2d.hpp.
 #pragma once
 
+#include <algorithm>
 #include <chrono>
 #include <functional>
 #include <memory>
@@ -43,8 +44,16 @@ struct Scene3 {
   // scenes of its groups: what the straight motions, their plans' verification and the initial
   // overlap check use while `pairs` are not built (scene_motion_enters_3d).
   std::shared_ptr<const LazyObstacles3> lazy;
-  // The contact tolerance every pair space is relaxed by (the query's, else the assembly's).
+  // The contact tolerance every pair space is relaxed by (the query's, else the assembly's),
+  // unless the pair has its own (Assembly::pair_rules): root_tolerance holds every root pair's
+  // (upper_pair_index order over the root's parts), null when no pair has its own.
   double tolerance = 0.0;
+  std::shared_ptr<const std::vector<double>> root_tolerance;
+  double tolerance_of(int i, int j) const {
+    if (!root_tolerance) return tolerance;
+    const int a = std::min(root[i], root[j]), b = std::max(root[i], root[j]);
+    return (*root_tolerance)[a * cache->k - a * (a + 1) / 2 + (b - a - 1)];
+  }
   // Called while pair spaces are built (ensure_pair_spaces_3d): throws BuildStopped when the
   // query's time limit passes or its progress callback cancels, so that a model too large to
   // prepare ends undecided instead of running on. Empty: no limit.

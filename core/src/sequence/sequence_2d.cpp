@@ -73,7 +73,7 @@ SubproblemGeometry subproblem_geometry(const Scene2& sc) {
     for (const PairSpace2& pr : sc.pairs) {
       if (!among[pr.i] || !among[pr.j]) continue;
       if (!segment_avoids_obstacle(pr.obstacle, relative(from, pr.i, pr.j),
-                                   relative(to, pr.i, pr.j), sc.tolerance)) {
+                                   relative(to, pr.i, pr.j), pr.tolerance)) {
         return false;
       }
     }
@@ -104,7 +104,10 @@ void bound_groups_2d(const Assembly& assembly, const Scene2& sc,
   };
   g.verify = [&sc](const QueryResult& r) { return verify_plan_2d(sc, r); };
   g.locked = [&](int m) {
-    if (sc.tolerance != 0.0) return false;  // the contacts of a dilated model: not modelled
+    // The contacts of a dilated model are not modelled.
+    for (const PairSpace2& pr : sc.pairs) {
+      if (pr.tolerance != 0.0) return false;
+    }
     Scene2 local = sc;
     for (PairSpace2& pr : local.pairs) {
       pr = build_pair_space_2d(pr.i, pr.j, sc.pieces[pr.i], sc.pieces[pr.j], 0.0, true);
@@ -130,7 +133,7 @@ QueryResult sequence_2d(const Assembly& assembly, const Scene2& sc, const QueryO
   // floorgraph at tolerance 0 (F exactly) dilated by the diamond of radius tol (sound, see
   // dilate_floorgraph_2d), not the floorgraph of the pieces relaxed one by one (unsound where an
   // overlap straddles two pieces).
-  const Q tol = to_rational(sc.tolerance);
+  bool any_tolerance = false;
   // The floorgraphs under the query's limits (counted from its start): many parts have many.
   const std::function<void()> tick = build_tick(opt, t0);
   for (const PairSpace2& pr : sc.pairs) {
@@ -144,29 +147,31 @@ QueryResult sequence_2d(const Assembly& assembly, const Scene2& sc, const QueryO
         return res;
       }
     }
-    if (sgn(tol) == 0) {
+    const Q tol = to_rational(pr.tolerance);
+    if (sgn(tol) == 0 || sc.per_piece) {
       problem.pairs.push_back(embed_floorgraph(pr, build_floorgraph_2d(pr)));
       continue;
     }
+    any_tolerance = true;
     PairSpace2 exact = pr;  // the pieces are stored unrelaxed; the floorgraph reads the tolerance
     exact.tolerance = 0.0;
     const Floorgraph2 base = build_floorgraph_2d(exact);
     Floorgraph2 fg = dilate_floorgraph_2d(base, tol);
     if (!add_start_cell_2d(fg, base, QPoint2{Q(0), Q(0)}, tol)) {
       throw BadInputError("initial placement overlaps beyond the tolerance " +
-                          std::to_string(sc.tolerance) + ": \"" + assembly.parts[pr.i].name +
+                          std::to_string(pr.tolerance) + ": \"" + assembly.parts[pr.i].name +
                           "\" and \"" + assembly.parts[pr.j].name +
                           "\" (an overlap straddling convex pieces)");
     }
     problem.pairs.push_back(embed_floorgraph(pr, fg));
   }
   // The dilated cells avoid the eroded obstacle, which the pieces do not describe.
-  problem.reducible = sgn(tol) == 0;
+  problem.reducible = !any_tolerance;
   problem.segment_free = [&sc](const QVector& from, const QVector& to) {
     for (const PairSpace2& pr : sc.pairs) {
       const QPoint2 a{from[2 * pr.i] - from[2 * pr.j], from[2 * pr.i + 1] - from[2 * pr.j + 1]};
       const QPoint2 b{to[2 * pr.i] - to[2 * pr.j], to[2 * pr.i + 1] - to[2 * pr.j + 1]};
-      if (!segment_avoids_obstacle(pr.obstacle, a, b, sc.tolerance)) return false;
+      if (!segment_avoids_obstacle(pr.obstacle, a, b, pr.tolerance)) return false;
     }
     return true;
   };

@@ -113,6 +113,7 @@ Scene3 group_scene_3d(const Scene3& root, const std::vector<char>& user_fixed,
   sc.cache = root.cache;
   sc.lazy = root.lazy;
   sc.tolerance = root.tolerance;
+  sc.root_tolerance = root.root_tolerance;
   for (int p : parts) {
     sc.fixed.push_back(user_fixed[p]);
     sc.root.push_back(root.root[p]);

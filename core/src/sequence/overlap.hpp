@@ -1,0 +1,40 @@
+// The overlap query (3.5.2, docs/overlap.md): the smallest overlap that makes an assembly
+// separable by a sequence of translations, the plan that needs it, and the pairs and features
+// that carry it.
+#pragma once
+
+#include <utility>
+#include <vector>
+
+#include "exact/rational.hpp"
+#include "oneshot/scene_2d.hpp"
+#include "sequence/scene_3d.hpp"
+#include "tsep/query.hpp"
+
+namespace tsep::detail {
+
+// Every pair that may overlap (pair_overlap_allowed) gets the contact tolerance max(t, eps) for
+// its own tolerance t; the sequence query decides each eps exactly. Separable is monotone in
+// eps, so a bisection over the doubles in [0, bound] finds the smallest eps that separates
+// (a search at the double below it finds no plan: the proof), and each pair's amount is the
+// smallest double tolerance with which the plan found stays valid for it. Verdict separable
+// when eps = 0 does, not_separable otherwise (with the plan when one is within the bound),
+// undecided when a limit stopped the search at eps = 0 or at the bound.
+QueryResult overlap_2d(const Assembly& assembly, const Scene2& scene, const QueryOptions& options);
+QueryResult overlap_3d(const Assembly& assembly, const Scene3& scene, const QueryOptions& options);
+
+// The default bound of QueryOptions::max_overlap: 1 % of the largest extent of the assembly's
+// bounding box (1 when it has no extent).
+double default_max_overlap(const Assembly& assembly);
+
+// max over tau in [0, 1] of min_k (alpha_k + beta_k tau) for lines (alpha_k, beta_k), exactly,
+// a tau where it is reached and a line that is lowest there (the concave function's walk from
+// tau = 0). lines not empty.
+struct MaxMin {
+  Q value;
+  Q tau;
+  std::size_t line = 0;
+};
+MaxMin max_min_on_unit(const std::vector<std::pair<Q, Q>>& lines);
+
+}  // namespace tsep::detail
