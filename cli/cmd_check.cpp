@@ -477,11 +477,13 @@ std::string overlap_report(const tsep_result* result, const std::vector<std::str
   if (info.pair_count == 0) return "no overlap needed\n";
   out += "overlap needed: total " + short_number(info.total) + " in " +
          std::to_string(info.pair_count) + (info.pair_count == 1 ? " pair" : " pairs") +
-         "; every contact within " + short_number(info.contact_max) +
-         (info.minimal != 0 ? ", the least possible (proven)"
-                            : " (the least possible is more than " + short_number(info.lower) +
-                                  ": a limit stopped the proof)") +
-         "; bound " + short_number(info.bound) + "\n";
+         ", deepest contact " + short_number(info.contact_max) + " (bound " +
+         short_number(info.bound) + ")\n";
+  out += "every contact can be kept within " + short_number(info.least_contact_max) +
+         (info.minimal != 0
+              ? ", and no less (proven to " + short_number(info.resolution) + ")\n"
+              : "; no less is not proven (a limit was hit), only more than " +
+                    short_number(info.lower) + "\n");
   for (int32_t p = 0; p < info.pair_count; ++p) {
     int32_t a = -1, b = -1, step = -1, contacts = 0, features = 0;
     double amount = 0.0;
@@ -838,7 +840,7 @@ CLI::App* setup_check(CLI::App& app, CheckCommandOptions& options) {
       ->type_name("N");
   cmd->add_option("--max-overlap", options.max_overlap,
                   "overlap: the largest overlap (penetration depth, file units) a pair may be "
-                  "given (default: 1% of the assembly's largest extent)")
+                  "given (default: 5% of the assembly's largest extent)")
       ->check(kFiniteNonNegative)
       ->type_name("X");
   cmd->add_option("--pair-tolerance", options.pair_tolerance,

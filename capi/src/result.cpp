@@ -671,8 +671,10 @@ int32_t tsep_result_overlap(tsep_overlap_info* out, const tsep_result* result) {
       info.total = o->total;
       info.max = o->max;
       info.contact_max = o->contact_max;
+      info.least_contact_max = o->least_contact_max;
       info.bound = o->bound;
       info.lower = o->lower;
+      info.resolution = o->resolution;
       info.minimal = o->minimal ? 1 : 0;
       info.pair_count = size32(o->pairs.size(), kFn);
       info.searches = o->searches;

@@ -391,7 +391,7 @@ typedef struct tsep_query_options {
    * step): past it the answer is undecided, reason "memory_limit". Added in 0.3. */
   int64_t max_memory;
   /* overlap: the largest overlap (a penetration depth, in the assembly's units) a pair may be
-   * given; < 0 (default -1): 1 % of the largest extent of the assembly's bounding box; finite.
+   * given; < 0 (default -1): 5 % of the largest extent of the assembly's bounding box; finite.
    * Added in 0.3. */
   double max_overlap;
 } tsep_query_options;
@@ -554,10 +554,14 @@ typedef struct tsep_overlap_info {
   int32_t found;      /* 1: a plan within the bound was found (total and max are its) */
   double total;       /* sum of the pairs' amounts */
   double max;         /* the largest pair amount */
-  double contact_max; /* the deepest contact: the smallest possible when minimal is 1 */
+  double contact_max; /* the deepest contact of the plan */
+  double least_contact_max; /* the least depth every contact can be kept within (another plan
+                             * may need less in all by going deeper at one contact) */
   double bound;       /* the largest contact depth allowed */
   double lower;       /* proven: no plan keeps every contact within it */
-  int32_t minimal;    /* 1: lower is the double just below contact_max */
+  double resolution;  /* the depths searched are multiples of it (2^-30 of the bound's order) */
+  int32_t minimal;    /* 1: the least possible depth is in (lower, least_contact_max], lower
+                       * being least_contact_max rounded up to the resolution less one step */
   int32_t pair_count; /* pairs that overlap beyond their tolerance */
   int64_t searches;   /* sequence searches run */
 } tsep_overlap_info;

@@ -134,7 +134,7 @@ struct QueryOptions {
   // they exceed the bound (docs/sequence.md).
   int max_groups = 0;
   // overlap: the largest overlap (penetration depth, in the assembly's units) any pair may be
-  // given; < 0: 1 % of the largest extent of the assembly's bounding box (docs/overlap.md).
+  // given; < 0: 5 % of the largest extent of the assembly's bounding box (docs/overlap.md).
   double max_overlap = -1.0;
   bool branch_and_bound = true;  // oneshot: false = test every cell of the disjunctive normal
                                  // form (the naive approach, for benchmarks only)
@@ -204,12 +204,15 @@ struct OverlapSummary {
   bool found = false;  // a plan within the bound was found (else the sums are 0)
   double total = 0.0;  // sum of the pairs' amounts
   double max = 0.0;    // the largest pair amount
-  // The deepest contact of the plan: the smallest depth every contact can be kept within when
-  // `minimal` (a search with the double below it finds no plan).
-  double contact_max = 0.0;
-  // Proven: no plan keeps every contact within `lower` (a search found none); minimal when
-  // `lower` is the double just below contact_max.
+  double contact_max = 0.0;  // the deepest contact of the plan
+  // The least depth every contact can be kept within (the plan may go deeper at one contact to
+  // need less in all): a plan within it was found, and none within `lower` (a search proves
+  // it). The depths searched are multiples of `resolution` (2^-30 of the bound's binary order);
+  // minimal when lower is least_contact_max rounded up to that grid less one step: the least
+  // possible depth is then in (lower, least_contact_max].
+  double least_contact_max = 0.0;
   double lower = 0.0;
+  double resolution = 0.0;
   bool minimal = false;
   long searches = 0;  // sequence searches run
   std::vector<PairOverlap> pairs;

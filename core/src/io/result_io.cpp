@@ -152,9 +152,11 @@ ojson overlap_json(const Assembly& assembly, const OverlapSummary& o) {
   }
   j["pairs"] = std::move(pairs);
   j["contact_max"] = o.found ? ojson(o.contact_max) : ojson(nullptr);
+  j["least_contact_max"] = o.found ? ojson(o.least_contact_max) : ojson(nullptr);
   j["bound"] = o.bound;
   j["minimal"] = o.minimal;
   j["lower"] = o.lower;
+  j["resolution"] = o.resolution;
   j["searches"] = o.searches;
   return j;
 }

@@ -895,7 +895,51 @@ class Search {
   // exactly the plan that is verified). `prev` is the waypoint before it.
   // nullopt when no such point is found (e.g. the door is a single non-dyadic point) or the door
   // is empty.
-  std::optional<QVector> door_point(const Tuple& a, const Tuple& b, const QVector& prev) {
+  // The waypoints through the door from D-node a into D-node b, starting from `prev` (a point
+  // of a's cell): one grid point of the door, or when there is none, one or two grid points just
+  // past it (checked with the geometry's exact segment test). nullopt when none is found.
+  std::optional<std::vector<QVector>> door_points(const Tuple& a, const Tuple& b,
+                                                  const QVector& prev) {
+    std::vector<QVector> vertices;
+    if (auto d = door_point(a, b, prev, &vertices)) return std::vector<QVector>{std::move(*d)};
+    if (!p_.segment_free || vertices.empty()) return std::nullopt;
+    // A lower-dimensional door off the grid (a facet between two cells at a non-dyadic offset,
+    // as a tolerance or an overlap bound puts it): from a grid point of a's cell just before the
+    // door's relative interior (the mean of its vertices found) to a grid point of b's cell just
+    // past it.
+    QVector mid(dimension_, Q(0));
+    for (const QVector& v : vertices) {
+      for (int c = 0; c < dimension_; ++c) mid[c] += v[c];
+    }
+    for (Q& x : mid) x /= Q(static_cast<long>(vertices.size()));
+    ExactCell here, next;
+    here.dimension = next.dimension = dimension_;
+    here.rows = rows_of(a);
+    next.rows = rows_of(b);
+    res_.stats.lp_solves += 2;
+    const auto centre_a = double_point(here, mid);
+    const auto centre_b = double_point(next, mid);
+    if (!centre_a || !centre_b) return std::nullopt;
+    for (int e : {30, 24, 16, 10, 4}) {
+      const Q lambda = Q(1) / Q(mpz_class(1) << e);
+      QVector pa(dimension_), pb(dimension_);
+      for (int v = 0; v < dimension_; ++v) {
+        pa[v] = mid[v] + lambda * ((*centre_a)[v] - mid[v]);
+        pb[v] = mid[v] + lambda * ((*centre_b)[v] - mid[v]);
+      }
+      for (int g : {40, 32, 24}) {
+        QVector qa = snap_to_grid(pa, g), qb = snap_to_grid(pb, g);
+        if (on_grid(qa) && on_grid(qb) && in_cell(here, qa) && in_cell(next, qb) &&
+            p_.segment_free(prev, qa) && p_.segment_free(qa, qb)) {
+          return std::vector<QVector>{std::move(qa), std::move(qb)};
+        }
+      }
+    }
+    return std::nullopt;
+  }
+
+  std::optional<QVector> door_point(const Tuple& a, const Tuple& b, const QVector& prev,
+                                    std::vector<QVector>* vertices) {
     LinearProgram lp = cell_lp(a);
     const std::vector<ExactCellRow> rows_b = rows_of(b);
     for (const ExactCellRow& r : rows_b) lp.add_row_q(r.entries, sense_of(r.type), r.b);
@@ -924,6 +968,7 @@ class Search {
       const LpStatus st = lp.confirm_feasible(lp.solve(), w);
       if (st != LpStatus::kOptimal || !w) continue;
       if (all_doubles(*w) && on_grid(*w)) return *w;
+      if (vertices != nullptr) vertices->push_back(*w);
       if (!exact) exact = std::move(*w);
     }
     if (!exact) {
@@ -931,6 +976,7 @@ class Search {
       if (lp.solve_exact() == LpStatus::kOptimal) exact = lp.exact_witness();
     }
     if (!exact) return std::nullopt;
+    if (vertices != nullptr && vertices->empty()) vertices->push_back(*exact);
     // No vertex was on the grid. First the most interior grid point of the door cell itself.
     ExactCell door;
     door.dimension = dimension_;
@@ -985,18 +1031,18 @@ class Search {
     std::vector<QVector> wp(1, QVector(dimension_, Q(0)));
     bool ok = true;
     for (std::size_t a = 1; a < path.size() && ok; ++a) {
-      auto d = door_point(nodes_[path[a - 1]].tuple, nodes_[path[a]].tuple, wp.back());
+      auto d = door_points(nodes_[path[a - 1]].tuple, nodes_[path[a]].tuple, wp.back());
       if (d) {
-        wp.push_back(std::move(*d));
+        for (QVector& x : *d) wp.push_back(std::move(x));
       } else {
         ok = false;
       }
     }
     if (!ok) {
       std::vector<int> from(nodes_.size(), -2);
-      std::vector<QVector> at(nodes_.size());
+      std::vector<std::vector<QVector>> at(nodes_.size());  // the waypoints into each D-node
       from[0] = -1;
-      at[0] = QVector(dimension_, Q(0));
+      at[0] = {QVector(dimension_, Q(0))};
       std::deque<int> queue{0};
       while (!queue.empty() && from[id] == -2) {
         if (over_limit()) return false;
@@ -1004,7 +1050,7 @@ class Search {
         queue.pop_front();
         for (int v : edges_[u]) {
           if (from[v] != -2) continue;
-          auto d = door_point(nodes_[u].tuple, nodes_[v].tuple, at[u]);
+          auto d = door_points(nodes_[u].tuple, nodes_[v].tuple, at[u].back());
           if (!d) continue;
           from[v] = u;
           at[v] = std::move(*d);
@@ -1017,7 +1063,9 @@ class Search {
       for (int v = id; v >= 0; v = from[v]) path.push_back(v);
       std::reverse(path.begin(), path.end());
       wp.clear();
-      for (int v : path) wp.push_back(at[v]);
+      for (int v : path) {
+        for (const QVector& x : at[v]) wp.push_back(x);
+      }
     }
     res_.waypoints = std::move(wp);
     res_.status = DgraphResult::Status::kSeparable;

@@ -63,16 +63,11 @@ std::vector<Segment> pair_segments(const std::vector<std::vector<QVector>>& pos,
   return out;
 }
 
-// Doubles >= 0 in order: their bit patterns.
-std::uint64_t bits(double x) { return std::bit_cast<std::uint64_t>(x); }
-double from_bits(std::uint64_t b) { return std::bit_cast<double>(b); }
-
-// A double strictly between lo and hi (0 <= lo < hi, not adjacent): halving while lo is 0 and
-// hi is not tiny against the bound, else the middle of the bit patterns (so at most 64 steps).
-double between(double lo, double hi, double bound) {
-  if (lo == 0.0 && hi > bound * 0x1p-30) return hi / 2;
-  return from_bits(bits(lo) + (bits(hi) - bits(lo)) / 2);
-}
+// The grid of the overlap bound: the depths tried are multiples of 2^(e - 30) for the bound's
+// binary exponent e. Near the smallest depth that separates, door cells are as thin as the
+// distance to it; on the grid they are either at least one grid step wide or lower-dimensional
+// at grid offsets, where the search finds waypoints representable in doubles.
+double overlap_unit(double bound) { return std::ldexp(1.0, std::ilogb(bound) - 30); }
 
 // Where and how deep a pair is in the plan: the step and its parameter.
 struct Deepest {
@@ -154,7 +149,17 @@ PairNeed pair_need(const std::vector<std::vector<Row>>& pieces, const std::vecto
       }
       const MaxMin m = max_min_on_unit(lines);
       if (m.value > out.need) out.need = m.value;
-      if (m.value > out.deepest.depth) out.deepest = {m.value, seg.step, m.tau};
+      if (m.value > out.deepest.depth) {
+        // The middle of the stretch where it is deepest (the walk from the other end finds its
+        // last point): there the facets that hold it are the ones it presses against, not the
+        // ones it is still entering at the stretch's start.
+        for (auto& [alpha, beta] : lines) {
+          alpha += beta;
+          beta = -beta;
+        }
+        const MaxMin back = max_min_on_unit(lines);
+        out.deepest = {m.value, seg.step, (m.tau + (1 - back.tau)) / 2};
+      }
     }
   }
   if (!(out.need > own)) return out;
@@ -608,50 +613,68 @@ QueryResult overlap_query(const Assembly& a, const typename Geo::Scene& base,
   }
   if (first.verdict == Verdict::kUndecided) return finish(first);
 
-  // Upwards from a small fraction of the bound, doubling (searches with little overlap are
-  // small), then the bound itself; then halving the bracket down to adjacent doubles.
-  double lo = 0.0, hi = 0.0;
+  // Depths are multiples i * unit of the grid (overlap_unit), up to the bound rounded down
+  // to it. Upwards from 2^18 units (about 2^-12 of the bound), doubling (searches with little
+  // overlap are small), then the bound itself; then halving the bracket (lo, hi] of grid
+  // indices down to adjacent ones.
+  const double unit = bound > 0.0 ? overlap_unit(bound) : 0.0;
+  const std::int64_t top = bound > 0.0 ? static_cast<std::int64_t>(std::floor(bound / unit)) : 0;
+  summary.resolution = unit;
+  std::int64_t lo = 0, hi = 0;
   std::optional<QueryResult> best;
   std::vector<std::optional<PairNeed>> best_needs;
   std::string stop_reason;
-  auto take = [&](QueryResult r) {
+  // The grid index of the smallest grid depth with which a plan of these needs stays valid.
+  auto index_of = [&](const std::vector<std::optional<PairNeed>>& nd) {
+    const Q u = to_rational(unit);
+    std::int64_t m = 0;
+    for (std::size_t p = 0; p < nd.size(); ++p) {
+      if (!nd[p] || !(nd[p]->need > to_rational(own[p]))) continue;
+      const Q steps = nd[p]->need / u;
+      mpz_class c;
+      mpz_cdiv_q(c.get_mpz_t(), steps.get_num_mpz_t(), steps.get_den_mpz_t());
+      m = std::max<std::int64_t>(m, c.get_si());
+    }
+    return m;
+  };
+  auto take = [&](QueryResult r, std::int64_t at) {
     best_needs = needs(r);
-    hi = largest(best_needs);
+    hi = std::min(at, index_of(best_needs));
     best = std::move(r);
   };
-  for (double eps = bound * 0x1p-12; bound > 0.0; eps = std::min(2 * eps, bound)) {
-    QueryResult r = decide(eps, tol);
+  for (std::int64_t i = std::min<std::int64_t>(top, std::int64_t{1} << 18); top > 0;
+       i = std::min(2 * i, top)) {
+    QueryResult r = decide(static_cast<double>(i) * unit, tol);
     if (r.verdict == Verdict::kSeparable) {
-      take(std::move(r));
-      hi = std::min(hi, eps);
+      take(std::move(r), i);
       break;
     }
     if (r.verdict == Verdict::kUndecided) {
       stop_reason = r.reason;
       break;
     }
-    lo = eps;
-    if (eps >= bound) break;
+    lo = i;
+    if (i >= top) break;
   }
   if (!best) {
     // None within the bound (proven when the last search reached it) or a limit.
-    summary.lower = lo;
+    summary.lower = static_cast<double>(lo) * unit;
     QueryResult out;
     out.verdict = stop_reason.empty() ? Verdict::kNotSeparable : Verdict::kUndecided;
     out.reason = stop_reason;
     return finish(out);
   }
-  while (std::nextafter(lo, HUGE_VAL) < hi) {
-    const double mid = between(lo, hi, bound);
-    QueryResult r = decide(mid, tol);
+  while (hi - lo > 1) {
+    const std::int64_t mid = lo + (hi - lo) / 2;
+    QueryResult r = decide(static_cast<double>(mid) * unit, tol);
     if (r.verdict == Verdict::kUndecided) break;  // the plan stands, its minimality is open
     if (r.verdict == Verdict::kNotSeparable) {
       lo = mid;
       continue;
     }
-    take(std::move(r));
-    hi = std::min(hi, mid);
+    take(std::move(r), mid);
   }
+  const double hi_depth = static_cast<double>(hi) * unit;
 
   // Fewer pairs: the search may use the overlap on every allowed pair, and a plan found by
   // depth-first search uses it where it need not. Each pair the plan overlaps is tried without
@@ -679,7 +702,7 @@ QueryResult overlap_query(const Assembly& a, const typename Geo::Scene& base,
       if (kept[p] || !relax[p]) continue;
       std::vector<char> without = relax;
       without[p] = 0;
-      QueryResult r = decide_among(without, hi, tol);
+      QueryResult r = decide_among(without, hi_depth, tol);
       if (r.verdict == Verdict::kUndecided) break;
       if (r.verdict == Verdict::kNotSeparable) {
         kept[p] = 1;
@@ -692,6 +715,76 @@ QueryResult overlap_query(const Assembly& a, const typename Geo::Scene& base,
       order.erase(std::remove_if(order.begin(), order.end(),
                                  [&](const auto& e) { return kept[e.second] != 0; }),
                   order.end());
+    }
+  }
+
+  const double least = largest(best_needs);  // the proven least deepest contact (to the grid)
+
+  // The smallest total: the plan above keeps the deepest contact least, spreading the overlap
+  // over as many contacts as that takes (a bolt between two walls of a notch too narrow by d
+  // enters both by d / 2, and something else may have to give way for it). One pair alone,
+  // with as much depth as it needs, can need less in all (the bolt against one wall, by d).
+  // Each overlapping pair (at most 4, the deepest first) is searched alone, bisected as above;
+  // the plan with the smallest sum of contact depths is the answer.
+  auto total_of = [&](const std::vector<std::optional<PairNeed>>& nd) {
+    Q sum = 0;
+    for (const auto& x : nd) {
+      if (!x) continue;
+      for (const Contact& c : x->contacts) sum += c.depth;
+    }
+    return sum;
+  };
+  {
+    std::vector<std::pair<Q, std::size_t>> alone;
+    for (std::size_t p = 0; p < best_needs.size(); ++p) {
+      if (best_needs[p] && !best_needs[p]->contacts.empty()) {
+        alone.emplace_back(-best_needs[p]->need, p);
+      }
+    }
+    std::sort(alone.begin(), alone.end());
+    if (alone.size() > 4) alone.resize(4);
+    Q best_total = total_of(best_needs);
+    bool limited = false;
+    for (const auto& [neg, p] : alone) {
+      if (limited || alone.size() < 2) break;
+      std::vector<char> only(own.size(), 0);
+      only[p] = 1;
+      std::int64_t a = hi - 1, b = -1;  // hi - 1 fails with every pair: alone it fails too
+      std::optional<QueryResult> plan;
+      for (std::int64_t i = std::min(top, 2 * hi); b < 0; i = std::min(2 * i, top)) {
+        QueryResult r = decide_among(only, static_cast<double>(i) * unit, tol);
+        if (r.verdict == Verdict::kUndecided) {
+          limited = true;
+          break;
+        }
+        if (r.verdict == Verdict::kSeparable) {
+          b = i;
+          plan = std::move(r);
+        } else {
+          a = i;
+          if (i >= top) break;
+        }
+      }
+      while (!limited && plan && b - a > 1) {
+        const std::int64_t m = a + (b - a) / 2;
+        QueryResult r = decide_among(only, static_cast<double>(m) * unit, tol);
+        if (r.verdict == Verdict::kUndecided) {
+          limited = true;
+        } else if (r.verdict == Verdict::kNotSeparable) {
+          a = m;
+        } else {
+          b = m;
+          plan = std::move(r);
+        }
+      }
+      if (!plan) continue;
+      std::vector<std::optional<PairNeed>> nd = needs(*plan);
+      const Q t = total_of(nd);
+      if (t < best_total) {
+        best_total = t;
+        best_needs = std::move(nd);
+        best = std::move(*plan);
+      }
     }
   }
 
@@ -716,9 +809,10 @@ QueryResult overlap_query(const Assembly& a, const typename Geo::Scene& base,
     }
   }
   summary.found = true;
-  summary.lower = lo;
+  summary.lower = static_cast<double>(lo) * unit;
   summary.contact_max = largest(best_needs);
-  summary.minimal = std::nextafter(lo, HUGE_VAL) >= summary.contact_max;
+  summary.least_contact_max = least;
+  summary.minimal = hi - lo <= 1;
   const auto pos = plan_positions(out.plan, k, Geo::kDim);
   for (int i = 0, p = 0; i < k; ++i) {
     for (int j = i + 1; j < k; ++j, ++p) {
@@ -821,7 +915,7 @@ double default_max_overlap(const Assembly& a) {
   for (int d = 0; d < 3; ++d) {
     if (hi[d] >= lo[d]) extent = std::max(extent, hi[d] - lo[d]);
   }
-  return extent > 0.0 && std::isfinite(extent) ? extent / 100 : 1.0;
+  return extent > 0.0 && std::isfinite(extent) ? extent / 20 : 1.0;
 }
 
 QueryResult overlap_2d(const Assembly& a, const Scene2& scene, const QueryOptions& options) {

@@ -23,7 +23,7 @@ namespace tsep::detail {
 QueryResult overlap_2d(const Assembly& assembly, const Scene2& scene, const QueryOptions& options);
 QueryResult overlap_3d(const Assembly& assembly, const Scene3& scene, const QueryOptions& options);
 
-// The default bound of QueryOptions::max_overlap: 1 % of the largest extent of the assembly's
+// The default bound of QueryOptions::max_overlap: 5 % of the largest extent of the assembly's
 // bounding box (1 when it has no extent).
 double default_max_overlap(const Assembly& assembly);
 
