@@ -1460,21 +1460,11 @@ TEST(AssemblyQuery, OverlapIsBadInputNamingBothParts) {
   EXPECT_NE(with_assembly, nullptr);
 }
 
-TEST(AssemblyQuery, OverlapQueryIsUnsupportedYet) {
-  // Since 0.2 only overlap is refused; disassemble and expand run (AssemblyDisassemble.*,
-  // AssemblyExpand.*).
+TEST(AssemblyQuery, NullOptionsAreTheDefaultQuery) {
   ContextPtr context = make_context();
   AssemblyPtr a = block_on_table(context.get());
-  tsep_query_options o = query_options(TSEP_QUERY_OVERLAP);
-  tsep_result* r = reinterpret_cast<tsep_result*>(context.get());
-  EXPECT_EQ(tsep_assembly_check(&r, a.get(), &o), TSEP_ERROR_UNSUPPORTED);
-  EXPECT_EQ(r, nullptr);
-  // The message tells what is available instead.
-  const std::string m = tsep_last_error_message();
-  for (const char* q : {"single", "oneshot", "sequence", "disassemble", "expand"}) {
-    EXPECT_NE(m.find(q), std::string::npos) << q << " in " << m;
-  }
-  // NULL options are the defaults, whose query (disassemble) is available now.
+  tsep_result* r = nullptr;
+  // NULL options are the defaults, whose query is disassemble.
   ASSERT_EQ(tsep_assembly_check(&r, a.get(), nullptr), TSEP_OK) << tsep_last_error_message();
   QueryResultPtr by_default(r);
   EXPECT_EQ(int_of(tsep_result_query, r), TSEP_QUERY_DISASSEMBLE);
@@ -1482,7 +1472,133 @@ TEST(AssemblyQuery, OverlapQueryIsUnsupportedYet) {
   EXPECT_EQ(int_of(tsep_result_node_count, r), 3);  // the root and two single parts
 }
 
-TEST(AssemblyQuery, ThreeDimensionalBoxesAnswerEveryQueryButOverlap) {
+// The peg and cover of examples/2d/gen_overlap.py, the peg 1/4 too long for the gap.
+AssemblyPtr peg_and_cover(tsep_context* context) {
+  AssemblyPtr a = make_assembly(context, 2);
+  const double frame[12] = {-10, -5, -1, 0, 1, -5, 10, 0, -1, -5, 1, -2};
+  const double cover[4] = {-6, 2.75, 6, 4};
+  const double plate[8] = {-4, 0, 4, 1, -1, -2, 1, 0};
+  EXPECT_EQ(tsep_assembly_add_boxes_part(a.get(), "frame", 1, 3, frame), TSEP_OK);
+  EXPECT_EQ(tsep_assembly_add_boxes_part(a.get(), "cover", 1, 1, cover), TSEP_OK);
+  EXPECT_EQ(tsep_assembly_add_boxes_part(a.get(), "P", 0, 2, plate), TSEP_OK);
+  return a;
+}
+
+tsep_overlap_info overlap_of(const tsep_result* r) {
+  tsep_overlap_info info{};
+  info.struct_size = sizeof info;
+  EXPECT_EQ(tsep_result_overlap(&info, r), TSEP_OK) << tsep_last_error_message();
+  return info;
+}
+
+TEST(AssemblyOverlap, PegTooLongByAQuarter) {
+  ContextPtr context = make_context();
+  AssemblyPtr a = peg_and_cover(context.get());
+  tsep_query_options o = query_options(TSEP_QUERY_OVERLAP);
+  EXPECT_EQ(o.max_overlap, -1.0);  // the default bound
+  QueryResultPtr r = run_query(a.get(), o);
+  ASSERT_NE(r, nullptr);
+  EXPECT_EQ(int_of(tsep_result_verdict, r.get()), TSEP_VERDICT_NOT_SEPARABLE);
+  EXPECT_EQ(int_of(tsep_result_verified, r.get()), 1);
+  EXPECT_GE(int_of(tsep_result_step_count, r.get()), 2);
+  const tsep_overlap_info info = overlap_of(r.get());
+  EXPECT_EQ(info.available, 1);
+  EXPECT_EQ(info.found, 1);
+  EXPECT_EQ(info.minimal, 1);
+  EXPECT_EQ(info.total, 0.25);
+  EXPECT_EQ(info.least_contact_max, 0.125);
+  EXPECT_EQ(info.contact_max, 0.125);
+  EXPECT_EQ(info.bound, 1.0);  // 5 % of the extent 20
+  EXPECT_LT(info.lower, 0.125);
+  EXPECT_GE(info.lower, 0.125 - info.resolution);
+  EXPECT_GT(info.searches, 2);
+  ASSERT_EQ(info.pair_count, 2);
+  double sum = 0.0;
+  for (int32_t p = 0; p < info.pair_count; ++p) {
+    int32_t i = -1, j = -1, step = -1, contacts = 0, features = 0;
+    double amount = 0.0;
+    ASSERT_EQ(tsep_result_overlap_pair(&i, &j, &amount, &step, &contacts, &features, r.get(), p),
+              TSEP_OK);
+    EXPECT_EQ(j, 2);  // frame / P and cover / P
+    EXPECT_EQ(i, p);
+    EXPECT_EQ(amount, 0.125);
+    ASSERT_EQ(contacts, 1);
+    double depth = 0.0, dir[3] = {9, 9, 9};
+    int32_t at = -1;
+    ASSERT_EQ(tsep_result_overlap_contact(&depth, &at, dir, 2, r.get(), p, 0), TSEP_OK);
+    EXPECT_EQ(depth, 0.125);
+    // x = p_frame - p_P (p_cover - p_P): P backs out of the floor upwards, of the cover down.
+    EXPECT_EQ(dir[0], 0.0);
+    EXPECT_EQ(dir[1], p == 0 ? -1.0 : 1.0);
+    EXPECT_EQ(dir[2], 9.0);  // only the dimension's entries are written
+    EXPECT_INVALID(tsep_result_overlap_contact(&depth, &at, dir, 1, r.get(), p, 0));
+    EXPECT_INVALID(tsep_result_overlap_contact(&depth, &at, dir, 2, r.get(), p, 1));
+    ASSERT_GT(features, 0);
+    for (int32_t f = 0; f < features; ++f) {
+      int32_t part = -1, kind = -1, index = -1;
+      ASSERT_EQ(tsep_result_overlap_feature(&part, &kind, &index, r.get(), p, f), TSEP_OK);
+      EXPECT_TRUE(part == i || part == j);
+      EXPECT_EQ(kind, TSEP_FEATURE_EDGE);
+      EXPECT_GE(index, 0);
+    }
+    sum += amount;
+  }
+  EXPECT_EQ(sum, info.total);
+  int32_t i = 0, j = 0, step = 0, contacts = 0, features = 0;
+  double amount = 0.0;
+  EXPECT_INVALID(
+      tsep_result_overlap_pair(&i, &j, &amount, &step, &contacts, &features, r.get(), 2));
+  // A bound below what it needs: not separable within it, no plan.
+  o.max_overlap = 0.1;
+  QueryResultPtr small = run_query(a.get(), o);
+  EXPECT_EQ(int_of(tsep_result_verdict, small.get()), TSEP_VERDICT_NOT_SEPARABLE);
+  EXPECT_EQ(int_of(tsep_result_step_count, small.get()), 0);
+  const tsep_overlap_info none = overlap_of(small.get());
+  EXPECT_EQ(none.found, 0);
+  EXPECT_EQ(none.pair_count, 0);
+  EXPECT_EQ(none.bound, 0.1);
+  o.max_overlap = std::numeric_limits<double>::infinity();
+  tsep_result* bad = nullptr;
+  EXPECT_INVALID(tsep_assembly_check(&bad, a.get(), &o));
+  // Other queries have no overlap answer.
+  QueryResultPtr seq = run_query(a.get(), query_options(TSEP_QUERY_SEQUENCE));
+  EXPECT_EQ(overlap_of(seq.get()).available, 0);
+  EXPECT_INVALID(
+      tsep_result_overlap_pair(&i, &j, &amount, &step, &contacts, &features, seq.get(), 0));
+}
+
+TEST(AssemblyOverlap, PairRules) {
+  ContextPtr context = make_context();
+  AssemblyPtr a = peg_and_cover(context.get());
+  // The frame and P may not overlap: the cover gives way alone, by the whole 1/4.
+  ASSERT_EQ(tsep_assembly_set_pair_rule(a.get(), 2, 0, -1.0, 0), TSEP_OK);
+  QueryResultPtr r = run_query(a.get(), query_options(TSEP_QUERY_OVERLAP));
+  tsep_overlap_info info = overlap_of(r.get());
+  EXPECT_EQ(info.total, 0.25);
+  EXPECT_EQ(info.least_contact_max, 0.25);
+  ASSERT_EQ(info.pair_count, 1);
+  int32_t i = 0, j = 0, step = 0, contacts = 0, features = 0;
+  double amount = 0.0;
+  ASSERT_EQ(tsep_result_overlap_pair(&i, &j, &amount, &step, &contacts, &features, r.get(), 0),
+            TSEP_OK);
+  EXPECT_EQ(i, 1);
+  EXPECT_EQ(j, 2);
+  // A press fit of 1/4 between the cover and P: separable outright, no overlap needed (the
+  // rule replaces the one before for the same pair, in either order of the parts).
+  ASSERT_EQ(tsep_assembly_set_pair_rule(a.get(), 1, 2, 0.25, 1), TSEP_OK);
+  QueryResultPtr seq = run_query(a.get(), query_options(TSEP_QUERY_SEQUENCE));
+  EXPECT_EQ(int_of(tsep_result_verdict, seq.get()), TSEP_VERDICT_SEPARABLE);
+  ASSERT_EQ(tsep_assembly_set_pair_rule(a.get(), 2, 1, -1.0, 1), TSEP_OK);
+  seq = run_query(a.get(), query_options(TSEP_QUERY_SEQUENCE));
+  EXPECT_EQ(int_of(tsep_result_verdict, seq.get()), TSEP_VERDICT_NOT_SEPARABLE);
+  EXPECT_INVALID(tsep_assembly_set_pair_rule(a.get(), 1, 1, 0.0, 1));
+  EXPECT_INVALID(tsep_assembly_set_pair_rule(a.get(), 1, 3, 0.0, 1));
+  EXPECT_INVALID(tsep_assembly_set_pair_rule(a.get(), 0, 1, std::nan(""), 1));
+  EXPECT_INVALID(tsep_assembly_set_pair_rule(a.get(), 0, 1, 0.0, 2));
+  EXPECT_INVALID(tsep_assembly_set_pair_rule(nullptr, 0, 1, 0.0, 1));
+}
+
+TEST(AssemblyQuery, ThreeDimensionalBoxesAnswerEveryQuery) {
   ContextPtr context = make_context();
   AssemblyPtr a = make_assembly(context.get(), 3);
   const double table[6] = {0, 0, 0, 10, 10, 1};
@@ -1505,10 +1621,10 @@ TEST(AssemblyQuery, ThreeDimensionalBoxesAnswerEveryQueryButOverlap) {
     ASSERT_EQ(tsep_result_verdict(&verdict, result.get()), TSEP_OK);
     EXPECT_EQ(verdict, TSEP_VERDICT_SEPARABLE);  // the tower lifts off the table
   }
-  tsep_query_options o = query_options(TSEP_QUERY_OVERLAP);
-  tsep_result* r = nullptr;
-  EXPECT_EQ(tsep_assembly_check(&r, a.get(), &o), TSEP_ERROR_UNSUPPORTED);
-  EXPECT_EQ(r, nullptr);
+  // And overlap: nothing to overlap, separable.
+  QueryResultPtr r = run_query(a.get(), TSEP_QUERY_OVERLAP);
+  ASSERT_NE(r, nullptr);
+  EXPECT_EQ(int_of(tsep_result_verdict, r.get()), TSEP_VERDICT_SEPARABLE);
 }
 
 TEST(AssemblyBuild, NamesMustBeUniqueAndNonEmpty) {

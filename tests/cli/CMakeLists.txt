@@ -428,11 +428,12 @@ add_test(NAME cli.check.usage.default_query
 add_test(NAME cli.check.usage.query_expand
   COMMAND ${_driver} check_run ${_tsep} 0 separable "${_table}" --query expand)
 # Usage errors and what this version cannot answer yet: exit 64, one line on stderr.
-add_test(NAME cli.check.usage.query_overlap
-  COMMAND ${_driver} error ${_tsep} 64 "'overlap' is not available yet" check "${_table}"
-          --query overlap --json)
-add_test(NAME cli.check.usage.three_d
-  COMMAND ${_driver} error ${_tsep} 64 "3D" check "${_data}/assembly_3d.json" --query overlap)
+# The overlap query on assemblies that come apart without: separable, exit 0, 2D and 3D.
+add_test(NAME cli.check.overlap.separable
+  COMMAND ${_driver} check_run ${_tsep} 0 separable "${_table}" --query overlap)
+add_test(NAME cli.check.overlap.separable_3d
+  COMMAND ${_driver} check_run_3d ${_tsep} 0 separable "${_data}/assembly_3d.json"
+          --query overlap)
 add_test(NAME cli.check.three_d.single
   COMMAND ${_driver} check_run ${_tsep} 0 separable "${_data}/assembly_3d.json" --query single)
 add_test(NAME cli.check.three_d.oneshot
@@ -518,6 +519,11 @@ include(${PROJECT_SOURCE_DIR}/tests/tools/tools.cmake)
 add_test(NAME cli.determinism
   COMMAND "${Python3_EXECUTABLE}" -B "${CMAKE_CURRENT_SOURCE_DIR}/determinism_test.py" ${_tsep}
           "${PROJECT_SOURCE_DIR}" 2)
+# The overlap query on families with known answers, plans checked independently
+# (tests/cli/overlap_test.py).
+add_test(NAME cli.overlap
+  COMMAND "${Python3_EXECUTABLE}" -B "${CMAKE_CURRENT_SOURCE_DIR}/overlap_test.py" ${_tsep}
+          "${PROJECT_SOURCE_DIR}")
 # --max-memory on every kind of query, --time-limit on 1,000 parts (tests/cli/limits_test.py).
 add_test(NAME cli.limits
   COMMAND "${Python3_EXECUTABLE}" -B "${CMAKE_CURRENT_SOURCE_DIR}/limits_test.py" ${_tsep}

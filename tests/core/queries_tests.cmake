@@ -11,3 +11,4 @@ target_sources(tsep_core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/sequence_3d_t
 target_sources(tsep_core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/oneshot_3d_test.cpp)
 target_sources(tsep_core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tolerance_3d_test.cpp)
 target_sources(tsep_core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/group_bound_test.cpp)
+target_sources(tsep_core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/overlap_test.cpp)
