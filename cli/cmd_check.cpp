@@ -138,8 +138,7 @@ int32_t resolve_part(const tsep_assembly* assembly, const std::string& name, con
 // --before A:B: the colon that splits the text into two part names of the file (names may hold
 // colons themselves; exactly one split must name two parts).
 std::pair<int32_t, int32_t> resolve_pair(const tsep_assembly* assembly, const std::string& text,
-                                         const std::string& file,
-                                         const char* option = "--before") {
+                                         const std::string& file, const char* option = "--before") {
   std::vector<std::pair<int32_t, int32_t>> found;
   for (std::size_t at = text.find(':'); at != std::string::npos; at = text.find(':', at + 1)) {
     int32_t a = -1, b = -1;
@@ -480,10 +479,9 @@ std::string overlap_report(const tsep_result* result, const std::vector<std::str
          ", deepest contact " + short_number(info.contact_max) + " (bound " +
          short_number(info.bound) + ")\n";
   out += "every contact can be kept within " + short_number(info.least_contact_max) +
-         (info.minimal != 0
-              ? ", and no less (proven to " + short_number(info.resolution) + ")\n"
-              : "; no less is not proven (a limit was hit), only more than " +
-                    short_number(info.lower) + "\n");
+         (info.minimal != 0 ? ", and no less (proven to " + short_number(info.resolution) + ")\n"
+                            : "; no less is not proven (a limit was hit), only more than " +
+                                  short_number(info.lower) + "\n");
   for (int32_t p = 0; p < info.pair_count; ++p) {
     int32_t a = -1, b = -1, step = -1, contacts = 0, features = 0;
     double amount = 0.0;

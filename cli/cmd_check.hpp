@@ -26,12 +26,12 @@ struct CheckCommandOptions {
   std::string svg;
   bool min_hands = false;
   bool no_reduction = false;
-  std::string order = "depth_first";     // sequence search: expansion order (docs/sequence.md)
-  std::string dnode_reduction = "auto";  // auto, none, triples
-  bool no_decouple = false;              // one search over all parts
-  bool no_grid_search = false;           // 3D integer boxes: the exact search only
-  int32_t max_groups = 0;                // moving groups per plan step; 0: no bound
-  double max_overlap = -1.0;             // overlap: the bound; < 0: the default
+  std::string order = "depth_first";        // sequence search: expansion order (docs/sequence.md)
+  std::string dnode_reduction = "auto";     // auto, none, triples
+  bool no_decouple = false;                 // one search over all parts
+  bool no_grid_search = false;              // 3D integer boxes: the exact search only
+  int32_t max_groups = 0;                   // moving groups per plan step; 0: no bound
+  double max_overlap = -1.0;                // overlap: the bound; < 0: the default
   std::vector<std::string> pair_tolerance;  // "A:B=T": the pair's own contact tolerance
   std::vector<std::string> no_overlap;      // "A:B": the overlap query keeps it within tolerance
   // BurrTools puzzles: the problem and its stored solution to read (docs/puzzles.md). "Given" is

@@ -345,8 +345,8 @@ int32_t tsep_assembly_set_tolerance(tsep_assembly* assembly, double tolerance) {
   });
 }
 
-int32_t tsep_assembly_set_pair_rule(tsep_assembly* assembly, int32_t a, int32_t b,
-                                    double tolerance, int32_t overlap) {
+int32_t tsep_assembly_set_pair_rule(tsep_assembly* assembly, int32_t a, int32_t b, double tolerance,
+                                    int32_t overlap) {
   return guard([&] {
     constexpr const char* kFn = "tsep_assembly_set_pair_rule";
     require(assembly != nullptr, kFn, "assembly is NULL");

@@ -193,7 +193,8 @@ QueryResult check_assembly(const Assembly& input, const QueryOptions& options) {
     }
     if (options.query == Query::kOverlap) {
       OverlapSummary none;
-      none.bound = options.max_overlap >= 0.0 ? options.max_overlap : detail::default_max_overlap(a);
+      none.bound =
+          options.max_overlap >= 0.0 ? options.max_overlap : detail::default_max_overlap(a);
       none.found = true;
       none.minimal = true;
       r.overlap = none;

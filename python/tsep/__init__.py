@@ -300,6 +300,15 @@ class Assembly(_Handle):
     def tolerance(self, value: float) -> None:
         _check(_native.lib().tsep_assembly_set_tolerance(self._h(), float(value)))
 
+    def set_pair_rule(self, a: Union[str, int], b: Union[str, int],
+                      tolerance: Optional[float] = None, overlap: bool = True) -> None:
+        """The tolerance model of a pair of parts (docs/overlap.md): its own contact tolerance
+        (a press fit; None: the assembly's), and whether the overlap query may let it overlap
+        beyond it. Replaces an earlier rule for the pair."""
+        _check(_native.lib().tsep_assembly_set_pair_rule(
+            self._h(), self.index(a), self.index(b),
+            -1.0 if tolerance is None else float(tolerance), int(bool(overlap))))
+
     def cad_info(self) -> dict:
         """STEP/BREP: deflection, tolerance, rigid_subassemblies, units, and the seconds of
         reading, tessellating and the overlap check."""
@@ -357,11 +366,12 @@ class Assembly(_Handle):
               min_hands: bool = False, order: str = "depth_first",
               dnode_reduction: str = "auto", max_groups: Optional[int] = None,
               decouple: bool = True, grid_search: bool = True, reduction: bool = True,
+              max_overlap: Optional[float] = None,
               progress: Optional[Callable[[Progress], object]] = None) -> "Result":
         """Checks the geometry and the initial placement and runs the query (CONTRACT.md
-        section 3): "disassemble" (default), "single", "oneshot", "sequence", "expand".
-        Options as the command's (docs/cli.md); max_memory in bytes of the process's resident
-        memory. `progress`, when given, is called about every
+        section 3): "disassemble" (default), "single", "oneshot", "sequence", "expand",
+        "overlap" (docs/overlap.md; max_overlap its bound). Options as the command's
+        (docs/cli.md); max_memory in bytes of the process's resident memory. `progress`, when given, is called about every
         0.2 s of a search with a Progress; a true return value cancels (the result is then
         undecided, reason "cancelled"). Raises BadInputError for invalid geometry or an
         overlapping placement."""
@@ -399,6 +409,8 @@ class Assembly(_Handle):
         opts.dnode_reduction = _native.DNODE_REDUCTIONS[dnode_reduction]
         if max_groups is not None:
             opts.max_groups = int(max_groups)
+        if max_overlap is not None:
+            opts.max_overlap = float(max_overlap)
         opts.decouple = int(bool(decouple))
         opts.grid_search = int(bool(grid_search))
         opts.reduction = int(bool(reduction))
@@ -456,6 +468,12 @@ class Result(_Handle):
     @property
     def parts(self) -> "list[str]":
         return self.document["parts"]
+
+    @property
+    def overlap(self) -> Optional[dict]:
+        """The overlap query's answer, the "overlap" object of the tsep-result document
+        (docs/overlap.md); None for other queries."""
+        return self.document["overlap"]
 
     @property
     def plan(self) -> "list[list[dict]]":

@@ -56,7 +56,7 @@ class QueryOptions(ctypes.Structure):
                 ("progress", PROGRESS_CALLBACK), ("progress_user_data", vp), ("order", i32),
                 ("dnode_reduction", i32), ("decouple", i32), ("difference_constraints", i32),
                 ("before_parts", P(i32)), ("before_count", i32), ("grid_search", i32),
-                ("max_groups", i32), ("max_memory", i64)]
+                ("max_groups", i32), ("max_memory", i64), ("max_overlap", dbl)]
 
 
 class LoadOptions(ctypes.Structure):
@@ -113,6 +113,7 @@ _FUNCTIONS = {
     "tsep_assembly_add_mesh_part": (i32, [vp, ctypes.c_char_p, i32, i32, P(dbl), i32, P(i32)]),
     "tsep_assembly_add_convex_part": (i32, [vp, ctypes.c_char_p, i32, i32, P(i32), P(dbl)]),
     "tsep_assembly_set_tolerance": (i32, [vp, dbl]),
+    "tsep_assembly_set_pair_rule": (i32, [vp, i32, i32, dbl, i32]),
     "tsep_assembly_dimension": (i32, [P(i32), vp]),
     "tsep_assembly_part_count": (i32, [P(i32), vp]),
     "tsep_assembly_part_name": (i32, [P(size_t), ctypes.c_char_p, size_t, vp, i32]),

@@ -96,12 +96,23 @@ static int check_block_on_table(tsep_context* context) {
       failed = 1;
     }
   }
-  options.query = TSEP_QUERY_OVERLAP; /* the one query not available yet */
+  options.query = TSEP_QUERY_OVERLAP; /* added in 0.3: nothing to overlap here */
   tsep_result_destroy(result);
   result = NULL;
-  if (assembly != NULL &&
-      tsep_assembly_check(&result, assembly, &options) != TSEP_ERROR_UNSUPPORTED) {
-    failed = 1;
+  if (assembly != NULL) {
+    tsep_overlap_info info;
+    int32_t verdict = -1;
+    info.struct_size = sizeof info;
+    if (tsep_assembly_check(&result, assembly, &options) != TSEP_OK ||
+        tsep_result_verdict(&verdict, result) != TSEP_OK ||
+        tsep_result_overlap(&info, result) != TSEP_OK) {
+      fprintf(stderr, "overlap call failed: %s\n", tsep_last_error_message());
+      failed = 1;
+    } else if (verdict != TSEP_VERDICT_SEPARABLE || info.available != 1 || info.found != 1 ||
+               info.pair_count != 0 || info.total != 0.0) {
+      fprintf(stderr, "wrong overlap answer: verdict %d\n", (int)verdict);
+      failed = 1;
+    }
   }
   tsep_result_destroy(result);
   result = NULL;

@@ -303,7 +303,7 @@ def check_plan(assembly_path, doc, extra_fixed=()):
     expect(doc["verified"] is True, "a separable plan that is not verified")
     expect(doc["reason"] is None, "a reason for a decided verdict")
     steps = doc["plan"]["steps"]
-    if doc["query"] in ("sequence", "expand"):
+    if doc["query"] in ("sequence", "expand", "overlap"):
         check_sequence_plan(names, held, doc)
         return
     expect(len(steps) == 1, f"{len(steps)} steps, single and oneshot plans have one")

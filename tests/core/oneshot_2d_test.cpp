@@ -251,11 +251,11 @@ TEST(Oneshot2d, TwoHandsNeeded) {
   EXPECT_EQ(r.velocities[2][1], 0.0);
 }
 
-TEST(Oneshot2d, OverlapIsRefusedDisassembleAndExpandRun) {
+TEST(Oneshot2d, OverlapDisassembleAndExpandRun) {
   Assembly a = make({box("table", 0, 0, 10, 1, true), box("block", 2, 1, 4, 3)});
-  EXPECT_THROW(run(a, Query::kOverlap), UnsupportedError);
-  // Disassemble and expand are available now (sequence search): the block lifts off.
-  for (const Query q : {Query::kDisassemble, Query::kExpand}) {
+  // Disassemble, expand and overlap are available now (sequence search): the block lifts off
+  // (overlap: without any, docs/overlap.md).
+  for (const Query q : {Query::kDisassemble, Query::kExpand, Query::kOverlap}) {
     const QueryResult r = run(a, q);
     EXPECT_EQ(r.verdict, Verdict::kSeparable);
     std::vector<std::array<mpq_class, 2>> pos(2, {mpq_class(0), mpq_class(0)});

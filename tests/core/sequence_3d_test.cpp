@@ -229,12 +229,18 @@ TEST(Sequence3d, OverlapsOfBoxPartsAreReportedAsFromThePairSpaces) {
   EXPECT_EQ(by_boxes, by_pairs);
 }
 
-TEST(Sequence3d, OverlapQueryIsRefusedClearlyAndAToleranceIsAccepted) {
+TEST(Sequence3d, OverlapQueryRunsAndAToleranceIsAccepted) {
   const Assembly a = parse(R"({"name": "table", "fixed": true, "boxes": [[0,0,0,10,10,1]]},
                               {"name": "block", "boxes": [[2,2,1,4,4,3]]})");
   QueryOptions o;
   o.query = Query::kOverlap;
-  EXPECT_THROW(check_assembly(a, o), UnsupportedError);
+  {
+    const QueryResult r = check_assembly(a, o);  // nothing to overlap (docs/overlap.md)
+    EXPECT_EQ(r.verdict, Verdict::kSeparable);
+    ASSERT_TRUE(r.overlap);
+    EXPECT_TRUE(r.overlap->pairs.empty());
+    EXPECT_EQ(check_plan(a, r), "");
+  }
   // A contact tolerance was refused before 3D pieces could be relaxed (tolerance_3d_test.cpp);
   // now the block leaves the table as without one.
   for (Query q : {Query::kSequence, Query::kSingle, Query::kOneshot}) {

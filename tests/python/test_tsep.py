@@ -350,5 +350,53 @@ class CadFiles(unittest.TestCase):
                              comparable(cli_document(path, "--query", "single")))
 
 
+class Overlap(unittest.TestCase):
+    """The overlap query and pair rules through the package (docs/overlap.md)."""
+
+    def peg_and_cover(self, ctx):
+        a = ctx.assembly(2)
+        a.add_boxes("frame", [(-10, -5, -1, 0), (1, -5, 10, 0), (-1, -5, 1, -2)], fixed=True)
+        a.add_boxes("cover", [(-6, 2.75, 6, 4)], fixed=True)
+        a.add_boxes("P", [(-4, 0, 4, 1), (-1, -2, 1, 0)])
+        return a
+
+    def test_peg_too_long(self):
+        with tsep.Context() as ctx, self.peg_and_cover(ctx) as a:
+            with a.check("overlap") as r:
+                self.assertEqual(r.verdict, "not_separable")
+                o = r.overlap
+                self.assertEqual((o["total"], o["least_contact_max"], o["minimal"]),
+                                 (0.25, 0.125, True))
+                self.assertEqual(sorted(tuple(p["parts"]) for p in o["pairs"]),
+                                 [("cover", "P"), ("frame", "P")])
+                self.assertTrue(r.plan)
+            with a.check("overlap", max_overlap=0.1) as r:
+                self.assertEqual(r.verdict, "not_separable")
+                self.assertIsNone(r.overlap["total"])
+                self.assertEqual(r.plan, [])
+            with a.check("sequence") as r:
+                self.assertIsNone(r.overlap)
+            # The frame may not give way: the cover takes all of it.
+            a.set_pair_rule("frame", "P", overlap=False)
+            with a.check("overlap") as r:
+                self.assertEqual(r.overlap["least_contact_max"], 0.25)
+                self.assertEqual([p["parts"] for p in r.overlap["pairs"]], [["cover", "P"]])
+            # A press fit between the cover and P frees it.
+            a.set_pair_rule("P", "cover", tolerance=0.25)
+            with a.check("sequence") as r:
+                self.assertEqual(r.verdict, "separable")
+            with self.assertRaises(tsep.InvalidArgumentError):
+                a.set_pair_rule("P", "P", tolerance=0.25)
+            with self.assertRaises(tsep.InvalidArgumentError):
+                a.check("overlap", max_overlap=float("inf"))
+
+    @unittest.skipUnless(CLI, "TSEP_CLI not set")
+    def test_same_as_command(self):
+        path = example("2d", "lock_bolt_narrow.json")
+        with tsep.Context() as ctx, ctx.load(path) as a, a.check("overlap") as r:
+            self.assertEqual(comparable(r.to_dict()),
+                             comparable(cli_document(path, "--query", "overlap")))
+
+
 if __name__ == "__main__":
     unittest.main()

@@ -71,6 +71,10 @@ EXPECT = {
     # bolt never moves, and the lock's placements are a bounded segment in a closed channel.
     "lock_bolt_3d_locked": {"single": NOT, "oneshot": NOT, "sequence": NOT, "disassemble": NOT,
                             "expand": NOT},
+    # The groove 1/4 narrower than the bolt: the bolt never drops in, nothing moves but the lock
+    # in its channel (the overlap query's example, tests/cli/overlap_test.py).
+    "lock_bolt_3d_narrow": {"single": NOT, "oneshot": NOT, "sequence": NOT, "disassemble": NOT,
+                            "expand": NOT},
     # The box leaves the cage by one translation (e.g. straight up through the open top), so
     # every query is separable, and with two parts disassemble is complete.
     "box_in_cage": {"single": SEP, "oneshot": SEP, "sequence": SEP, "disassemble": SEP,
@@ -113,6 +117,7 @@ EXPECT = {
 STUCK = {
     "lock_bolt_3d": [{"housing", "lock"}],
     "lock_bolt_3d_locked": [{"housing", "lock", "bolt"}],
+    "lock_bolt_3d_narrow": [{"housing", "lock", "bolt"}],
     "slanted_slot_locked": [{"base", "block"}],
     "desk2": [{"frame", "cabinet_L", "cabinet_R"}],
     "desk_secured": [{"container"} | {f"drawer_{s}{k}" for s in "LR" for k in range(1, 5)}],

@@ -551,14 +551,14 @@ TSEP_API int32_t tsep_result_axis_blockers(int32_t* count, int32_t* parts, int32
 typedef struct tsep_overlap_info {
   size_t struct_size; /* set by the caller to sizeof(tsep_overlap_info) */
   int32_t available;
-  int32_t found;      /* 1: a plan within the bound was found (total and max are its) */
-  double total;       /* sum of the pairs' amounts */
-  double max;         /* the largest pair amount */
-  double contact_max; /* the deepest contact of the plan */
+  int32_t found;            /* 1: a plan within the bound was found (total and max are its) */
+  double total;             /* sum of the pairs' amounts */
+  double max;               /* the largest pair amount */
+  double contact_max;       /* the deepest contact of the plan */
   double least_contact_max; /* the least depth every contact can be kept within (another plan
                              * may need less in all by going deeper at one contact) */
-  double bound;       /* the largest contact depth allowed */
-  double lower;       /* proven: no plan keeps every contact within it */
+  double bound;             /* the largest contact depth allowed */
+  double lower;             /* proven: no plan keeps every contact within it */
   double resolution;  /* the depths searched are multiples of it (2^-30 of the bound's order) */
   int32_t minimal;    /* 1: the least possible depth is in (lower, least_contact_max], lower
                        * being least_contact_max rounded up to the resolution less one step */

@@ -505,8 +505,7 @@ void parse_pair_rules(const json& pairs,
                       const std::unordered_map<std::string, std::size_t>& index_of,
                       Assembly& assembly) {
   if (!pairs.is_array()) {
-    throw BadInputError("\"pairs\" must be an array of pair rules (got " + brief_json(pairs) +
-                        ")");
+    throw BadInputError("\"pairs\" must be an array of pair rules (got " + brief_json(pairs) + ")");
   }
   for (std::size_t r = 0; r < pairs.size(); ++r) {
     const json& rule = pairs[r];
@@ -516,8 +515,8 @@ void parse_pair_rules(const json& pairs,
     }
     check_keys(rule, {"parts", "tolerance", "overlap"}, label);
     const json* names = member(rule, "parts");
-    if (names == nullptr || !names->is_array() || names->size() != 2 ||
-        !(*names)[0].is_string() || !(*names)[1].is_string()) {
+    if (names == nullptr || !names->is_array() || names->size() != 2 || !(*names)[0].is_string() ||
+        !(*names)[1].is_string()) {
       throw BadInputError(label + ": \"parts\" must be two part names (got " +
                           (names ? brief_json(*names) : std::string("nothing")) + ")");
     }
@@ -535,15 +534,14 @@ void parse_pair_rules(const json& pairs,
     if (const json* tol = member(rule, "tolerance")) {
       const double t = finite_number(*tol, label + ": \"tolerance\"");
       if (t < 0) {
-        throw BadInputError(label + ": \"tolerance\" must be >= 0 (got " + brief_json(*tol) +
-                            ")");
+        throw BadInputError(label + ": \"tolerance\" must be >= 0 (got " + brief_json(*tol) + ")");
       }
       pr.tolerance = t + 0.0;
     }
     if (const json* ov = member(rule, "overlap")) {
       if (!ov->is_boolean()) {
-        throw BadInputError(label + ": \"overlap\" must be true or false (got " +
-                            brief_json(*ov) + ")");
+        throw BadInputError(label + ": \"overlap\" must be true or false (got " + brief_json(*ov) +
+                            ")");
       }
       pr.overlap = ov->get<bool>();
     }

@@ -10,10 +10,10 @@
 #include <sstream>
 
 #include "limits.hpp"
-#include "pair_rules.hpp"
 #include "lp/linear_program.hpp"
 #include "oneshot/fewest_hands.hpp"
 #include "oneshot/scene_2d.hpp"
+#include "pair_rules.hpp"
 #include "plan/motion.hpp"
 #include "tsep/error.hpp"
 #include "unbounded/double_direction.hpp"

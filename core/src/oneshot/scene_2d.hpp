@@ -49,9 +49,9 @@ double apart_scale_2d(const Scene2& scene, const std::vector<QPoint2>& start,
 // Parts with equal velocities (exact), in part order; the resting group first.
 std::vector<std::vector<int>> groups_by_velocity(const std::vector<QPoint2>& velocities);
 
-// The pair spaces of every pair of sc.pieces (with sc.tolerance_of the pair), replacing sc.pairs; when no
-// part is fixed, the first one is held still (only relative motion matters).
-// `tick` (may be empty) is called before each pair and may throw (BuildStopped) to stop.
+// The pair spaces of every pair of sc.pieces (with sc.tolerance_of the pair), replacing sc.pairs;
+// when no part is fixed, the first one is held still (only relative motion matters). `tick` (may be
+// empty) is called before each pair and may throw (BuildStopped) to stop.
 void add_pair_spaces_2d(Scene2& sc, const std::function<void()>& tick = {});
 
 // Pieces and pair spaces of a normalized 2D assembly. The file's fixed parts and

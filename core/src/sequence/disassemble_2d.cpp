@@ -25,8 +25,8 @@ Scene2 group_scene_2d(const Scene2& root, const std::vector<char>& user_fixed,
     for (std::size_t a = 0; a < parts.size(); ++a) {
       for (std::size_t b = a + 1; b < parts.size(); ++b) {
         // Groups list their parts in root order.
-        sc.pair_tolerance.push_back(root.tolerance_of(std::min(parts[a], parts[b]),
-                                                      std::max(parts[a], parts[b])));
+        sc.pair_tolerance.push_back(
+            root.tolerance_of(std::min(parts[a], parts[b]), std::max(parts[a], parts[b])));
       }
     }
   }

@@ -357,7 +357,8 @@ void features_3d(const Part& part, const std::vector<ConvexPolyhedron3>& own, in
   auto moved = [&](const std::vector<Vec3>& pts) {
     std::vector<QVector> poly;
     for (const Vec3& p : pts) {
-      poly.push_back({to_rational(p.x) + at[0], to_rational(p.y) + at[1], to_rational(p.z) + at[2]});
+      poly.push_back(
+          {to_rational(p.x) + at[0], to_rational(p.y) + at[1], to_rational(p.z) + at[2]});
     }
     return poly;
   };

@@ -103,8 +103,8 @@ void ensure_pair_spaces_3d(const Scene3& sc) {
   sc.pairs.clear();
   for (int i = 0; i < sc.k; ++i) {
     for (int j = i + 1; j < sc.k; ++j) {
-      sc.pairs.push_back(
-          build_pair_space_3d(i, j, sc.pieces[i], sc.pieces[j], sc.tolerance_of(i, j), sc.build_tick));
+      sc.pairs.push_back(build_pair_space_3d(i, j, sc.pieces[i], sc.pieces[j],
+                                             sc.tolerance_of(i, j), sc.build_tick));
     }
   }
   sc.pairs_built = true;
