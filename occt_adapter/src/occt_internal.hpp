@@ -89,7 +89,10 @@ double choose_deflection(const std::vector<PartSource>& parts, double requested)
 void mesh_parts(const std::vector<PartSource>& parts, double deflection, double angular_deflection);
 // The triangles of an already meshed solid, in world mm: welded, closed, outward; BadInputError
 // "part NAME: ..." otherwise.
-Mesh3 solid_to_mesh(const TopoDS_Shape& solid, const std::string& part_name);
+// faces (when not null) receives the B-rep face of every triangle: 1 + its index in the
+// solid's TopExp_Explorer order over TopAbs_FACE.
+Mesh3 solid_to_mesh(const TopoDS_Shape& solid, const std::string& part_name,
+                    std::vector<int>* faces = nullptr);
 int count_faces(const TopoDS_Shape& shape);
 
 }  // namespace detail

@@ -458,13 +458,16 @@ CadModel read_cad_file(const std::string& path, const CadReadOptions& options) {
       // A rigid sub-assembly keeps one closed component per solid: welding across solids
       // would glue touching parts into a non-manifold surface.
       for (const TopoDS_Shape& s : part.solids) {
-        const Mesh3 mesh = detail::solid_to_mesh(s, part.name);
+        std::vector<int> faces;
+        const Mesh3 mesh = detail::solid_to_mesh(s, part.name, &faces);
         const int offset = static_cast<int>(solid.mesh.vertices.size());
         solid.mesh.vertices.insert(solid.mesh.vertices.end(), mesh.vertices.begin(),
                                    mesh.vertices.end());
         for (const auto& t : mesh.triangles) {
           solid.mesh.triangles.push_back({t[0] + offset, t[1] + offset, t[2] + offset});
         }
+        // Faces counted over the part: a later solid's after the earlier ones'.
+        for (const int f : faces) solid.triangle_faces.push_back(f + solid.faces);
         solid.faces += detail::count_faces(s);
       }
       model.solids.push_back(std::move(solid));

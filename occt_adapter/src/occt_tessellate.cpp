@@ -93,7 +93,7 @@ bool weld_by_topology(const TopoDS_Shape& solid, Mesh3& mesh, std::vector<int>& 
   TopTools_IndexedMapOfShape vertices, edges;  // IsSame: TShape and location
   std::vector<int> vertex_id;                  // per vertex index - 1
   std::vector<std::vector<int>> edge_ids;      // per edge index - 1: ids of the interior points
-  int face_number = 0;
+  int face_number = 1;                         // as face_triangles counts them
   for (TopExp_Explorer it(solid, TopAbs_FACE); it.More(); it.Next(), ++face_number) {
     const TopoDS_Face& face = TopoDS::Face(it.Current());
     TopLoc_Location location;
@@ -423,7 +423,8 @@ void mesh_parts(const std::vector<PartSource>& parts, double deflection,
   (void)mesher;
 }
 
-Mesh3 solid_to_mesh(const TopoDS_Shape& solid, const std::string& part_name) {
+Mesh3 solid_to_mesh(const TopoDS_Shape& solid, const std::string& part_name,
+                    std::vector<int>* faces) {
   Mesh3 mesh;
   std::vector<int> face_of;
   int open = -1;
@@ -440,14 +441,16 @@ Mesh3 solid_to_mesh(const TopoDS_Shape& solid, const std::string& part_name) {
     const double diagonal = diagonal_of(triangles);
     for (const double tolerance : {0.0, 1e-9 * diagonal}) {
       if (tolerance == 0.0 && diagonal == 0.0) break;
-      Mesh3 welded = weld(triangles, triangle_face, tolerance, face_of);
+      std::vector<int> welded_face_of;
+      Mesh3 welded = weld(triangles, triangle_face, tolerance, welded_face_of);
       int welded_open = open_edge_count(welded);
       if (welded_open != 0) {
-        split_segments_shared_by_faces(welded, face_of);
+        split_segments_shared_by_faces(welded, welded_face_of);
         welded_open = open_edge_count(welded);
       }
       if (open < 0 || welded_open < open) {
         mesh = std::move(welded);
+        face_of = std::move(welded_face_of);
         open = welded_open;
       }
       if (open == 0) break;
@@ -462,6 +465,7 @@ Mesh3 solid_to_mesh(const TopoDS_Shape& solid, const std::string& part_name) {
     throw BadInputError("part " + part_name +
                         ": tessellated mesh has no positive volume (inside-out solid?)");
   }
+  if (faces != nullptr) *faces = std::move(face_of);
   return mesh;
 }
 

@@ -334,7 +334,8 @@ if(TSEP_BUILD_OCCT)
             "${_data}/step_header.stp" --query single)
   # STEP and BREP files made at test time with OpenCASCADE (tests/occt/make_cad_fixture.cpp).
   set(_step_driver "${Python3_EXECUTABLE}" -B "${CMAKE_CURRENT_SOURCE_DIR}/step_test.py")
-  foreach(mode IN ITEMS peg_through_plate slanted rivet overlap inches explode brep no_adapter)
+  foreach(mode IN ITEMS peg_through_plate slanted rivet overlap inches explode brep no_adapter
+                       boss)
     add_test(NAME cli.step.${mode}
       COMMAND ${_step_driver} ${mode} ${_tsep} $<TARGET_FILE:tsep_make_cad_fixture>)
   endforeach()

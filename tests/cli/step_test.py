@@ -277,6 +277,35 @@ def mode_no_adapter(tsep, tool, tmp):
     expect("needs the OpenCASCADE adapter libtsep_occt" in err, err)
 
 
+def mode_boss(tsep, tool, tmp):
+    # The overlap query on a STEP file (docs/overlap.md): the lid's boss is 1/4 too long for the
+    # gap under the cover. With --tolerance 0 (box faces are tessellated exactly): every contact
+    # within 1/8 and no less, total 1/4, the plate / lid and lid / cover pairs, with features
+    # that name B-rep faces. With the derived contact tolerance, the plate / lid contact takes up
+    # to it without counting: only lid / cover is named, for the rest of the 1/4.
+    path = fixture(tool, "boss_under_cover", tmp)
+    held = ["--fixed", "plate", "--fixed", "cover"]
+    doc = check_json(tsep, path, 1, "--query", "sequence", *held)
+    expect(doc["verdict"] == "not_separable", f"sequence: {doc['verdict']}")
+    doc = check_json(tsep, path, 1, "--query", "overlap", "--tolerance", "0", *held)
+    o = doc["overlap"]
+    expect(o["minimal"] and o["least_contact_max"] == 0.125 and o["total"] == 0.25,
+           f"overlap: {o}")
+    pairs = sorted(tuple(p["parts"]) for p in o["pairs"])
+    expect(pairs == [("lid", "cover"), ("plate", "lid")], f"pairs {pairs}")
+    for p in o["pairs"]:
+        faces = {f["face"] for f in p["features"]}
+        expect(p["features"] and None not in faces and min(faces) >= 1,
+               f"{p['parts']}: features without B-rep faces: {p['features'][:2]}")
+        expect(all(f["kind"] == "triangle" for f in p["features"]), "not triangles")
+    doc = check_json(tsep, path, 1, "--query", "overlap", *held)
+    o = doc["overlap"]
+    expect([p["parts"] for p in o["pairs"]] == [["lid", "cover"]], f"pairs {o['pairs']}")
+    rc, out, err = run([tsep, "check", path, "--query", "single"])
+    tol = float(out.splitlines()[1].split("contact tolerance ")[1].split()[0])
+    expect(abs(o["total"] + tol - 0.25) < 1e-3, f"total {o['total']} with tolerance {tol}")
+
+
 def main(argv):
     if len(argv) < 4:
         fail(__doc__)
@@ -290,6 +319,7 @@ def main(argv):
         "explode": mode_explode,
         "brep": mode_brep,
         "no_adapter": mode_no_adapter,
+        "boss": mode_boss,
     }
     with tempfile.TemporaryDirectory() as tmp:
         if mode == "motor":

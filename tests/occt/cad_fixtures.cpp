@@ -149,6 +149,19 @@ void write_rivet_in_plate(const std::string& path) {
   b.write(path);
 }
 
+void write_boss_under_cover(const std::string& path) {
+  StepBuilder b;
+  const TDF_Label top = b.assembly("BossUnderCover");
+  const TDF_Label plate = b.part("plate", cut(box(0, 0, 0, 40, 40, 5), box(16, 16, 2, 24, 24, 6)));
+  const TopoDS_Shape lid = BRepAlgoAPI_Fuse(box(10, 10, 5, 30, 30, 7), box(17, 17, 2, 23, 23, 5));
+  const TDF_Label l = b.part("lid", lid);
+  const TDF_Label cover = b.part("cover", box(0, 0, 9.75, 40, 40, 12));
+  b.place(top, plate, gp_Trsf(), "plate");
+  b.place(top, l, gp_Trsf(), "lid");
+  b.place(top, cover, gp_Trsf(), "cover");
+  b.write(path);
+}
+
 void write_nested_rack_in_inches(const std::string& path) {
   StepBuilder b;
   const TDF_Label rack = b.assembly("Rack");

@@ -52,6 +52,12 @@ void write_slanted_peg_through_plate(const std::string& path);
 // A rivet in a plate: plate as in (b); rivet = shaft r=4, z -2..7, with heads r=7 at z -2..0 and
 // 5..7 touching the plate on both sides (not separable: neither head passes the hole).
 void write_rivet_in_plate(const std::string& path);
+// The overlap query's STEP example: a plate [0,40]^2 x [0,5] with a blind pocket [16,24]^2 x
+// [2,5], a lid [10,30]^2 x [5,7] whose boss [17,23]^2 x [2,5] sits in the pocket, and a cover
+// [0,40]^2 x [9.75, 12] over them (plate and cover to be held still): the lid can rise by 2.75,
+// the boss needs 3, so it is 1/4 too long. Nothing else holds the lid: after rising it slides
+// out sideways. (Boxes: tessellated cylinders make the pair obstacles too large yet.)
+void write_boss_under_cover(const std::string& path);
 // (c) in inches: assembly "Rack" = "base" (box 0..10 x 0..4 x 0..0.5), two instances "Shelf"
 // of sub-assembly "shelf" (placed at z=1 and, rotated 90 degrees about z, at (20,0,2)), each
 // holding a "board" (box 0..6 x 0..3 x 0..0.25) and three instances "Bolt" of one cylinder

@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
       {"peg_through_plate", &t::write_peg_through_plate},
       {"slanted_peg_through_plate", &t::write_slanted_peg_through_plate},
       {"rivet_in_plate", &t::write_rivet_in_plate},
+      {"boss_under_cover", &t::write_boss_under_cover},
       {"nested_rack_in_inches", &t::write_nested_rack_in_inches},
       {"overlapping_pair", &t::write_overlapping_pair},
       {"shell_only", &t::write_shell_only},

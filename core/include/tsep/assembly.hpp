@@ -65,6 +65,9 @@ struct CadSource {
   bool rigid_subassemblies = false;
   std::vector<std::string> paths;  // the instance path in the CAD tree of each part
   std::vector<int> faces;          // B-rep faces of each part
+  // Per part, the B-rep face of each mesh triangle: 1 + its index in OpenCASCADE's TopExp order
+  // over the part's solids (docs/step.md); empty where unknown.
+  std::vector<std::vector<int>> triangle_faces;
   double seconds_read = 0.0, seconds_tessellate = 0.0, seconds_overlaps = 0.0;
   std::string occt_version;           // of the adapter library that read it
   std::shared_ptr<const void> model;  // the adapter's model (its B-rep shapes), opaque

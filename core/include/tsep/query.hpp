@@ -175,6 +175,9 @@ struct OverlapFeature {
   int part = -1;
   std::string kind;  // "edge", "triangle", "box_face", "piece"
   int index = -1;
+  // A triangle of a part read from a STEP or BREP file: its B-rep face (CadSource::
+  // triangle_faces, from 1); -1 otherwise.
+  int face = -1;
   std::vector<std::vector<double>> points;
 };
 

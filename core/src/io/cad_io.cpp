@@ -168,6 +168,8 @@ Assembly read_cad_assembly(const std::string& path, const std::string& format,
     a.parts.push_back(std::move(p));
     src.paths.push_back(s.path);
     src.faces.push_back(s.faces);
+    src.triangle_faces.push_back(
+        s.triangle_faces.size() == s.mesh.triangles.size() ? s.triangle_faces : std::vector<int>{});
   }
   src.model = std::shared_ptr<const void>(held, held.get());
   // The meshes are checked first (cheap; the overlap check below and the convex pieces are

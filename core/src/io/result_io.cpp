@@ -144,6 +144,7 @@ ojson overlap_json(const Assembly& assembly, const OverlapSummary& o) {
       fj["part"] = part_name(assembly, f.part);
       fj["kind"] = f.kind;
       fj["index"] = f.index;
+      fj["face"] = f.face >= 1 ? ojson(f.face) : ojson(nullptr);
       fj["points"] = f.points;
       features.push_back(std::move(fj));
     }

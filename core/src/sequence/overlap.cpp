@@ -342,7 +342,7 @@ void features_2d(const Part& part, int index, const QVector& at,
           b[c] += at[c];
         }
         if (!meets_any({a, b}, other)) continue;
-        out.push_back({index, "edge", edge, {{u.x, u.y}, {v.x, v.y}}});
+        out.push_back({index, "edge", edge, -1, {{u.x, u.y}, {v.x, v.y}}});
         if (++found == kMaxFeatures) return;
       }
     }
@@ -351,7 +351,8 @@ void features_2d(const Part& part, int index, const QVector& at,
 
 void features_3d(const Part& part, const std::vector<ConvexPolyhedron3>& own, int index,
                  const QVector& at, const std::vector<ConvexPolyhedron3>& other_pieces,
-                 const QVector& other_at, std::vector<OverlapFeature>& out) {
+                 const QVector& other_at, const std::vector<int>* triangle_faces,
+                 std::vector<OverlapFeature>& out) {
   int found = 0;
   const std::vector<std::vector<Row>> other = halfspaces_3d(other_pieces, other_at);
   auto moved = [&](const std::vector<Vec3>& pts) {
@@ -374,7 +375,8 @@ void features_3d(const Part& part, const std::vector<ConvexPolyhedron3>& own, in
         const std::vector<Vec3> pts{part.mesh.vertices[tri[0]], part.mesh.vertices[tri[1]],
                                     part.mesh.vertices[tri[2]]};
         if (!meets_any(moved(pts), other)) continue;
-        out.push_back({index, "triangle", static_cast<int>(t), points(pts)});
+        out.push_back({index, "triangle", static_cast<int>(t),
+                       triangle_faces != nullptr ? (*triangle_faces)[t] : -1, points(pts)});
         ++found;
       }
       break;
@@ -395,7 +397,7 @@ void features_3d(const Part& part, const std::vector<ConvexPolyhedron3>& own, in
             pts.push_back({c[0], c[1], c[2]});
           }
           if (!meets_any(moved(pts), other)) continue;
-          out.push_back({index, "box_face", static_cast<int>(6 * b + f), points(pts)});
+          out.push_back({index, "box_face", static_cast<int>(6 * b + f), -1, points(pts)});
           ++found;
         }
       }
@@ -415,7 +417,7 @@ void features_3d(const Part& part, const std::vector<ConvexPolyhedron3>& own, in
           if (!inside) continue;
           std::vector<std::vector<double>> pts;
           for (const Vec3& v : part.convex_pieces[p].vertices) pts.push_back({v.x, v.y, v.z});
-          out.push_back({index, "piece", static_cast<int>(p), std::move(pts)});
+          out.push_back({index, "piece", static_cast<int>(p), -1, std::move(pts)});
           ++found;
           break;
         }
@@ -485,8 +487,14 @@ struct Geo3 {
   }
   static void features(const Assembly& a, const Scene3& base, int i, int j, const QVector& pi,
                        const QVector& pj, std::vector<OverlapFeature>& out) {
-    features_3d(a.parts[i], base.pieces[i], i, pi, base.pieces[j], pj, out);
-    features_3d(a.parts[j], base.pieces[j], j, pj, base.pieces[i], pi, out);
+    // The B-rep faces of a CAD file's triangles, where the adapter gave them.
+    auto faces = [&](int p) -> const std::vector<int>* {
+      if (!a.cad || static_cast<std::size_t>(p) >= a.cad->triangle_faces.size()) return nullptr;
+      const std::vector<int>& f = a.cad->triangle_faces[p];
+      return f.size() == a.parts[p].mesh.triangles.size() && !f.empty() ? &f : nullptr;
+    };
+    features_3d(a.parts[i], base.pieces[i], i, pi, base.pieces[j], pj, faces(i), out);
+    features_3d(a.parts[j], base.pieces[j], j, pj, base.pieces[i], pi, faces(j), out);
   }
 };
 

@@ -66,6 +66,9 @@ struct CadSolid {
   // vertex may join two sheets. A rigid sub-assembly has one such component per solid.
   Mesh3 mesh;
   int faces = 0;  // B-rep face count of the solid(s)
+  // The B-rep face of every triangle: 1 + its index in TopExp order over the part's solids (a
+  // later solid's faces after the earlier ones').
+  std::vector<int> triangle_faces;
 };
 
 // Two parts whose interiors overlap by more than the threshold: volume of their B-rep common.
