@@ -101,8 +101,47 @@ try:
     title, text, _ = shown[-1]
     assert "these parts stay together: tube, low, high" in text and "low +z: tube, high" in text, \
         text
+    # What would have to change: the lid's boss is 1/4 too long for the gap under the cover.
+    # While the report is shown, the faces that carry the overlap are red (screenshot), and
+    # afterwards the colours are back.
+    boss = FreeCAD.newDocument("boss")
+    parts = {}
+    for label, shape in (
+            ("plate", Part.makeBox(40, 40, 5).cut(Part.makeBox(8, 8, 4, FreeCAD.Vector(16, 16, 2)))),
+            ("lid", Part.makeBox(20, 20, 2, FreeCAD.Vector(10, 10, 5)).fuse(
+                Part.makeBox(6, 6, 3, FreeCAD.Vector(17, 17, 2))).removeSplitter()),
+            ("cover", Part.makeBox(40, 40, 2.25, FreeCAD.Vector(0, 0, 9.75)))):
+        o = boss.addObject("Part::Feature", label)
+        o.Label = label
+        o.Shape = shape
+        parts[label] = o
+    boss.recompute()
+    parts["cover"].ViewObject.Transparency = 70
+    Gui.activeDocument().activeView().viewIsometric()
+    Gui.SendMsgToActiveView("ViewFit")
+    bplan = plan_disassembly.PlanPanel(boss)
+    bplan.form.fixed.setText("plate, cover")
+    bplan.run(wait=True)
+    painted = {}
+
+    def record(title, text, warning=False):
+        shown.append((title, text, warning))
+        for label, o in parts.items():
+            painted[label] = list(o.ViewObject.DiffuseColor)
+        Gui.activeDocument().activeView().saveImage(
+            os.path.join(out, "tsep_gui_why_stuck.png"), 1024, 768, "White")
+    common.message = record
+    Gui.runCommand("Tsep_WhyStuck")
+    title, text, _ = shown[-1]
+    assert "what would have to change" in text and "faces of lid" in text, text
+    def red(c):
+        return all(abs(a - b) < 1e-3 for a, b in zip(c[:3], common.RED))
+    assert any(red(c) for c in painted["lid"]), painted["lid"]
+    assert not any(red(c) for c in parts["lid"].ViewObject.DiffuseColor), \
+        "face colours not restored"
     print(f"ok: {steps} steps animated and restored; removability, exploded view and why "
-          f"stuck run; screenshots in {out}", flush=True)
+          f"stuck run (what would have to change: {text.splitlines()[-1]}); screenshots in "
+          f"{out}", flush=True)
     code = 0
 except Exception:
     traceback.print_exc()

@@ -294,6 +294,39 @@ def test_step_import_same_as_command():
     FreeCAD.closeDocument(doc.Name)
 
 
+def test_what_would_have_to_change():
+    # The boss of the lid is 1/4 too long for the gap under the cover (the STEP test's boss,
+    # docs/overlap.md), exactly tessellated (boxes) with tolerance 0: the overlap query names
+    # the plate / lid and lid / cover pairs, 1/8 each, and the faces that carry it: the plate's
+    # top, the boss's bottom, the lid's top and the cover's bottom among them.
+    doc = new_doc("boss")
+    plate = feature(doc, "plate", Part.makeBox(40, 40, 5).cut(
+        Part.makeBox(8, 8, 4, FreeCAD.Vector(16, 16, 2))))
+    lid = feature(doc, "lid", Part.makeBox(20, 20, 2, FreeCAD.Vector(10, 10, 5)).fuse(
+        Part.makeBox(6, 6, 3, FreeCAD.Vector(17, 17, 2))).removeSplitter())
+    cover = feature(doc, "cover", Part.makeBox(40, 40, 2.25, FreeCAD.Vector(0, 0, 9.75)))
+    doc.recompute()
+    model = api.collect([plate, lid, cover], fixed=[plate, cover])
+    model.tolerance = 0.0
+    model.deflection = 0.1
+    seq = api.overlap(model)
+    o = seq["overlap"]
+    check(seq["verdict"] == "not_separable" and o["total"] == 0.25 and o["minimal"], o)
+    check(sorted(tuple(p["parts"]) for p in o["pairs"]) == [("lid", "cover"), ("plate", "lid")],
+          o["pairs"])
+    faces = api.feature_faces(model, seq)
+    # The faces named are faces of the three objects, and include the horizontal faces that
+    # meet: z = 5 of the plate, z = 2 of the boss, z = 7 of the lid and z = 9.75 of the cover.
+    def z_faces(obj, z):
+        return {k for k, f in enumerate(obj.Shape.Faces)
+                if abs(f.BoundBox.ZMin - z) < 1e-9 and abs(f.BoundBox.ZMax - z) < 1e-9}
+    check(set(faces) == {"plate", "lid", "cover"}, faces)
+    check(z_faces(cover, 9.75) & set(faces["cover"]), (faces, z_faces(cover, 9.75)))
+    check(z_faces(lid, 7) & set(faces["lid"]), (faces, z_faces(lid, 7)))
+    check(z_faces(plate, 5) & set(faces["plate"]) or z_faces(lid, 2) & set(faces["lid"]), faces)
+    FreeCAD.closeDocument(doc.Name)
+
+
 def main():
     tests = [v for k, v in sorted(globals().items()) if k.startswith("test_")]
     only = os.environ.get("TSEP_FREECAD_TEST")

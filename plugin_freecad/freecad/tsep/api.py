@@ -297,6 +297,56 @@ def stuck_group(doc: dict) -> Optional[List[str]]:
     return walk(tree)
 
 
+# ---- What would have to change: the overlap query (docs/overlap.md) ---------------------------
+
+def overlap(model: Model, names: Optional[Sequence[str]] = None,
+            max_overlap: Optional[float] = None, time_limit: Optional[float] = None,
+            tsep_module=None, progress=None) -> dict:
+    """The overlap query on the parts `names` of the model (default: all; the others left
+    out): the tsep-result document, whose "overlap" names the pairs, contacts and features
+    that would have to change. Parts are meshed as the model was."""
+    names = list(names or model.names())
+    sub = Model([p for p in model.parts if p.name in names])
+    if len(sub.parts) < 2:
+        raise ValueError("the overlap query needs two or more parts")
+    # As the model was meshed (a tolerance of 0 included), else with the defaults.
+    meshed = model.deflection > 0
+    ctx, assembly = build(sub, tsep_module, model.deflection if meshed else None,
+                          model.tolerance if meshed else None)
+    with ctx:
+        result = assembly.check("overlap", max_overlap=max_overlap, time_limit=time_limit,
+                                progress=progress)
+        return dict(result.document)
+
+
+def feature_faces(model: Model, doc: dict) -> Dict[str, List[int]]:
+    """Per document object (its Name), the indices (from 0, in its Shape.Faces) of the faces
+    that carry the features of an overlap result: the face nearest each feature triangle's
+    centroid, in the object's global shape."""
+    objects = model.objects_by_name()
+    shapes: Dict[str, object] = {}
+    out: Dict[str, List[int]] = {}
+    for pair in (doc.get("overlap") or {}).get("pairs", []):
+        for f in pair["features"]:
+            obj = objects.get(f["part"])
+            if obj is None or f["kind"] != "triangle" or not f["points"]:
+                continue
+            if obj.Name not in shapes:
+                shapes[obj.Name] = _global_shape(obj)
+            shape = shapes[obj.Name]
+            if shape is None:
+                continue
+            import Part
+            c = [sum(p[k] for p in f["points"]) / len(f["points"]) for k in range(3)]
+            here = Part.Vertex(FreeCAD.Vector(*c))
+            best = min(range(len(shape.Faces)),
+                       key=lambda k: here.distToShape(shape.Faces[k])[0])
+            faces = out.setdefault(obj.Name, [])
+            if best not in faces:
+                faces.append(best)
+    return out
+
+
 # ---- Moving document objects along a plan -----------------------------------------------------
 
 def _parent_placement(obj):

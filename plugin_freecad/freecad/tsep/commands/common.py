@@ -37,6 +37,7 @@ class Colours:
 
     def __init__(self):
         self._saved = {}
+        self._saved_faces = {}
 
     def paint(self, obj, rgb):
         vo = getattr(obj, "ViewObject", None)
@@ -45,13 +46,38 @@ class Colours:
         self._saved.setdefault(obj.Name, (obj, vo.ShapeColor))
         vo.ShapeColor = rgb
 
+    def paint_faces(self, obj, faces, rgb):
+        """Faces (indices in obj.Shape.Faces) in rgb, the others as they are."""
+        vo = getattr(obj, "ViewObject", None)
+        if vo is None or not hasattr(vo, "DiffuseColor"):
+            return
+        n = len(obj.Shape.Faces)
+        self._saved_faces.setdefault(obj.Name, (obj, list(vo.DiffuseColor)))
+        # Per face (r, g, b, a): the alpha is the object's transparency, which a per-face
+        # colour list would otherwise reset.
+        alpha = getattr(vo, "Transparency", 0) / 100.0
+        colours = list(vo.DiffuseColor)
+        if len(colours) != n:
+            colours = [tuple(vo.ShapeColor)[:3]] * n
+        colours = [tuple(c)[:3] + (alpha,) for c in colours]
+        for k in faces:
+            if 0 <= k < n:
+                colours[k] = tuple(rgb) + (alpha,)
+        vo.DiffuseColor = colours
+
     def restore(self):
         for obj, colour in self._saved.values():
             try:
                 obj.ViewObject.ShapeColor = colour
             except Exception:  # the object was deleted meanwhile
                 pass
+        for obj, colours in self._saved_faces.values():
+            try:
+                obj.ViewObject.DiffuseColor = colours
+            except Exception:
+                pass
         self._saved.clear()
+        self._saved_faces.clear()
 
 
 GREEN, RED, ORANGE = (0.2, 0.75, 0.3), (0.85, 0.15, 0.15), (0.95, 0.6, 0.1)
