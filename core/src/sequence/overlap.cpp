@@ -17,6 +17,7 @@
 #include "exact/rounding.hpp"
 #include "limits.hpp"
 #include "pair_rules.hpp"
+#include "sequence/dgraph_search.hpp"
 #include "tsep/error.hpp"
 
 namespace tsep::detail {
@@ -416,7 +417,9 @@ void features_3d(const Part& part, const std::vector<ConvexPolyhedron3>& own, in
           }
           if (!inside) continue;
           std::vector<std::vector<double>> pts;
-          for (const Vec3& v : part.convex_pieces[p].vertices) pts.push_back({v.x, v.y, v.z});
+          if (p < part.convex_pieces.size()) {
+            for (const Vec3& v : part.convex_pieces[p].vertices) pts.push_back({v.x, v.y, v.z});
+          }
           out.push_back({index, "piece", static_cast<int>(p), -1, std::move(pts)});
           ++found;
           break;
@@ -498,18 +501,6 @@ struct Geo3 {
   }
 };
 
-void add_stats(QueryStats& sum, const QueryStats& s) {
-  sum.cells += s.cells;
-  sum.door_tests += s.door_tests;
-  sum.visited += s.visited;
-  sum.unboundedness_tests += s.unboundedness_tests;
-  sum.lp_solves += s.lp_solves;
-  sum.dnode_entries += s.dnode_entries;
-  sum.guard_tests += s.guard_tests;
-  sum.readded += s.readded;
-  sum.covered += s.covered;
-}
-
 std::vector<double> unit_direction(const QVector& n) {
   double len = 0.0;
   std::vector<double> out;
@@ -549,6 +540,14 @@ QueryResult overlap_query(const Assembly& a, const typename Geo::Scene& base,
     }
     QueryOptions o = opt;
     o.query = Query::kSequence;
+    if (opt.progress) {
+      // The statistics of all the searches so far, as a disassembly reports them.
+      o.progress = [&](const QueryStats& now) {
+        QueryStats sum = add_stats(stats, now);
+        sum.seconds = elapsed();
+        return opt.progress(sum);
+      };
+    }
     QueryResult r;
     if (opt.time_limit > 0.0) {
       o.time_limit = opt.time_limit - elapsed();
@@ -573,7 +572,7 @@ QueryResult overlap_query(const Assembly& a, const typename Geo::Scene& base,
       r.verdict = Verdict::kUndecided;
       r.reason = stopped.reason;
     }
-    add_stats(stats, r.stats);
+    stats = add_stats(stats, r.stats);
     ++summary.searches;
     return r;
   };
@@ -629,10 +628,6 @@ QueryResult overlap_query(const Assembly& a, const typename Geo::Scene& base,
   const double unit = bound > 0.0 ? overlap_unit(bound) : 0.0;
   const std::int64_t top = bound > 0.0 ? static_cast<std::int64_t>(std::floor(bound / unit)) : 0;
   summary.resolution = unit;
-  std::int64_t lo = 0, hi = 0;
-  std::optional<QueryResult> best;
-  std::vector<std::optional<PairNeed>> best_needs;
-  std::string stop_reason;
   // The grid index of the smallest grid depth with which a plan of these needs stays valid.
   auto index_of = [&](const std::vector<std::optional<PairNeed>>& nd) {
     const Q u = to_rational(unit);
@@ -646,43 +641,70 @@ QueryResult overlap_query(const Assembly& a, const typename Geo::Scene& base,
     }
     return m;
   };
-  auto take = [&](QueryResult r, std::int64_t at) {
-    best_needs = needs(r);
-    hi = std::min(at, index_of(best_needs));
-    best = std::move(r);
+  // The least grid index in (lo, top] at which the pairs of `relax` separate: doubling from
+  // `from` until a search finds a plan (or the bound is reached), then halving the bracket
+  // (lo, hi] down to adjacent indices; a plan found lowers hi to what it needs (index_of).
+  // stopped: the reason when a limit ended it (a plan found before stays the answer).
+  struct Bracket {
+    std::int64_t lo = 0, hi = 0;
+    std::optional<QueryResult> plan;
+    std::vector<std::optional<PairNeed>> needs;
+    std::string stopped;
   };
-  for (std::int64_t i = std::min<std::int64_t>(top, std::int64_t{1} << 18); top > 0;
-       i = std::min(2 * i, top)) {
-    QueryResult r = decide(static_cast<double>(i) * unit, tol);
-    if (r.verdict == Verdict::kSeparable) {
-      take(std::move(r), i);
-      break;
+  auto bracket = [&](const std::vector<char>& relax, std::int64_t lo, std::int64_t from) {
+    Bracket br;
+    br.lo = lo;
+    auto found = [&](QueryResult r, std::int64_t at) {
+      br.needs = needs(r);
+      br.hi = std::min(at, index_of(br.needs));
+      br.plan = std::move(r);
+    };
+    for (std::int64_t i = from;; i = std::min(2 * i, top)) {
+      QueryResult r = decide_among(relax, static_cast<double>(i) * unit, tol);
+      if (r.verdict == Verdict::kSeparable) {
+        found(std::move(r), i);
+        break;
+      }
+      if (r.verdict == Verdict::kUndecided) {
+        br.stopped = r.reason;
+        return br;
+      }
+      br.lo = i;
+      if (i >= top) return br;
     }
-    if (r.verdict == Verdict::kUndecided) {
-      stop_reason = r.reason;
-      break;
+    while (br.hi - br.lo > 1) {
+      const std::int64_t mid = br.lo + (br.hi - br.lo) / 2;
+      QueryResult r = decide_among(relax, static_cast<double>(mid) * unit, tol);
+      if (r.verdict == Verdict::kUndecided) {
+        br.stopped = r.reason;
+        break;
+      }
+      if (r.verdict == Verdict::kNotSeparable) {
+        br.lo = mid;
+      } else {
+        found(std::move(r), mid);
+      }
     }
-    lo = i;
-    if (i >= top) break;
-  }
-  if (!best) {
+    return br;
+  };
+
+  // Depths are multiples i * unit of the grid (overlap_unit), up to the bound rounded down to
+  // it, upwards from 2^18 units (about 2^-12 of the bound): searches with little overlap are
+  // small.
+  Bracket first_bracket;
+  if (top > 0)
+    first_bracket = bracket(allowed, 0, std::min<std::int64_t>(top, std::int64_t{1} << 18));
+  if (!first_bracket.plan) {
     // None within the bound (proven when the last search reached it) or a limit.
-    summary.lower = static_cast<double>(lo) * unit;
+    summary.lower = static_cast<double>(first_bracket.lo) * unit;
     QueryResult out;
-    out.verdict = stop_reason.empty() ? Verdict::kNotSeparable : Verdict::kUndecided;
-    out.reason = stop_reason;
+    out.verdict = first_bracket.stopped.empty() ? Verdict::kNotSeparable : Verdict::kUndecided;
+    out.reason = first_bracket.stopped;
     return finish(out);
   }
-  while (hi - lo > 1) {
-    const std::int64_t mid = lo + (hi - lo) / 2;
-    QueryResult r = decide(static_cast<double>(mid) * unit, tol);
-    if (r.verdict == Verdict::kUndecided) break;  // the plan stands, its minimality is open
-    if (r.verdict == Verdict::kNotSeparable) {
-      lo = mid;
-      continue;
-    }
-    take(std::move(r), mid);
-  }
+  const std::int64_t lo = first_bracket.lo, hi = first_bracket.hi;
+  std::optional<QueryResult> best = std::move(first_bracket.plan);
+  std::vector<std::optional<PairNeed>> best_needs = std::move(first_bracket.needs);
   const double hi_depth = static_cast<double>(hi) * unit;
 
   // Fewer pairs: the search may use the overlap on every allowed pair, and a plan found by
@@ -758,36 +780,12 @@ QueryResult overlap_query(const Assembly& a, const typename Geo::Scene& base,
       if (limited || alone.size() < 2) break;
       std::vector<char> only(own.size(), 0);
       only[p] = 1;
-      std::int64_t a = hi - 1, b = -1;  // hi - 1 fails with every pair: alone it fails too
-      std::optional<QueryResult> plan;
-      for (std::int64_t i = std::min(top, 2 * hi); b < 0; i = std::min(2 * i, top)) {
-        QueryResult r = decide_among(only, static_cast<double>(i) * unit, tol);
-        if (r.verdict == Verdict::kUndecided) {
-          limited = true;
-          break;
-        }
-        if (r.verdict == Verdict::kSeparable) {
-          b = i;
-          plan = std::move(r);
-        } else {
-          a = i;
-          if (i >= top) break;
-        }
-      }
-      while (!limited && plan && b - a > 1) {
-        const std::int64_t m = a + (b - a) / 2;
-        QueryResult r = decide_among(only, static_cast<double>(m) * unit, tol);
-        if (r.verdict == Verdict::kUndecided) {
-          limited = true;
-        } else if (r.verdict == Verdict::kNotSeparable) {
-          a = m;
-        } else {
-          b = m;
-          plan = std::move(r);
-        }
-      }
+      // hi - 1 fails with every pair relaxed: alone it fails too.
+      Bracket br = bracket(only, hi - 1, std::min(top, 2 * hi));
+      limited = !br.stopped.empty();
+      std::optional<QueryResult>& plan = br.plan;
       if (!plan) continue;
-      std::vector<std::optional<PairNeed>> nd = needs(*plan);
+      std::vector<std::optional<PairNeed>>& nd = br.needs;
       const Q t = total_of(nd);
       if (t < best_total) {
         best_total = t;
