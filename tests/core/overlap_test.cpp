@@ -149,5 +149,54 @@ TEST(Overlap3d, NarrowGrooveNeedsAQuarter) {
   }
 }
 
+// A box as a convex piece (its 8 corners).
+ConvexPiece3 box_piece(double x0, double y0, double z0, double x1, double y1, double z1) {
+  ConvexPiece3 c;
+  for (int k = 0; k < 8; ++k) {
+    c.vertices.push_back({k & 1 ? x1 : x0, k & 2 ? y1 : y0, k & 4 ? z1 : z0});
+  }
+  return c;
+}
+
+TEST(Overlap3d, ConvexPiecesNameTheirPieces) {
+  // The peg and cover of examples/2d/gen_overlap.py in space, parts as convex pieces: a floor
+  // with a pocket 2 deep, a plate whose peg sits in it, a cover that lets it rise by 1.75.
+  // Total 1/4 over frame / P and cover / P, and the features are pieces of those parts.
+  Assembly a;
+  a.dimension = 3;
+  auto add = [&](const char* name, bool fixed, std::vector<ConvexPiece3> pieces) {
+    Part p;
+    p.name = name;
+    p.fixed = fixed;
+    p.kind = GeometryKind::kConvexPieces;
+    p.convex_pieces = std::move(pieces);
+    a.parts.push_back(std::move(p));
+  };
+  add("frame", true,
+      {box_piece(-10, -5, -10, -1, 0, 10), box_piece(1, -5, -10, 10, 0, 10),
+       box_piece(-1, -5, -10, 1, 0, -1), box_piece(-1, -5, 1, 1, 0, 10),
+       box_piece(-1, -5, -1, 1, -2, 1)});
+  add("cover", true, {box_piece(-6, 2.75, -6, 6, 4, 6)});
+  add("P", false, {box_piece(-4, 0, -4, 4, 1, 4), box_piece(-1, -2, -1, 1, 0, 1)});
+  QueryOptions o;
+  o.query = Query::kOverlap;
+  const QueryResult r = check_assembly(a, o);
+  EXPECT_EQ(r.verdict, Verdict::kNotSeparable);
+  ASSERT_TRUE(r.overlap);
+  EXPECT_TRUE(r.overlap->minimal);
+  EXPECT_EQ(r.overlap->total, 0.25);
+  EXPECT_EQ(r.overlap->least_contact_max, 0.125);
+  ASSERT_FALSE(r.overlap->pairs.empty());
+  for (const PairOverlap& p : r.overlap->pairs) {
+    EXPECT_EQ(p.b, 2);
+    ASSERT_FALSE(p.features.empty());
+    for (const OverlapFeature& f : p.features) {
+      EXPECT_EQ(f.kind, "piece");
+      EXPECT_TRUE(f.part == p.a || f.part == p.b);
+      EXPECT_EQ(f.points.size(), 8U);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace tsep::detail
