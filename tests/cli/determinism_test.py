@@ -16,6 +16,8 @@ CASES = [
     ("examples/2d/fig6_3b_interlocked.json", ["--query", "expand"]),
     ("examples/3d/desk1.json", ["--query", "disassemble"]),
     ("examples/3d/box_in_cage.json", ["--query", "oneshot"]),
+    ("examples/2d/lock_bolt_narrow.json", ["--query", "overlap"]),
+    ("examples/3d/lock_bolt_3d_narrow.json", ["--query", "overlap", "--max-overlap", "0.5"]),
     ("tests/data/puzzles/CubeInCage.xmpuzzle", ["--query", "disassemble"]),
 ]
 CAD_CASES = [("tests/data/cad/as1-tu-203.stp", ["--query", "single"])]
