@@ -3,17 +3,14 @@
 #include "sequence/overlap.hpp"
 
 #include <algorithm>
-#include <bit>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
-#include <limits>
 #include <map>
 #include <memory>
 #include <optional>
 #include <string>
 
-#include "cspace/floorgraph_2d.hpp"
 #include "exact/rounding.hpp"
 #include "limits.hpp"
 #include "pair_rules.hpp"

@@ -3,6 +3,7 @@
 // that carry it.
 #pragma once
 
+#include <cstddef>
 #include <utility>
 #include <vector>
 
@@ -13,13 +14,15 @@
 
 namespace tsep::detail {
 
-// Every pair that may overlap (pair_overlap_allowed) gets the contact tolerance max(t, eps) for
-// its own tolerance t; the sequence query decides each eps exactly. Separable is monotone in
-// eps, so a bisection over the doubles in [0, bound] finds the smallest eps that separates
-// (a search at the double below it finds no plan: the proof), and each pair's amount is the
-// smallest double tolerance with which the plan found stays valid for it. Verdict separable
-// when eps = 0 does, not_separable otherwise (with the plan when one is within the bound),
-// undecided when a limit stopped the search at eps = 0 or at the bound.
+// Every contact (a facet of a pair's convex obstacle piece) of a pair that may overlap
+// (pair_overlap_allowed) is relaxed by max(t, e) for the pair's own tolerance t; the sequence
+// query decides each e exactly, 2D with the pieces relaxed one by one (Scene2::per_piece).
+// Separable is monotone in e, so doubling and halving over a grid of the bound find the least
+// e that separates (least_contact_max, with a search at one grid step less that finds no plan);
+// then the fewest overlapping pairs, and the smallest total among that plan and each overlapping
+// pair searched alone; the answer's pairs, contacts and features are those of that plan
+// (docs/overlap.md). Verdict separable when e = 0 does, not_separable otherwise (with the plan
+// when one is within the bound), undecided when a limit stopped the search before any plan.
 QueryResult overlap_2d(const Assembly& assembly, const Scene2& scene, const QueryOptions& options);
 QueryResult overlap_3d(const Assembly& assembly, const Scene3& scene, const QueryOptions& options);
 
