@@ -11,9 +11,9 @@ can be kept within D / 2 (P pressed D / 2 into the cover, the peg D / 2 into the
 slides out), and no less; the smallest total is D.
 
 lock_bolt_narrow.json: lock_bolt_removable.json with the lock's notch (x = 8..12) narrowed by
-D = 1/4 on its left (x = 8.25..12): the 4 wide bolt no longer drops into it. The smallest total
-is D (the bolt against one wall of the notch); every contact within D / 2 (both walls, with
-something else giving way) and no less.
+D = 1/4 on its left (x = 8.25..12): the 4 wide bolt no longer drops into it. The lock can centre
+the notch under the bolt, which then presses D / 2 into both walls: every contact within D / 2
+and no less, total D, on lock / bolt alone.
 
 Coordinates are dyadic, so the JSON doubles are exact. Python 3 standard library only;
 GPL-3.0-or-later, like the rest of tsep.
@@ -53,8 +53,9 @@ def lock_bolt_narrow():
     doc["comment"] = ("Overlap query example (gen_overlap.py, geometry designed for tsep): "
                       "lock_bolt_removable.json with the lock's notch narrowed by 1/4 "
                       "(x = 8.25..12): the 4 wide bolt no longer drops into it. Not separable; "
-                      "with overlap the smallest total is 0.25 (the bolt against one wall of "
-                      "the notch), every contact within 0.125 and no less.")
+                      "with overlap the lock centres the notch under the bolt, which presses "
+                      "0.125 into both walls: total 0.25 on lock / bolt, every contact within "
+                      "0.125 and no less.")
     return doc
 
 
