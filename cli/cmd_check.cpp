@@ -499,11 +499,12 @@ std::string overlap_report(const tsep_result* result, const std::vector<std::str
     out += "\n";
     std::map<int32_t, std::vector<std::string>> by_part;
     for (int32_t f = 0; f < features; ++f) {
-      int32_t part = -1, kind = 0, index = 0;
-      check(tsep_result_overlap_feature(&part, &kind, &index, result, p, f));
+      int32_t part = -1, kind = 0, index = 0, face = -1;
+      check(tsep_result_overlap_feature(&part, &kind, &index, &face, result, p, f));
       static const char* const kKinds[] = {"edge", "triangle", "box face", "piece"};
-      by_part[part].push_back(std::string(kKinds[std::clamp(kind, 0, 3)]) + " " +
-                              std::to_string(index));
+      std::string text = std::string(kKinds[std::clamp(kind, 0, 3)]) + " " + std::to_string(index);
+      if (face >= 1) text += " (face " + std::to_string(face) + ")";
+      by_part[part].push_back(std::move(text));
     }
     for (const auto& [part, list] : by_part) {
       out += "    " + names.at(static_cast<size_t>(part)) + ":";

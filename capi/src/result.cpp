@@ -738,10 +738,11 @@ int32_t tsep_result_overlap_contact(double* depth, int32_t* step, double* direct
 }
 
 int32_t tsep_result_overlap_feature(int32_t* part, int32_t* kind, int32_t* feature_index,
-                                    const tsep_result* result, int32_t index, int32_t feature) {
+                                    int32_t* face, const tsep_result* result, int32_t index,
+                                    int32_t feature) {
   return guard([&] {
     constexpr const char* kFn = "tsep_result_overlap_feature";
-    require(part != nullptr && kind != nullptr && feature_index != nullptr, kFn,
+    require(part != nullptr && kind != nullptr && feature_index != nullptr && face != nullptr, kFn,
             "an output pointer is NULL");
     require(result != nullptr, kFn, "result is NULL");
     const tsep::PairOverlap& p = overlap_pair_at(result, index, kFn);
@@ -754,6 +755,7 @@ int32_t tsep_result_overlap_feature(int32_t* part, int32_t* kind, int32_t* featu
             : f.kind == "box_face" ? TSEP_FEATURE_BOX_FACE
                                    : TSEP_FEATURE_PIECE;
     *feature_index = f.index;
+    *face = f.face >= 1 ? f.face : -1;
     return TSEP_OK;
   });
 }

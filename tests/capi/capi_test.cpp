@@ -1535,11 +1535,12 @@ TEST(AssemblyOverlap, PegTooLongByAQuarter) {
     EXPECT_INVALID(tsep_result_overlap_contact(&depth, &at, dir, 2, r.get(), p, 1));
     ASSERT_GT(features, 0);
     for (int32_t f = 0; f < features; ++f) {
-      int32_t part = -1, kind = -1, index = -1;
-      ASSERT_EQ(tsep_result_overlap_feature(&part, &kind, &index, r.get(), p, f), TSEP_OK);
+      int32_t part = -1, kind = -1, index = -1, face = 0;
+      ASSERT_EQ(tsep_result_overlap_feature(&part, &kind, &index, &face, r.get(), p, f), TSEP_OK);
       EXPECT_TRUE(part == i || part == j);
       EXPECT_EQ(kind, TSEP_FEATURE_EDGE);
       EXPECT_GE(index, 0);
+      EXPECT_EQ(face, -1);  // not a CAD file's triangle
     }
     sum += amount;
   }

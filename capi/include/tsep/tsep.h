@@ -585,11 +585,12 @@ TSEP_API int32_t tsep_result_overlap_contact(double* depth, int32_t* step, doubl
 #define TSEP_FEATURE_BOX_FACE 2 /* 3D: face 6 * box + f of its boxes (-x, +x, -y, +y, -z, +z) */
 #define TSEP_FEATURE_PIECE 3    /* 3D: one of its convex pieces */
 
-/* Feature `feature` of pair `index`: the part it belongs to, its kind (TSEP_FEATURE_*) and its
- * index in the part (docs/overlap.md; the points are in tsep_result_json). */
+/* Feature `feature` of pair `index`: the part it belongs to, its kind (TSEP_FEATURE_*), its
+ * index in the part and, for a triangle of a STEP or BREP part, its B-rep face (from 1; else -1)
+ * (docs/overlap.md; the points are in tsep_result_json). */
 TSEP_API int32_t tsep_result_overlap_feature(int32_t* part, int32_t* kind, int32_t* feature_index,
-                                             const tsep_result* result, int32_t index,
-                                             int32_t feature);
+                                             int32_t* face, const tsep_result* result,
+                                             int32_t index, int32_t feature);
 
 typedef struct tsep_result_stats {
   size_t struct_size;          /* set by the caller to sizeof(tsep_result_stats) */

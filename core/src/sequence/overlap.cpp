@@ -580,6 +580,7 @@ QueryResult overlap_query(const Assembly& a, const typename Geo::Scene& base,
     out.query = Query::kOverlap;
     out.stats = stats;
     out.stats.seconds = elapsed();
+    out.stats.subproblems = 0;  // summed over the searches it means nothing; `searches` counts
     out.overlap = summary;
     out.axis_blocking.clear();
     return out;
