@@ -168,6 +168,15 @@ def main():
         fail(f"--pair-tolerance: exit {rc}: {err}")
     if plan_check_2d.check_plan(gen_overlap.peg_cover(0.25), res, tolerance=Fraction(1, 4)):
         fail("--pair-tolerance: the plan is not valid with that tolerance")
+    # The same press fit from the file's pair rule: the same plan.
+    doc = gen_overlap.peg_cover(0.25)
+    doc["pairs"] = [{"parts": ["cover", "P"], "tolerance": 0.25}]
+    fit = os.path.join(tmp, "peg_fit.json")
+    with open(fit, "w") as f:
+        json.dump(doc, f)
+    rc, res2, err = run(tsep, fit, "--query", "sequence")
+    if rc != 0 or res2["plan"] != res["plan"]:
+        fail(f"\"tolerance\" in the file: exit {rc}, not the plan of --pair-tolerance: {err}")
     rc, res, err = run(tsep, peg, "--query", "sequence")
     if rc != 1:
         fail(f"without --pair-tolerance: exit {rc}")
@@ -175,6 +184,19 @@ def main():
     if rc != 0 or res["overlap"]["total"] != 0:
         fail(f"--pair-tolerance then overlap: exit {rc}, {res and res['overlap']}")
     print("ok --pair-tolerance")
+    # Tolerances that are not dyadic (as a STEP file's always are): the 3D sequence search
+    # crosses off-grid doors in two steps; each plan checked with its tolerance.
+    path = os.path.join(SRC, "examples/3d/lock_bolt_3d_narrow.json")
+    with open(path) as f:
+        doc = json.load(f)
+    for t in ("0.15", "0.2", "0.3"):
+        rc, res, err = run(tsep, path, "--query", "sequence", "--tolerance", t)
+        if rc != 0:
+            fail(f"--tolerance {t}: exit {rc}: {err}")
+        err = plan_check_3d.check_plan(doc, res, tolerance=Fraction(float(t)))
+        if err is not None:
+            fail(f"--tolerance {t}: the plan is not valid: {err}")
+    print("ok non-dyadic tolerances in 3D: plans checked")
     # Usage.
     for args, text in [(["--max-overlap", "0.1"], "--max-overlap applies"),
                        (["--query", "overlap", "--max-overlap", "-1"], "--max-overlap"),

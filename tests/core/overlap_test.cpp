@@ -80,7 +80,9 @@ TEST(PairRules, ParsedAndResolved) {
   // The press fit frees P: separable by a sequence, and the overlap query needs none.
   QueryOptions o;
   o.query = Query::kSequence;
-  EXPECT_EQ(check_assembly(a, o).verdict, Verdict::kSeparable);
+  const QueryResult fit = check_assembly(a, o);
+  EXPECT_EQ(fit.verdict, Verdict::kSeparable);
+  EXPECT_TRUE(fit.verified);  // the command's test checks the plan independently
   o.query = Query::kOverlap;
   const QueryResult r = check_assembly(a, o);
   EXPECT_EQ(r.verdict, Verdict::kSeparable);

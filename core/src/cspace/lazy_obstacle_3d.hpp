@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "cspace/pair_space_3d.hpp"
+#include "pair_rules.hpp"
 
 namespace tsep::detail {
 
@@ -81,9 +82,7 @@ class LazyObstacles3 {
   std::vector<Box> part_box_;
   // The tolerance of pair (i, j), i < j.
   std::size_t pair_slot(int i, int j) const {
-    const std::size_t k = pieces_.size();
-    return static_cast<std::size_t>(i) * k - static_cast<std::size_t>(i) * (i + 1) / 2 +
-           static_cast<std::size_t>(j - i - 1);
+    return static_cast<std::size_t>(upper_pair_index(static_cast<int>(pieces_.size()), i, j));
   }
   double tol(int i, int j) const { return tolerance_[pair_slot(i, j)]; }
   std::vector<double> tolerance_;  // per pair

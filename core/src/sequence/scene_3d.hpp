@@ -14,6 +14,7 @@
 #include "cspace/lazy_obstacle_3d.hpp"
 #include "cspace/pair_space_3d.hpp"
 #include "limits.hpp"
+#include "pair_rules.hpp"
 #include "tsep/query.hpp"
 #include "unbounded/exact_cell.hpp"
 
@@ -51,8 +52,8 @@ struct Scene3 {
   std::shared_ptr<const std::vector<double>> root_tolerance;
   double tolerance_of(int i, int j) const {
     if (!root_tolerance) return tolerance;
-    const int a = std::min(root[i], root[j]), b = std::max(root[i], root[j]);
-    return (*root_tolerance)[a * cache->k - a * (a + 1) / 2 + (b - a - 1)];
+    return (*root_tolerance)[upper_pair_index(cache->k, std::min(root[i], root[j]),
+                                              std::max(root[i], root[j]))];
   }
   // Called while pair spaces are built (ensure_pair_spaces_3d): throws BuildStopped when the
   // query's time limit passes or its progress callback cancels, so that a model too large to
