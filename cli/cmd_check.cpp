@@ -851,28 +851,44 @@ CLI::App* setup_check(CLI::App& app, CheckCommandOptions& options) {
                   "overlap: the pair must stay within its contact tolerance (repeatable)")
       ->allow_extra_args(false)
       ->type_name("A:B");
+  cmd->add_option("--clearance", options.clearance,
+                  "The pair must keep clearance C > 0: B grown by C along every axis may not "
+                  "overlap A, at the start and all along the plan (repeatable)")
+      ->allow_extra_args(false)
+      ->type_name("A:B=C");
   return cmd;
 }
 
 namespace {
 
-// --pair-tolerance and --no-overlap as pair rules (one per pair; they replace the file's).
+// "A:B=X" split into the pair's text and the number X, which must be finite and >= 0 (> 0 when
+// `positive`); a usage error naming `option` otherwise.
+std::pair<std::string, double> pair_and_number(const std::string& text, const char* option,
+                                               const char* form, bool positive) {
+  const std::size_t eq = text.rfind('=');
+  double x = -1.0;
+  bool ok = eq != std::string::npos;
+  if (ok) {
+    const std::string number = text.substr(eq + 1);
+    char* end = nullptr;
+    x = std::strtod(number.c_str(), &end);
+    ok = !number.empty() && end == number.c_str() + number.size() && std::isfinite(x) &&
+         (positive ? x > 0 : x >= 0);
+  }
+  if (!ok) {
+    throw UsageError{std::string(option) + ": \"" + text + "\" is not " + form + " with a number " +
+                     (positive ? "> 0" : ">= 0")};
+  }
+  return {text.substr(0, eq), x};
+}
+
+// --pair-tolerance, --no-overlap and --clearance as pair rules (one per pair; they replace the
+// file's).
 void apply_pair_rules(tsep_assembly* assembly, const CheckCommandOptions& options) {
   std::map<std::pair<int32_t, int32_t>, std::pair<double, int32_t>> rules;
   for (const std::string& text : options.pair_tolerance) {
-    const std::size_t eq = text.rfind('=');
-    double t = -1.0;
-    bool ok = eq != std::string::npos;
-    if (ok) {
-      const std::string number = text.substr(eq + 1);
-      char* end = nullptr;
-      t = std::strtod(number.c_str(), &end);
-      ok = !number.empty() && end == number.c_str() + number.size() && std::isfinite(t) && t >= 0;
-    }
-    if (!ok) {
-      throw UsageError{"--pair-tolerance: \"" + text + "\" is not A:B=T with a number T >= 0"};
-    }
-    auto [a, b] = resolve_pair(assembly, text.substr(0, eq), options.file, "--pair-tolerance");
+    const auto [pair, t] = pair_and_number(text, "--pair-tolerance", "A:B=T", false);
+    auto [a, b] = resolve_pair(assembly, pair, options.file, "--pair-tolerance");
     auto& rule = rules.try_emplace({std::min(a, b), std::max(a, b)}, -1.0, 1).first->second;
     rule.first = t;
   }
@@ -880,8 +896,23 @@ void apply_pair_rules(tsep_assembly* assembly, const CheckCommandOptions& option
     auto [a, b] = resolve_pair(assembly, text, options.file, "--no-overlap");
     rules.try_emplace({std::min(a, b), std::max(a, b)}, -1.0, 1).first->second.second = 0;
   }
+  std::map<std::pair<int32_t, int32_t>, double> clearances;
+  for (const std::string& text : options.clearance) {
+    const auto [pair, c] = pair_and_number(text, "--clearance", "A:B=C", true);
+    auto [a, b] = resolve_pair(assembly, pair, options.file, "--clearance");
+    const std::pair<int32_t, int32_t> key{std::min(a, b), std::max(a, b)};
+    if (rules.count(key) != 0) {
+      throw UsageError{"--clearance: \"" + pair +
+                       "\" also has --pair-tolerance or --no-overlap; a clearance allows no "
+                       "contact"};
+    }
+    clearances[key] = c;
+  }
   for (const auto& [pair, rule] : rules) {
     check(tsep_assembly_set_pair_rule(assembly, pair.first, pair.second, rule.first, rule.second));
+  }
+  for (const auto& [pair, c] : clearances) {
+    check(tsep_assembly_set_pair_clearance(assembly, pair.first, pair.second, c));
   }
 }
 

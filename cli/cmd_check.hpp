@@ -34,6 +34,7 @@ struct CheckCommandOptions {
   double max_overlap = -1.0;                // overlap: the bound; < 0: the default
   std::vector<std::string> pair_tolerance;  // "A:B=T": the pair's own contact tolerance
   std::vector<std::string> no_overlap;      // "A:B": the overlap query keeps it within tolerance
+  std::vector<std::string> clearance;       // "A:B=C": the pair must keep clearance C
   // BurrTools puzzles: the problem and its stored solution to read (docs/puzzles.md). "Given" is
   // kept apart: either option with any other kind of file is a usage error.
   int32_t problem = 0;

@@ -87,6 +87,15 @@ void append_part(tsep_assembly* handle, tsep::Part part, const char* function) {
   assembly.parts.push_back(std::move(part));
 }
 
+// Removes the rule of pair (a, b), in either order: a new one replaces it.
+void drop_pair_rule(std::vector<tsep::PairRule>& rules, int32_t a, int32_t b) {
+  rules.erase(std::remove_if(rules.begin(), rules.end(),
+                             [&](const tsep::PairRule& r) {
+                               return (r.a == a && r.b == b) || (r.a == b && r.b == a);
+                             }),
+              rules.end());
+}
+
 }  // namespace
 
 extern "C" {
@@ -356,17 +365,35 @@ int32_t tsep_assembly_set_pair_rule(tsep_assembly* assembly, int32_t a, int32_t 
     require(!std::isnan(tolerance) && !std::isinf(tolerance), kFn, "tolerance is not finite");
     require(overlap == 0 || overlap == 1, kFn, "overlap is neither 0 nor 1");
     auto& rules = assembly->assembly.pair_rules;
-    rules.erase(std::remove_if(rules.begin(), rules.end(),
-                               [&](const tsep::PairRule& r) {
-                                 return (r.a == a && r.b == b) || (r.a == b && r.b == a);
-                               }),
-                rules.end());
+    drop_pair_rule(rules, a, b);
     tsep::PairRule rule;
     rule.a = a;
     rule.b = b;
     rule.tolerance = tolerance < 0.0 ? -1.0 : tolerance + 0.0;
     rule.overlap = overlap == 1;
     rules.push_back(rule);
+    return TSEP_OK;
+  });
+}
+
+int32_t tsep_assembly_set_pair_clearance(tsep_assembly* assembly, int32_t a, int32_t b,
+                                         double clearance) {
+  return guard([&] {
+    constexpr const char* kFn = "tsep_assembly_set_pair_clearance";
+    require(assembly != nullptr, kFn, "assembly is NULL");
+    const auto k = static_cast<int32_t>(assembly->assembly.parts.size());
+    require(a >= 0 && a < k && b >= 0 && b < k, kFn, "a part index is out of range");
+    require(a != b, kFn, "a pair needs two different parts");
+    require(std::isfinite(clearance) && clearance >= 0.0, kFn, "clearance must be finite and >= 0");
+    auto& rules = assembly->assembly.pair_rules;
+    drop_pair_rule(rules, a, b);
+    if (clearance > 0.0) {
+      tsep::PairRule rule;
+      rule.a = a;
+      rule.b = b;
+      rule.clearance = clearance;
+      rules.push_back(rule);
+    }
     return TSEP_OK;
   });
 }

@@ -309,6 +309,14 @@ class Assembly(_Handle):
             self._h(), self.index(a), self.index(b),
             -1.0 if tolerance is None else float(tolerance), int(bool(overlap))))
 
+    def set_pair_clearance(self, a: Union[str, int], b: Union[str, int],
+                           clearance: float) -> None:
+        """Clearance required (docs/overlap.md): b grown by the cube [-c, c]^d may not overlap
+        a, at the start and all along every plan; the pair has no contact tolerance and never
+        overlaps. Replaces an earlier rule for the pair; 0 removes it."""
+        _check(_native.lib().tsep_assembly_set_pair_clearance(
+            self._h(), self.index(a), self.index(b), float(clearance)))
+
     def cad_info(self) -> dict:
         """STEP/BREP: deflection, tolerance, rigid_subassemblies, units, and the seconds of
         reading, tessellating and the overlap check."""

@@ -114,6 +114,7 @@ _FUNCTIONS = {
     "tsep_assembly_add_convex_part": (i32, [vp, ctypes.c_char_p, i32, i32, P(i32), P(dbl)]),
     "tsep_assembly_set_tolerance": (i32, [vp, dbl]),
     "tsep_assembly_set_pair_rule": (i32, [vp, i32, i32, dbl, i32]),
+    "tsep_assembly_set_pair_clearance": (i32, [vp, i32, i32, dbl]),
     "tsep_assembly_dimension": (i32, [P(i32), vp]),
     "tsep_assembly_part_count": (i32, [P(i32), vp]),
     "tsep_assembly_part_name": (i32, [P(size_t), ctypes.c_char_p, size_t, vp, i32]),

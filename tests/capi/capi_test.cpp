@@ -1599,6 +1599,47 @@ TEST(AssemblyOverlap, PairRules) {
   EXPECT_INVALID(tsep_assembly_set_pair_rule(nullptr, 0, 1, 0.0, 1));
 }
 
+TEST(AssemblyClearance, NeckDecidesExactly) {
+  // A fixed frame with a chamber 4 wide and a neck 2.5 wide; the peg (2 wide) has 1/4 on each
+  // side in the neck (examples/2d/clearance_neck.json).
+  ContextPtr context = make_context();
+  AssemblyPtr a = make_assembly(context.get(), 2);
+  const double frame[20] = {-4, -1, 4, 0, -4, 0, -2, 4, 2, 0, 4, 4, -4, 4, -1.25, 6, 1.25, 4, 4, 6};
+  const double peg[4] = {-1, 1, 1, 3};
+  ASSERT_EQ(tsep_assembly_add_boxes_part(a.get(), "frame", 1, 5, frame), TSEP_OK);
+  ASSERT_EQ(tsep_assembly_add_boxes_part(a.get(), "P", 0, 1, peg), TSEP_OK);
+  auto verdict = [&](int32_t q) {
+    QueryResultPtr r = run_query(a.get(), q);
+    return r ? int_of(tsep_result_verdict, r.get()) : -1;
+  };
+  ASSERT_EQ(tsep_assembly_set_pair_clearance(a.get(), 1, 0, 0.25), TSEP_OK);
+  EXPECT_EQ(verdict(TSEP_QUERY_SEQUENCE), TSEP_VERDICT_SEPARABLE);
+  EXPECT_EQ(verdict(TSEP_QUERY_SINGLE), TSEP_VERDICT_SEPARABLE);
+  ASSERT_EQ(tsep_assembly_set_pair_clearance(a.get(), 0, 1, 0.25 + std::ldexp(1.0, -20)), TSEP_OK);
+  EXPECT_EQ(verdict(TSEP_QUERY_SEQUENCE), TSEP_VERDICT_NOT_SEPARABLE);
+  // Closer than the clearance at the start: bad input, named.
+  ASSERT_EQ(tsep_assembly_set_pair_clearance(a.get(), 0, 1, 1.5), TSEP_OK);
+  tsep_result* raw = nullptr;
+  const tsep_query_options o = query_options(TSEP_QUERY_SEQUENCE);
+  EXPECT_EQ(tsep_assembly_check(&raw, a.get(), &o), TSEP_ERROR_BAD_INPUT);
+  EXPECT_EQ(raw, nullptr);
+  EXPECT_NE(std::string(tsep_last_error_message()).find("closer than their clearance"),
+            std::string::npos)
+      << tsep_last_error_message();
+  // 0 removes the rule: the peg leaves with contact allowed. A pair rule replaces a clearance.
+  ASSERT_EQ(tsep_assembly_set_pair_clearance(a.get(), 0, 1, 0.0), TSEP_OK);
+  EXPECT_EQ(verdict(TSEP_QUERY_SEQUENCE), TSEP_VERDICT_SEPARABLE);
+  ASSERT_EQ(tsep_assembly_set_pair_clearance(a.get(), 0, 1, 1.5), TSEP_OK);
+  ASSERT_EQ(tsep_assembly_set_pair_rule(a.get(), 0, 1, -1.0, 1), TSEP_OK);
+  EXPECT_EQ(verdict(TSEP_QUERY_SEQUENCE), TSEP_VERDICT_SEPARABLE);
+  EXPECT_INVALID(tsep_assembly_set_pair_clearance(a.get(), 0, 0, 1.0));
+  EXPECT_INVALID(tsep_assembly_set_pair_clearance(a.get(), 0, 2, 1.0));
+  EXPECT_INVALID(tsep_assembly_set_pair_clearance(a.get(), 0, 1, -1.0));
+  EXPECT_INVALID(tsep_assembly_set_pair_clearance(a.get(), 0, 1, std::nan("")));
+  EXPECT_INVALID(tsep_assembly_set_pair_clearance(a.get(), 0, 1, HUGE_VAL));
+  EXPECT_INVALID(tsep_assembly_set_pair_clearance(nullptr, 0, 1, 1.0));
+}
+
 TEST(AssemblyQuery, ThreeDimensionalBoxesAnswerEveryQuery) {
   ContextPtr context = make_context();
   AssemblyPtr a = make_assembly(context.get(), 3);

@@ -525,6 +525,11 @@ add_test(NAME cli.determinism
 add_test(NAME cli.overlap
   COMMAND "${Python3_EXECUTABLE}" -B "${CMAKE_CURRENT_SOURCE_DIR}/overlap_test.py" ${_tsep}
           "${PROJECT_SOURCE_DIR}")
+# Clearance required per pair on families with known answers, plans checked independently with
+# the clearance (tests/cli/clearance_test.py).
+add_test(NAME cli.clearance
+  COMMAND "${Python3_EXECUTABLE}" -B "${CMAKE_CURRENT_SOURCE_DIR}/clearance_test.py" ${_tsep}
+          "${PROJECT_SOURCE_DIR}")
 # --max-memory on every kind of query, --time-limit on 1,000 parts (tests/cli/limits_test.py).
 add_test(NAME cli.limits
   COMMAND "${Python3_EXECUTABLE}" -B "${CMAKE_CURRENT_SOURCE_DIR}/limits_test.py" ${_tsep}

@@ -12,3 +12,4 @@ target_sources(tsep_core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/oneshot_3d_te
 target_sources(tsep_core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tolerance_3d_test.cpp)
 target_sources(tsep_core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/group_bound_test.cpp)
 target_sources(tsep_core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/overlap_test.cpp)
+target_sources(tsep_core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/clearance_test.cpp)

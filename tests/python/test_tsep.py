@@ -390,6 +390,26 @@ class Overlap(unittest.TestCase):
             with self.assertRaises(tsep.InvalidArgumentError):
                 a.check("overlap", max_overlap=float("inf"))
 
+    def test_clearance(self):
+        # The peg has 1/4 on each side in the neck: the file's clearance of 1/4 lets it out.
+        path = example("2d", "clearance_neck.json")
+        with tsep.Context() as ctx, ctx.load(path) as a:
+            with a.check("sequence") as r:
+                self.assertEqual(r.verdict, "separable")
+                self.assertTrue(r.verified)
+            a.set_pair_clearance("P", "frame", 0.25 + 2.0 ** -20)
+            with a.check("sequence") as r:
+                self.assertEqual(r.verdict, "not_separable")
+            a.set_pair_clearance("frame", "P", 1.5)
+            with self.assertRaises(tsep.BadInputError) as e:
+                a.check("sequence")
+            self.assertIn("closer than their clearance", str(e.exception))
+            a.set_pair_clearance("frame", "P", 0)  # no rule: contact allowed
+            with a.check("single") as r:
+                self.assertEqual(r.verdict, "separable")
+            with self.assertRaises(tsep.InvalidArgumentError):
+                a.set_pair_clearance("frame", "P", -1)
+
     @unittest.skipUnless(CLI, "TSEP_CLI not set")
     def test_same_as_command(self):
         path = example("2d", "lock_bolt_narrow.json")

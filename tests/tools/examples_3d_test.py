@@ -75,6 +75,10 @@ EXPECT = {
     # in its channel (the overlap query's example, tests/cli/overlap_test.py).
     "lock_bolt_3d_narrow": {"single": NOT, "oneshot": NOT, "sequence": NOT, "disassemble": NOT,
                             "expand": NOT},
+    # The peg leaves through the neck's middle, keeping the file's clearance of 1/4 (the grown
+    # peg exactly as wide as the neck): every query separable, complete with two parts.
+    "clearance_neck_3d": {"single": SEP, "oneshot": SEP, "sequence": SEP, "disassemble": SEP,
+                          "expand": SEP},
     # The box leaves the cage by one translation (e.g. straight up through the open top), so
     # every query is separable, and with two parts disassemble is complete.
     "box_in_cage": {"single": SEP, "oneshot": SEP, "sequence": SEP, "disassemble": SEP,

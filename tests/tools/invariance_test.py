@@ -7,7 +7,8 @@ independent exact checker plan_check_2d.py.
 
 1. Every EXAMPLES_DIR/*.json (globbed at run time; 2D files only) and copies of it rotated by
    90, 180 and 270 degrees, mirrored (x -> -x), translated by (1024.5, -37.25), rotated by
-   atan(4/3) and scaled by 5 (slanted edges, still exact; the tolerance scales too), with the
+   atan(4/3) and scaled by 5 (slanted edges, still exact; the tolerance scales too; not files
+   with a pair clearance, measured along the axes), with the
    parts in reverse order, with the parts rotated in the list by one, and combinations of two
    of these (a copy whose coordinates would not be exact doubles is skipped), each answered
    with --query single, oneshot and oneshot --min-hands. A copy must get the original's
@@ -146,6 +147,13 @@ def transform_assembly(doc, name):
         return out
     if name in SCALE and out.get("tolerance"):
         out["tolerance"] = out["tolerance"] * SCALE[name]
+    if name in SCALE:
+        for rule in out.get("pairs", []):
+            if "clearance" in rule:
+                # The clearance's cube stays axis-parallel: not invariant under this rotation.
+                raise NotExact("a clearance is measured along the axes")
+            if "tolerance" in rule:
+                rule["tolerance"] = rule["tolerance"] * SCALE[name]
     for part in out["parts"]:
         if "boxes" in part and name in SCALE:
             # Not axis-parallel afterwards: the boxes become polygon regions.
@@ -591,11 +599,13 @@ def check_oracles(case, report):
 
 
 def check_single_oracle(case, report):
-    """tsep's single verdict against single_oracle_2d (tolerance 0 only); the oracle's own
-    plan must pass the checker too."""
+    """tsep's single verdict against single_oracle_2d (tolerance 0 and no pair rules only: the
+    oracle models neither pair tolerances nor clearances); the oracle's own plan must pass the
+    checker too."""
     run = case.runs.get("single")
     if run is None or run.doc is None or run.doc["verdict"] == "undecided" or \
-            case.doc.get("tolerance", 0) != 0 or case.original is not None:
+            case.doc.get("tolerance", 0) != 0 or case.doc.get("pairs") or \
+            case.original is not None:
         return False  # copies are compared with their original instead
     try:
         ok, d, moving = single_oracle_2d.decide_single(case.doc)

@@ -2,11 +2,13 @@
 """Independent exact checker of the plans that `tsep check --json` outputs for 2D assemblies.
 
   plan_check_2d.py ASSEMBLY.json RESULT.json [--tolerance T] [--fixed PART]...
+                   [--clearance A:B=C]...
 
 prints "ok" and exits 0 when the plan of RESULT (a tsep-result document, CONTRACT.md section 4)
 is valid for ASSEMBLY (a tsep-assembly document, docs/assembly-format.md); otherwise prints what
 is wrong (which pair, which step, at which time) and exits 1. Import it and call check_plan() or
-check_files() for the error string (None when valid).
+check_files() for the error string (None when valid), initial_overlaps() for the initial
+placement alone.
 
 What is checked, in exact rationals (fractions.Fraction; every JSON number is read as the
 nearest double, as tsep reads it, and that double is taken exactly):
@@ -40,6 +42,21 @@ depth of more than e is never rejected (a trapezoid pair overlaps at most as dee
 parts), but an overlap deeper than e spread over several trapezoids, none of which overlaps by
 more than e, is accepted. tsep relaxes its own (other) pieces the same way (cspace-2d.md). With
 e = 0 the check is exact.
+
+Clearance c > 0 for a pair (A, B) (a rule {"parts": [A, B], "clearance": c} of the file's
+"pairs", a later rule for the same pair replacing an earlier one as in tsep, or --clearance
+A:B=C, which adds to and overrides the file's): B grown by the square C = [-c, c]^2 (Minkowski
+sum B + C) may not overlap the interior of A, at the initial placement, during every step and
+along the final ray; touching the grown part is allowed, as touching is for other pairs. So the
+two parts never come closer than c along both axes at once (L-infinity distance >= c). Such a
+pair has tolerance 0 (the file's tolerance and --tolerance do not apply to it). Exact: B + C is
+the union of the grown trapezoids U + C, so A and B + C overlap iff some trapezoid T of A and
+some U + C do; and since C = -C, (T + d + t w) - (U + C) = (T - U) + C + d + t w, a convex
+polygon whose edges are edges of T, of U or of C, so the edge normals of T and U and the axis
+normals (1, 0) and (0, 1) are all the candidate axes, and along an axis n the support of U + C
+is that of U widened by c |n|_1 = c (|n.x| + |n.y|) on both sides:
+  min_U(n.x) - max_T(n.x) - c |n|_1 < t (n.w) < max_U(n.x) - min_T(n.x) + c |n|_1.
+The bounding box filters widen U's and B's boxes by c, the exact boxes of U + C and B + C.
 
 Part of tsep; GPL-3.0-or-later.
 """
@@ -187,6 +204,9 @@ def norm_up(n):
     return Fraction(root, den * scale)
 
 
+AXES = ((Fraction(1), ZERO), (ZERO, Fraction(1)))  # the edge normals of the square C
+
+
 class Piece:
     __slots__ = ("verts", "axes", "proj", "xmin", "xmax", "ymin", "ymax")
 
@@ -223,6 +243,67 @@ class Part:
         self.xmax = max(p.xmax for p in self.pieces)
         self.ymin = min(p.ymin for p in self.pieces)
         self.ymax = max(p.ymax for p in self.pieces)
+
+
+def read_clearances(doc, parts):
+    """The clearances of the file's "pairs" rules: {(i, j): c} with part indices i < j and
+    c > 0. A later rule for the same pair replaces an earlier one (as in tsep), so a rule
+    without "clearance" removes the pair's clearance; a rule's "tolerance" and "overlap" are
+    not checked here (only its "clearance")."""
+    rules = doc.get("pairs", [])
+    if not isinstance(rules, list):
+        raise PlanError("\"pairs\" is not a list of pair rules")
+    index = {p.name: k for k, p in enumerate(parts)}
+    out = {}
+    for r, rule in enumerate(rules):
+        if not isinstance(rule, dict):
+            continue
+        has = "clearance" in rule
+        names = rule.get("parts")
+        if not isinstance(names, list) or len(names) != 2 or \
+                any(not isinstance(x, str) or x not in index for x in names) or \
+                names[0] == names[1]:
+            if has:
+                raise PlanError(f"pair rule {r}: \"parts\" must be two different part names "
+                                f"(got {names!r})")
+            continue
+        key = tuple(sorted((index[names[0]], index[names[1]])))
+        if not has:
+            out.pop(key, None)
+            continue
+        c = q(rule["clearance"], f"pair rule {r}: clearance")
+        if c <= 0:
+            raise PlanError(f"pair rule {r}: clearance must be > 0 (got {fmt(c)})")
+        out[key] = c
+    return out
+
+
+def merge_clearances(parts, clear, clearances):
+    """clear (read_clearances()) with the clearances argument {(name_a, name_b): c} (either
+    order; or a list of ((name_a, name_b), c), later ones overriding earlier ones) added and
+    overriding; a c of 0 removes the pair's clearance."""
+    out = dict(clear)
+    if not clearances:
+        return out
+    index = {p.name: k for k, p in enumerate(parts)}
+    items = clearances.items() if isinstance(clearances, dict) else clearances
+    for names, value in items:
+        if not isinstance(names, (tuple, list)) or len(names) != 2 or \
+                any(x not in index for x in names) or names[0] == names[1]:
+            raise PlanError(f"--clearance: {names!r} is not a pair of two different parts")
+        try:
+            c = Fraction(value)
+        except (TypeError, ValueError, OverflowError):
+            raise PlanError(f"--clearance: {value!r} is not a finite number") from None
+        if c < 0:
+            raise PlanError(f"--clearance: clearance < 0 for {json.dumps(names[0])} and "
+                            f"{json.dumps(names[1])}")
+        key = tuple(sorted((index[names[0]], index[names[1]])))
+        if c == 0:
+            out.pop(key, None)
+        else:
+            out[key] = c
+    return out
 
 
 def read_assembly(doc, extra_fixed=()):
@@ -263,7 +344,8 @@ def _read_cached(doc, extra_fixed):
     key = (json.dumps(doc, sort_keys=True), tuple(sorted(extra_fixed)))
     got = _CACHE.get(key)
     if got is None:
-        got = read_assembly(doc, extra_fixed)
+        parts, tol = read_assembly(doc, extra_fixed)
+        got = (parts, tol, read_clearances(doc, parts))
         if len(_CACHE) >= 64:
             _CACHE.pop(next(iter(_CACHE)))
         _CACHE[key] = got
@@ -273,17 +355,23 @@ def _read_cached(doc, extra_fixed):
 # ---- motion ---------------------------------------------------------------------------------
 
 
-def overlap_times(T, U, d, w, tol):
+def overlap_times(T, U, d, w, tol, clearance=ZERO):
     """The open interval (lo, hi) of t where int(T + d + t w) meets int(U), None for +-infinity,
-    or False when it is empty (separating axis theorem over both pieces' edge normals)."""
+    or False when it is empty (separating axis theorem over both pieces' edge normals). With a
+    clearance c > 0 (and tol 0), U grown by the square [-c, c]^2 instead of U: the axis normals
+    join the candidate axes and U's support widens by c |n|_1 (see the docstring)."""
     lo = hi = None
-    for axes in (T.axes, U.axes):
+    for axes in ((T.axes, U.axes, AXES) if clearance else (T.axes, U.axes)):
         for n in axes:
             tmin, tmax = T.project(n)
             umin, umax = U.project(n)
             nd = n[0] * d[0] + n[1] * d[1]
             a = umin - tmax - nd
             b = umax - tmin - nd
+            if clearance:
+                s = clearance * (abs(n[0]) + abs(n[1]))
+                a -= s
+                b += s
             if tol:
                 s = tol * norm_up(n)
                 a += s
@@ -321,13 +409,15 @@ def hit_time(interval, t_end):
     return (start + end) / 2
 
 
-def boxes_apart(A, dA, B, dB, w, t_end):
+def boxes_apart(A, dA, B, dB, w, t_end, clearance=ZERO):
     """True when the bounding boxes of A (at offset dA, sweeping by t w, t in [0, t_end], None:
-    infinity) and of B (at offset dB) never share an interior point: then no pair of their
-    pieces collides. A and B are Parts or Pieces (anything with xmin, xmax, ymin, ymax)."""
+    infinity) and of B (at offset dB, widened by the clearance on every side: the box of B
+    grown by [-c, c]^2) never share an interior point: then no pair of their pieces collides.
+    A and B are Parts or Pieces (anything with xmin, xmax, ymin, ymax)."""
+    c = clearance
     for amin, amax, bmin, bmax, shift, wc in (
-            (A.xmin, A.xmax, B.xmin, B.xmax, dA[0] - dB[0], w[0]),
-            (A.ymin, A.ymax, B.ymin, B.ymax, dA[1] - dB[1], w[1])):
+            (A.xmin, A.xmax, B.xmin - c, B.xmax + c, dA[0] - dB[0], w[0]),
+            (A.ymin, A.ymax, B.ymin - c, B.ymax + c, dA[1] - dB[1], w[1])):
         lo, hi = amin + shift, amax + shift
         if t_end is None:
             # The ray sweeps without end towards the sign of wc.
@@ -354,23 +444,25 @@ def swept_box(P, shift, w, t_end):
     return out
 
 
-def pair_collision(A, dA, B, dB, w, tol, t_end):
+def pair_collision(A, dA, B, dB, w, tol, t_end, clearance=ZERO):
     """The first collision of A moving by t w (t in [0, t_end], None: infinity) relative to B,
-    both at their offsets: (time, piece of A, piece of B) or None. The bounding box filters
-    only skip pairs whose boxes stay interior-disjoint, which cannot overlap deeper than any
-    tolerance."""
-    if boxes_apart(A, dA, B, dB, w, t_end):
+    both at their offsets: (time, piece of A, piece of B) or None; with a clearance c > 0 (and
+    tol 0), of A with B grown by [-c, c]^2. The bounding box filters only skip pairs whose
+    boxes (B's and its pieces' widened by c) stay interior-disjoint, which cannot overlap
+    deeper than any tolerance."""
+    if boxes_apart(A, dA, B, dB, w, t_end, clearance):
         return None
     d = (dA[0] - dB[0], dA[1] - dB[1])
     swept = [swept_box(T, d, w, t_end) for T in A.pieces]
+    c = clearance
     best = None
     for j, U in enumerate(B.pieces):
-        uxmin, uxmax, uymin, uymax = U.xmin, U.xmax, U.ymin, U.ymax
+        uxmin, uxmax, uymin, uymax = U.xmin - c, U.xmax + c, U.ymin - c, U.ymax + c
         for i, (xlo, xhi, ylo, yhi) in enumerate(swept):
             if (xhi is not None and xhi <= uxmin) or (xlo is not None and xlo >= uxmax) or \
                     (yhi is not None and yhi <= uymin) or (ylo is not None and ylo >= uymax):
                 continue
-            t = hit_time(overlap_times(A.pieces[i], U, d, w, tol), t_end)
+            t = hit_time(overlap_times(A.pieces[i], U, d, w, tol, clearance), t_end)
             if t is not None and (best is None or t < best[0]):
                 best = (t, i, j)
     return best
@@ -390,22 +482,67 @@ def vec(value, where):
     return (q(value[0], where), q(value[1], where))
 
 
-def check_plan(assembly_doc, result_doc, tolerance=None, extra_fixed=()):
+def check_plan(assembly_doc, result_doc, tolerance=None, extra_fixed=(), clearances=None):
     """The first thing wrong with the plan of result_doc for assembly_doc, or None when the
-    plan is valid. tolerance overrides the file's (like tsep check --tolerance)."""
+    plan is valid. tolerance overrides the file's (like tsep check --tolerance); clearances
+    {(name_a, name_b): c} (either order) adds to and overrides the clearances of the file's
+    "pairs" (c = 0: none)."""
     try:
-        _check(assembly_doc, result_doc, tolerance, tuple(extra_fixed))
+        _check(assembly_doc, result_doc, tolerance, tuple(extra_fixed), clearances)
     except PlanError as e:
         return str(e)
     return None
 
 
-def _check(assembly_doc, res, tolerance, extra_fixed):
-    parts, tol = _read_cached(assembly_doc, extra_fixed)
+def initial_overlaps(assembly_doc, tolerance=None, clearances=None):
+    """The first overlapping pair (or pair closer than its clearance) of the initial placement
+    as a message, or None."""
+    try:
+        parts, tol, clear = _setup(assembly_doc, tolerance, (), clearances)
+        _check_initial(parts, tol, clear)
+    except PlanError as e:
+        return str(e)
+    return None
+
+
+def _setup(assembly_doc, tolerance, extra_fixed, clearances):
+    parts, tol, clear = _read_cached(assembly_doc, extra_fixed)
     if tolerance is not None:
         tol = Fraction(tolerance)
         if tol < 0:
             raise PlanError("tolerance < 0")
+    return parts, tol, merge_clearances(parts, clear, clearances)
+
+
+def pair_rule(tol, clear, i, j):
+    """(tolerance, clearance) of the pair of parts i < j: a pair with a clearance has
+    tolerance 0."""
+    c = clear.get((i, j), ZERO)
+    return (ZERO, c) if c else (tol, ZERO)
+
+
+def overlap_words(c):
+    """How a collision is named: "overlap", or "come closer than their clearance c"."""
+    return f"come closer than their clearance {fmt(c)}" if c else "overlap"
+
+
+def _check_initial(parts, tol, clear):
+    n = len(parts)
+    zero = (ZERO, ZERO)
+    for i in range(n):
+        for j in range(i + 1, n):
+            tij, c = pair_rule(tol, clear, i, j)
+            hit = pair_collision(parts[i], zero, parts[j], zero, zero, tij, Fraction(1), c)
+            if hit is not None:
+                what = f"are closer than their clearance {fmt(c)}" if c else "overlap"
+                raise PlanError(
+                    f"initial placement: {json.dumps(parts[i].name)} and "
+                    f"{json.dumps(parts[j].name)} {what} ({piece_text(parts[i], hit[1])} and "
+                    f"{piece_text(parts[j], hit[2])})")
+
+
+def _check(assembly_doc, res, tolerance, extra_fixed, clearances=None):
+    parts, tol, clear = _setup(assembly_doc, tolerance, extra_fixed, clearances)
     names = [p.name for p in parts]
     by_name = {p.name: k for k, p in enumerate(parts)}
     if not isinstance(res, dict) or res.get("schema") != "tsep-result":
@@ -464,26 +601,20 @@ def _check(assembly_doc, res, tolerance, extra_fixed):
     zero = (ZERO, ZERO)
     # The initial placement, then every step. A pair that does not move relative to each
     # other in a step keeps a placement already checked.
-    for i in range(n):
-        for j in range(i + 1, n):
-            hit = pair_collision(parts[i], pos[i], parts[j], pos[j], zero, tol, Fraction(1))
-            if hit is not None:
-                raise PlanError(
-                    f"initial placement: {json.dumps(parts[i].name)} and "
-                    f"{json.dumps(parts[j].name)} overlap ({piece_text(parts[i], hit[1])} and "
-                    f"{piece_text(parts[j], hit[2])})")
+    _check_initial(parts, tol, clear)
     for s, trans in enumerate(steps):
         for i in range(n):
             for j in range(i + 1, n):
                 w = (trans[i][0] - trans[j][0], trans[i][1] - trans[j][1])
                 if w == zero:
                     continue
-                hit = pair_collision(parts[i], pos[i], parts[j], pos[j], w, tol, Fraction(1))
+                tij, c = pair_rule(tol, clear, i, j)
+                hit = pair_collision(parts[i], pos[i], parts[j], pos[j], w, tij, Fraction(1), c)
                 if hit is not None:
                     t, a, b = hit
                     raise PlanError(
                         f"step {s}: {json.dumps(parts[i].name)} and {json.dumps(parts[j].name)} "
-                        f"overlap at t = {fmt(t)} of the step (relative translation "
+                        f"{overlap_words(c)} at t = {fmt(t)} of the step (relative translation "
                         f"{fmt_vec(w)}; {piece_text(parts[i], a)} at offset "
                         f"{fmt_vec(pos[i])}, {piece_text(parts[j], b)} at offset "
                         f"{fmt_vec(pos[j])})")
@@ -504,12 +635,14 @@ def _check(assembly_doc, res, tolerance, extra_fixed):
                         f"after the last step: {json.dumps(names[i])} and {json.dumps(names[j])} "
                         f"are in different groups but do not move relative to each other in "
                         f"the last step")
-                hit = pair_collision(parts[i], pos[i], parts[j], pos[j], w, tol, None)
+                tij, c = pair_rule(tol, clear, i, j)
+                hit = pair_collision(parts[i], pos[i], parts[j], pos[j], w, tij, None, c)
                 if hit is not None:
                     t, a, b = hit
                     raise PlanError(
                         f"after the last step: continuing its motion, {json.dumps(names[i])} and "
-                        f"{json.dumps(names[j])} (different groups) overlap at t = {fmt(t)} "
+                        f"{json.dumps(names[j])} (different groups) {overlap_words(c)} at "
+                        f"t = {fmt(t)} "
                         f"beyond the end of step {len(steps) - 1} (relative translation per "
                         f"step {fmt_vec(w)}; {piece_text(parts[i], a)}, "
                         f"{piece_text(parts[j], b)})")
@@ -558,7 +691,7 @@ def check_velocities(res, parts, steps):
                         f"velocities")
 
 
-def check_files(assembly_path, result_path, tolerance=None, extra_fixed=()):
+def check_files(assembly_path, result_path, tolerance=None, extra_fixed=(), clearances=None):
     """check_plan() on two files; unreadable files are errors too."""
     try:
         with open(assembly_path, encoding="utf-8") as f:
@@ -567,7 +700,24 @@ def check_files(assembly_path, result_path, tolerance=None, extra_fixed=()):
             result = json.load(f)
     except (OSError, ValueError) as e:
         return f"cannot read input: {e}"
-    return check_plan(assembly, result, tolerance, extra_fixed)
+    return check_plan(assembly, result, tolerance, extra_fixed, clearances)
+
+
+def parse_clearance(text):
+    """--clearance A:B=C: ((A, B), C) with C read as a double and taken exactly."""
+    names, eq, value = text.rpartition("=")
+    a, colon, b = names.partition(":")
+    if not eq or not colon or not a or not b or ":" in b:
+        raise argparse.ArgumentTypeError(f"expected A:B=C (two part names and a number), got "
+                                         f"{text!r}")
+    try:
+        c = float(value)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"not a number: {value!r}") from None
+    if not math.isfinite(c) or c < 0:
+        raise argparse.ArgumentTypeError(f"a clearance must be a finite number >= 0, got "
+                                         f"{value!r}")
+    return (a, b), Fraction(c)
 
 
 def main(argv):
@@ -578,8 +728,12 @@ def main(argv):
                     help="override the file's tolerance (as tsep check --tolerance)")
     ap.add_argument("--fixed", action="append", default=[],
                     help="hold this part still as well (as tsep check --fixed)")
+    ap.add_argument("--clearance", action="append", default=[], type=parse_clearance,
+                    metavar="A:B=C",
+                    help="parts A and B must keep clearance C (B grown by [-C, C]^2 may not "
+                         "overlap A); adds to and overrides the file's pair rules")
     args = ap.parse_args(argv)
-    error = check_files(args.assembly, args.result, args.tolerance, args.fixed)
+    error = check_files(args.assembly, args.result, args.tolerance, args.fixed, args.clearance)
     if error is None:
         print("ok")
         return 0

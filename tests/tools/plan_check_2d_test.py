@@ -1,8 +1,9 @@
 #!/usr/bin/env python3
 """Unit tests of plan_check_2d.py, the independent exact checker of 2D tsep plans: contact,
 sliding, motion into a part, a motion that passes through a part between two free end points,
-holes, rotated copies, the final-ray rule, fixed parts, groups, velocities and tolerance; and of
-single_oracle_2d.py, the independent decision of --query single.
+holes, rotated copies, the final-ray rule, fixed parts, groups, velocities, tolerance and
+clearance (a peg through a neck, diagonal neighbours, the axis normals of the grown square);
+and of single_oracle_2d.py, the independent decision of --query single.
 
 Run with `python3 -m unittest plan_check_2d_test` or `python3 plan_check_2d_test.py` in this
 folder. Part of tsep; GPL-3.0-or-later.
@@ -35,9 +36,12 @@ def poly(name, outer, holes=(), fixed=False):
     return part
 
 
-def assembly(*parts, tolerance=0.0):
-    return {"format": "tsep-assembly", "version": 1, "dimension": 2, "tolerance": tolerance,
-            "parts": list(parts)}
+def assembly(*parts, tolerance=0.0, pairs=None):
+    doc = {"format": "tsep-assembly", "version": 1, "dimension": 2, "tolerance": tolerance,
+           "parts": list(parts)}
+    if pairs is not None:
+        doc["pairs"] = pairs
+    return doc
 
 
 def result(asm, groups, steps, velocities=None, hands=None):
@@ -76,6 +80,16 @@ def rotate_steps(steps, m):
 # Rotation by atan(4/3), scaled by 5: integer coordinates stay integers, edges become slanted.
 ROT = [[3, -4], [4, 3]]
 ROT90 = [[0, -1], [1, 0]]
+
+# A fixed frame with a chamber x in [-2, 2], y in [0, 4] and above it a neck x in [-1.25, 1.25],
+# y in [4, 6]; the peg P [-1, 1] x [1, 3] in the chamber, 1 from the floor and the walls (and 1
+# below the neck's shoulders), 0.25 narrower than the neck on each side.
+NECK_FRAME = {"name": "frame", "fixed": True,
+              "boxes": [[-4, -1, 4, 0], [-4, 0, -2, 4], [2, 0, 4, 4], [-4, 4, -1.25, 6],
+                        [1.25, 4, 4, 6]]}
+NECK = assembly(NECK_FRAME, box("P", -1, 1, 1, 3))
+NECK_GROUPS = [["frame"], ["P"]]
+NECK_UP = [{"P": [0, 8]}]  # up through the neck and out
 
 TABLE = box("table", 0, 0, 10, 1, fixed=True)
 BLOCK = box("block", 2, 1, 4, 3)
@@ -306,6 +320,119 @@ class Checker(unittest.TestCase):
         self.ok(sunk, result(sunk, SPLIT, [{"block": [20, 0]}]), tolerance=0.25)
         self.bad(sunk, result(sunk, SPLIT, [{"block": [20, 0]}]), tolerance=0.125)
 
+    # -- clearance
+
+    def test_clearance_neck(self):
+        res = result(NECK, NECK_GROUPS, NECK_UP)
+        self.ok(NECK, res)
+        # 0.25: the grown neck walls end at x = -1 and 1, touching P all the way up.
+        self.ok(NECK, res, clearances={("frame", "P"): 0.25})
+        self.ok(NECK, res, clearances={("P", "frame"): 0.125})
+        error = self.bad(NECK, res, "step 0", '"frame"', '"P"', "closer than their clearance",
+                         clearances={("frame", "P"): 0.25 + 2 ** -20})
+        self.assertIn("come closer than their clearance 262145/1048576", error)
+        self.assertNotIn("initial placement", error)
+        # P is 1 from the floor, the walls and the shoulders: clearance 1 touches the grown
+        # frame (valid at the start), 1.5 does not fit.
+        still = result(NECK, [["frame", "P"]], [])
+        self.ok(NECK, still, clearances={("frame", "P"): 1})
+        self.assertIsNone(plan_check_2d.initial_overlaps(NECK, clearances={("frame", "P"): 1}))
+        self.bad(NECK, res, "step 0", clearances={("frame", "P"): 1})
+        error = self.bad(NECK, still, "initial placement", '"frame"', '"P"',
+                         "closer than their clearance 3/2", clearances={("frame", "P"): 1.5})
+        self.assertEqual(error, plan_check_2d.initial_overlaps(
+            NECK, clearances={("P", "frame"): 1.5}))
+        self.bad(NECK, still, "initial placement", clearances={("frame", "P"): 1 + 2 ** -20})
+        # Sideways in the chamber by 0.75 keeps 0.25 from the wall; the final ray (straight
+        # up, the shoulders above) then hits the grown frame.
+        side = result(NECK, NECK_GROUPS, [{"P": [0.75, 0]}])
+        self.bad(NECK, side, "after the last step", "come closer than their clearance 1/4",
+                 clearances={("frame", "P"): 0.25})
+        side = result(NECK, NECK_GROUPS, [{"P": [0.75, 0]}, {"P": [-0.75, 0]}, {"P": [0, 8]}])
+        self.ok(NECK, side, clearances={("frame", "P"): 0.25})
+        self.bad(NECK, side, "step 0", "come closer than their clearance",
+                 clearances={("frame", "P"): 0.25 + 2 ** -20})
+
+    def test_clearance_pair_rules_of_the_file(self):
+        res = result(NECK, NECK_GROUPS, NECK_UP)
+
+        def with_pairs(pairs, tolerance=0.0):
+            return assembly(NECK_FRAME, box("P", -1, 1, 1, 3), tolerance=tolerance, pairs=pairs)
+        tight = with_pairs([{"parts": ["P", "frame"], "clearance": 0.25 + 2 ** -20}])
+        self.bad(tight, res, "step 0", "closer than their clearance")
+        self.ok(with_pairs([{"parts": ["frame", "P"], "clearance": 0.25}]), res)
+        # The argument overrides the file's rule (0 removes it) and adds pairs.
+        self.ok(tight, res, clearances={("frame", "P"): 0.25})
+        self.ok(tight, res, clearances={("frame", "P"): 0})
+        # A later rule of the same pair replaces an earlier one; tolerance and overlap keys of
+        # the other rules are ignored.
+        self.ok(with_pairs([{"parts": ["P", "frame"], "clearance": 0.5},
+                            {"parts": ["frame", "P"], "clearance": 0.25}]), res)
+        self.ok(with_pairs([{"parts": ["P", "frame"], "clearance": 0.5},
+                            {"parts": ["frame", "P"], "tolerance": 0.1, "overlap": False}]), res)
+        # The pair's tolerance is 0: the file's tolerance does not relax the clearance.
+        self.bad(with_pairs([{"parts": ["P", "frame"], "clearance": 0.25 + 2 ** -20}],
+                            tolerance=0.5), res, "step 0", "closer than their clearance")
+        self.bad(NECK, res, "step 0", clearances={("frame", "P"): 0.25 + 2 ** -20},
+                 tolerance=0.5)
+        # Bad rules and arguments.
+        self.bad(with_pairs([{"parts": ["P", "frame"], "clearance": -1}]), res, "pair rule 0",
+                 "> 0")
+        self.bad(with_pairs([{"parts": ["P", "chair"], "clearance": 1}]), res, "pair rule 0")
+        self.bad(NECK, res, "chair", clearances={("P", "chair"): 1})
+        self.bad(NECK, res, "clearance < 0", clearances={("P", "frame"): -1})
+
+    def test_clearance_of_diagonal_neighbours(self):
+        # Two unit squares 0.5 apart along each axis, neighbours only diagonally (Euclidean
+        # distance 0.5 sqrt 2 ~ 0.71): the clearance is an L-infinity distance, so 0.5 touches
+        # (B grown by [-0.5, 0.5]^2 has its corner at (1, 1)) and 0.5 + 2**-20 does not fit.
+        asm = assembly(box("A", 0, 0, 1, 1), box("B", 1.5, 1.5, 2.5, 2.5))
+        still = result(asm, [["A", "B"]], [])
+        self.ok(asm, still, clearances={("A", "B"): 0.5})
+        self.assertIsNone(plan_check_2d.initial_overlaps(asm, clearances={("A", "B"): 0.5}))
+        self.bad(asm, still, "initial placement", '"A"', '"B"', "closer than their clearance",
+                 clearances={("A", "B"): 0.5 + 2 ** -20})
+        self.assertIn("closer than their clearance", plan_check_2d.initial_overlaps(
+            asm, clearances={("B", "A"): 0.6}))
+        # Moving B away along x, the grown pieces slide along each other's corner: the pair
+        # comes apart without coming closer.
+        self.ok(asm, result(asm, [["A"], ["B"]], [{"B": [5, 0]}]), clearances={("A", "B"): 0.5})
+        self.bad(asm, result(asm, [["A"], ["B"]], [{"B": [-0.25, -0.25]}]), "step 0",
+                 clearances={("A", "B"): 0.5})
+
+    def test_clearance_needs_the_axis_normals(self):
+        # Diamonds |x| + |y| <= 1 centred at (0, 0) and (0, 2.5): their tips are 0.5 apart
+        # along y, and no two points are closer in L-infinity (B - A is the diamond of radius
+        # 2 around (0, 2.5), whose lowest point (0, 0.5) is nearest to the origin). The
+        # trapezoids (triangles cut at x = 0) have edge normals (1, 1), (1, -1) and (1, 0).
+        # With the clearance 0.5 those do not separate the grown pieces: along (1, 1) the
+        # supports are [-1, 1] and [1.5, 3.5], widened by 0.5 |(1, 1)|_1 = 1: they overlap
+        # (only c <= 0.25 separates there), and along (1, 0) they always overlap. Only the
+        # square's normal (0, 1) separates: [-1, 1] and [1.5 - 0.5, 3.5 + 0.5] touch at 1.
+        a = poly("A", [[1, 0], [0, 1], [-1, 0], [0, -1]])
+        b = poly("B", [[1, 2.5], [0, 3.5], [-1, 2.5], [0, 1.5]])
+        asm = assembly(a, b)
+        still = result(asm, [["A", "B"]], [])
+        self.ok(asm, still, clearances={("A", "B"): 0.5})
+        self.bad(asm, still, "initial placement", "closer than their clearance",
+                 clearances={("A", "B"): 0.5 + 2 ** -20})
+        # The pieces' own axes alone would reject the valid clearance 0.5.
+        parts = plan_check_2d.read_assembly(asm)[0]
+        c, zero = Fraction(1, 2), (Fraction(0), Fraction(0))
+        for T in parts[0].pieces:
+            for U in parts[1].pieces:
+                self.assertIs(plan_check_2d.overlap_times(T, U, zero, zero, 0, c), False)
+        for T in parts[0].pieces:
+            for U in parts[1].pieces:
+                own = [n for n in T.axes + U.axes
+                       if T.project(n)[1] <= U.project(n)[0] - c * (abs(n[0]) + abs(n[1])) or
+                       U.project(n)[1] + c * (abs(n[0]) + abs(n[1])) <= T.project(n)[0]]
+                self.assertEqual(own, [])
+        # Rotated by 90 degrees (tips 0.5 apart along x) the same.
+        rot = rotate_assembly(asm, ROT90)
+        self.ok(rot, still, clearances={("A", "B"): 0.5})
+        self.bad(rot, still, "initial placement", clearances={("A", "B"): 0.5 + 2 ** -20})
+
     def test_norm_up(self):
         for n in [(Fraction(1), Fraction(1)), (Fraction(3), Fraction(4)),
                   (Fraction(1), Fraction(1, 3)), (Fraction(0), Fraction(1))]:
@@ -337,6 +464,31 @@ class Checker(unittest.TestCase):
             p = subprocess.run([sys.executable, "-B", script, a, good, "--fixed", "block"],
                                capture_output=True, text=True)
             self.assertEqual(p.returncode, 1)
+
+    def test_command_line_clearance(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            a = os.path.join(tmp, "a.json")
+            r = os.path.join(tmp, "r.json")
+            for path, doc in ((a, NECK), (r, result(NECK, NECK_GROUPS, NECK_UP))):
+                with open(path, "w", encoding="utf-8") as f:
+                    json.dump(doc, f)
+            script = os.path.join(os.path.dirname(os.path.abspath(__file__)), "plan_check_2d.py")
+
+            def run(*args):
+                return subprocess.run([sys.executable, "-B", script, a, r] + list(args),
+                                      capture_output=True, text=True)
+            p = run("--clearance", "frame:P=0.25")
+            self.assertEqual((p.returncode, p.stdout), (0, "ok\n"))
+            p = run("--clearance", "P:frame=0.2500001")
+            self.assertEqual(p.returncode, 1)
+            self.assertIn("closer than their clearance", p.stdout)
+            # The last one given counts.
+            self.assertEqual(run("--clearance", "P:frame=1.5", "--clearance",
+                                 "frame:P=0.25").returncode, 0)
+            p = run("--clearance", "frame:P=1.5")
+            self.assertEqual(p.returncode, 1)
+            self.assertIn("initial placement", p.stdout)
+            self.assertEqual(run("--clearance", "frame=1").returncode, 2)  # argparse: usage
 
 
 class SingleOracle(unittest.TestCase):

@@ -2,14 +2,15 @@
 """Independent exact checker of the plans that `tsep check --json` outputs for 3D assemblies.
 
   plan_check_3d.py ASSEMBLY.json RESULT.json [--tolerance T] [--fixed PART]...
+                   [--clearance A:B=C]...
 
 prints "ok" and exits 0 when the plan of RESULT (a tsep-result document, CONTRACT.md section 4)
 is valid for ASSEMBLY (a 3D tsep-assembly document, docs/assembly-format.md); otherwise prints
 what is wrong (which pair, which step, at which time) and exits 1. A part that this checker
 cannot represent exactly (a non-convex "mesh", see below) gives "unsupported: ..." and exit 2.
 Import it and call check_plan() or check_files() for the error string (None when valid; an
-unsupported input gives a string that starts with "unsupported:"). The 3D twin of
-plan_check_2d.py, with the same checks and messages.
+unsupported input gives a string that starts with "unsupported:"), initial_overlaps() for the
+initial placement alone. The 3D twin of plan_check_2d.py, with the same checks and messages.
 
 What is checked, in exact rationals (fractions.Fraction; every JSON number is read as the
 nearest double, as tsep reads it, and that double is taken exactly):
@@ -73,6 +74,24 @@ every axis. This is a conservative relaxation: a motion along which the parts ne
 a penetration depth of more than e is never rejected, but an overlap deeper than e spread over
 several pieces, none of which overlaps by more than e, is accepted. With e = 0 the check is
 exact.
+
+Clearance c > 0 for a pair (A, B) (a rule {"parts": [A, B], "clearance": c} of the file's
+"pairs", a later rule for the same pair replacing an earlier one as in tsep, or --clearance
+A:B=C, which adds to and overrides the file's): B grown by the cube C = [-c, c]^3 (Minkowski sum
+B + C) may not overlap the interior of A, at the initial placement, during every step and along
+the final ray; touching the grown part is allowed, as touching is for other pairs. So the two
+parts never come closer than c along all three axes at once (L-infinity distance >= c). Such a
+pair has tolerance 0 (the file's tolerance and --tolerance do not apply to it). Exact: B + C is
+the union of the grown pieces U + C, so A and B + C overlap iff some piece T of A and some
+U + C do; and since C = -C, (T + d + t w) - (U + C) = (T - U) + C + d + t w, the Minkowski sum
+of the three polytopes T, -U and C. Its facets are sums of faces of the three that maximise
+their normal n, one of them 2-dimensional (n a face normal of T, of U, or of C: a coordinate
+axis) or two of them non-parallel edges (n the cross product of an edge direction of T and one
+of U, of T and a coordinate axis, or of U and a coordinate axis; two edges of C give an axis
+again). These are the candidate axes of a pair with a clearance, and along an axis n the
+support of U + C is that of U widened by c |n|_1 = c (|n.x| + |n.y| + |n.z|) on both sides:
+  min_U(n.x) - max_T(n.x) - c |n|_1 < n.d + t (n.w) < max_U(n.x) - min_T(n.x) + c |n|_1.
+The bounding box filters widen U's and B's boxes by c, the exact boxes of U + C and B + C.
 
 Part of tsep; GPL-3.0-or-later.
 """
@@ -174,7 +193,7 @@ class Piece:
         self.lo = tuple(min(p[c] for p in verts) for c in range(3))
         self.hi = tuple(max(p[c] for p in verts) for c in range(3))
         self.proj = {}
-        self.axes = {}  # other piece -> candidate axes of the pair (pair_axes())
+        self.axes = {}  # other piece (or (it, True): grown) -> the pair's pair_axes()
 
     def project(self, n):
         got = self.proj.get(n)
@@ -345,6 +364,67 @@ class Part:
         self.hi = tuple(max(p.hi[c] for p in pieces) for c in range(3))
 
 
+def read_clearances(doc, parts):
+    """The clearances of the file's "pairs" rules: {(i, j): c} with part indices i < j and
+    c > 0. A later rule for the same pair replaces an earlier one (as in tsep), so a rule
+    without "clearance" removes the pair's clearance; a rule's "tolerance" and "overlap" are
+    not checked here (only its "clearance")."""
+    rules = doc.get("pairs", [])
+    if not isinstance(rules, list):
+        raise PlanError("\"pairs\" is not a list of pair rules")
+    index = {p.name: k for k, p in enumerate(parts)}
+    out = {}
+    for r, rule in enumerate(rules):
+        if not isinstance(rule, dict):
+            continue
+        has = "clearance" in rule
+        names = rule.get("parts")
+        if not isinstance(names, list) or len(names) != 2 or \
+                any(not isinstance(x, str) or x not in index for x in names) or \
+                names[0] == names[1]:
+            if has:
+                raise PlanError(f"pair rule {r}: \"parts\" must be two different part names "
+                                f"(got {names!r})")
+            continue
+        key = tuple(sorted((index[names[0]], index[names[1]])))
+        if not has:
+            out.pop(key, None)
+            continue
+        c = q(rule["clearance"], f"pair rule {r}: clearance")
+        if c <= 0:
+            raise PlanError(f"pair rule {r}: clearance must be > 0 (got {fmt(c)})")
+        out[key] = c
+    return out
+
+
+def merge_clearances(parts, clear, clearances):
+    """clear (read_clearances()) with the clearances argument {(name_a, name_b): c} (either
+    order; or a list of ((name_a, name_b), c), later ones overriding earlier ones) added and
+    overriding; a c of 0 removes the pair's clearance."""
+    out = dict(clear)
+    if not clearances:
+        return out
+    index = {p.name: k for k, p in enumerate(parts)}
+    items = clearances.items() if isinstance(clearances, dict) else clearances
+    for names, value in items:
+        if not isinstance(names, (tuple, list)) or len(names) != 2 or \
+                any(x not in index for x in names) or names[0] == names[1]:
+            raise PlanError(f"--clearance: {names!r} is not a pair of two different parts")
+        try:
+            c = Fraction(value)
+        except (TypeError, ValueError, OverflowError):
+            raise PlanError(f"--clearance: {value!r} is not a finite number") from None
+        if c < 0:
+            raise PlanError(f"--clearance: clearance < 0 for {json.dumps(names[0])} and "
+                            f"{json.dumps(names[1])}")
+        key = tuple(sorted((index[names[0]], index[names[1]])))
+        if c == 0:
+            out.pop(key, None)
+        else:
+            out[key] = c
+    return out
+
+
 def read_assembly(doc, extra_fixed=()):
     """The parts of a 3D tsep-assembly document and its tolerance."""
     if not isinstance(doc, dict) or doc.get("format") != "tsep-assembly":
@@ -382,7 +462,8 @@ def _read_cached(doc, extra_fixed):
     key = (json.dumps(doc, sort_keys=True), tuple(sorted(extra_fixed)))
     got = _CACHE.get(key)
     if got is None:
-        got = read_assembly(doc, extra_fixed)
+        parts, tol = read_assembly(doc, extra_fixed)
+        got = (parts, tol, read_clearances(doc, parts))
         if len(_CACHE) >= 64:
             _CACHE.pop(next(iter(_CACHE)))
         _CACHE[key] = got
@@ -391,37 +472,55 @@ def _read_cached(doc, extra_fixed):
 
 # ---- motion ---------------------------------------------------------------------------------
 
-def pair_axes(T, U):
+def pair_axes(T, U, grown=False):
     """The candidate separating axes of pieces T and U: both pieces' face normals and the
-    non-zero cross products of an edge direction of T with one of U (canonical, distinct)."""
-    got = T.axes.get(U)
+    non-zero cross products of an edge direction of T with one of U (canonical, distinct).
+    grown: of T and U grown by a cube (a pair with a clearance): also the coordinate axes (the
+    cube's face normals) and the cross products of every edge direction of T and of U with
+    each coordinate axis (the cube's edge directions)."""
+    key = (U, True) if grown else U
+    got = T.axes.get(key)
     if got is None:
-        seen = set(T.faces)
-        got = list(T.faces)
-        for n in U.faces:
-            if n not in seen:
+        seen = set()
+        got = []
+
+        def put(n):
+            if n is not None and n not in seen:
                 seen.add(n)
                 got.append(n)
+        for n in T.faces:
+            put(n)
+        for n in U.faces:
+            put(n)
         for e in T.edges:
             for f in U.edges:
-                n = canonical(cross(e, f))
-                if n is not None and n not in seen:
-                    seen.add(n)
-                    got.append(n)
-        T.axes[U] = got
+                put(canonical(cross(e, f)))
+        if grown:
+            for n in UNIT:
+                put(n)
+            for e in list(T.edges) + list(U.edges):
+                for f in UNIT:
+                    put(canonical(cross(e, f)))
+        T.axes[key] = got
     return got
 
 
-def overlap_times(T, U, d, w, tol):
+def overlap_times(T, U, d, w, tol, clearance=ZERO):
     """The open interval (lo, hi) of t where int(T + d + t w) meets int(U), None for +-infinity,
-    or False when it is empty (separating axis theorem over the candidate axes)."""
+    or False when it is empty (separating axis theorem over the candidate axes). With a
+    clearance c > 0 (and tol 0), U grown by the cube [-c, c]^3 instead of U: the axes of
+    pair_axes(T, U, grown=True), and U's support widens by c |n|_1 (see the docstring)."""
     lo = hi = None
-    for n in pair_axes(T, U):
+    for n in pair_axes(T, U, bool(clearance)):
         tmin, tmax = T.project(n)
         umin, umax = U.project(n)
         nd = dot(n, d)
         a = umin - tmax - nd
         b = umax - tmin - nd
+        if clearance:
+            s = clearance * (abs(n[0]) + abs(n[1]) + abs(n[2]))
+            a -= s
+            b += s
         if tol:
             s = tol * norm_up(n)
             a += s
@@ -475,30 +574,33 @@ def swept_box(P, shift, w, t_end):
     return out
 
 
-def boxes_apart(swept, B):
-    """True when a swept bounding box (swept_box()) and B's box share no interior point."""
+def boxes_apart(swept, B, clearance=ZERO):
+    """True when a swept bounding box (swept_box()) and B's box, widened by the clearance on
+    every side (the box of B grown by [-c, c]^3), share no interior point."""
     for c in range(3):
         lo, hi = swept[c]
-        if (hi is not None and hi <= B.lo[c]) or (lo is not None and lo >= B.hi[c]):
+        if (hi is not None and hi <= B.lo[c] - clearance) or \
+                (lo is not None and lo >= B.hi[c] + clearance):
             return True
     return False
 
 
-def pair_collision(A, dA, B, dB, w, tol, t_end):
+def pair_collision(A, dA, B, dB, w, tol, t_end, clearance=ZERO):
     """The first collision of A moving by t w (t in [0, t_end], None: infinity) relative to B,
-    both at their offsets: (time, piece index of A, piece index of B) or None. The bounding box
-    filters only skip pairs whose boxes stay interior-disjoint, which cannot overlap deeper
-    than any tolerance."""
+    both at their offsets: (time, piece index of A, piece index of B) or None; with a clearance
+    c > 0 (and tol 0), of A with B grown by [-c, c]^3. The bounding box filters only skip pairs
+    whose boxes (B's and its pieces' widened by c) stay interior-disjoint, which cannot overlap
+    deeper than any tolerance."""
     d = sub(dA, dB)
-    if boxes_apart(swept_box(A, d, w, t_end), B):
+    if boxes_apart(swept_box(A, d, w, t_end), B, clearance):
         return None
     swept = [swept_box(T, d, w, t_end) for T in A.pieces]
     best = None
     for j, U in enumerate(B.pieces):
         for i, sw in enumerate(swept):
-            if boxes_apart(sw, U):
+            if boxes_apart(sw, U, clearance):
                 continue
-            t = hit_time(overlap_times(A.pieces[i], U, d, w, tol), t_end)
+            t = hit_time(overlap_times(A.pieces[i], U, d, w, tol, clearance), t_end)
             if t is not None and (best is None or t < best[0]):
                 best = (t, i, j)
     return best
@@ -518,48 +620,67 @@ def vec(value, where):
     return tuple(q(c, where) for c in value)
 
 
-def check_plan(assembly_doc, result_doc, tolerance=None, extra_fixed=()):
+def check_plan(assembly_doc, result_doc, tolerance=None, extra_fixed=(), clearances=None):
     """The first thing wrong with the plan of result_doc for assembly_doc, or None when the
-    plan is valid. tolerance overrides the file's (like tsep check --tolerance). A string that
-    starts with "unsupported:" means the assembly has a part this checker cannot handle."""
+    plan is valid. tolerance overrides the file's (like tsep check --tolerance); clearances
+    {(name_a, name_b): c} (either order) adds to and overrides the clearances of the file's
+    "pairs" (c = 0: none). A string that starts with "unsupported:" means the assembly has a
+    part this checker cannot handle."""
     try:
-        _check(assembly_doc, result_doc, tolerance, tuple(extra_fixed))
+        _check(assembly_doc, result_doc, tolerance, tuple(extra_fixed), clearances)
     except PlanError as e:
         return str(e)
     return None
 
 
-def initial_overlaps(assembly_doc, tolerance=None):
-    """The first overlapping pair of the initial placement as a message, or None (also used to
-    validate the example files)."""
+def initial_overlaps(assembly_doc, tolerance=None, clearances=None):
+    """The first overlapping pair (or pair closer than its clearance) of the initial placement
+    as a message, or None (also used to validate the example files)."""
     try:
-        parts, tol = _read_cached(assembly_doc, ())
-        if tolerance is not None:
-            tol = Fraction(tolerance)
-        _check_initial(parts, tol)
+        parts, tol, clear = _setup(assembly_doc, tolerance, (), clearances)
+        _check_initial(parts, tol, clear)
     except PlanError as e:
         return str(e)
     return None
 
 
-def _check_initial(parts, tol):
-    n = len(parts)
-    for i in range(n):
-        for j in range(i + 1, n):
-            hit = pair_collision(parts[i], ZERO3, parts[j], ZERO3, ZERO3, tol, Fraction(1))
-            if hit is not None:
-                raise PlanError(
-                    f"initial placement: {json.dumps(parts[i].name)} and "
-                    f"{json.dumps(parts[j].name)} overlap ({piece_text(parts[i], hit[1])} and "
-                    f"{piece_text(parts[j], hit[2])})")
-
-
-def _check(assembly_doc, res, tolerance, extra_fixed):
-    parts, tol = _read_cached(assembly_doc, extra_fixed)
+def _setup(assembly_doc, tolerance, extra_fixed, clearances):
+    parts, tol, clear = _read_cached(assembly_doc, extra_fixed)
     if tolerance is not None:
         tol = Fraction(tolerance)
         if tol < 0:
             raise PlanError("tolerance < 0")
+    return parts, tol, merge_clearances(parts, clear, clearances)
+
+
+def pair_rule(tol, clear, i, j):
+    """(tolerance, clearance) of the pair of parts i < j: a pair with a clearance has
+    tolerance 0."""
+    c = clear.get((i, j), ZERO)
+    return (ZERO, c) if c else (tol, ZERO)
+
+
+def overlap_words(c):
+    """How a collision is named: "overlap", or "come closer than their clearance c"."""
+    return f"come closer than their clearance {fmt(c)}" if c else "overlap"
+
+
+def _check_initial(parts, tol, clear):
+    n = len(parts)
+    for i in range(n):
+        for j in range(i + 1, n):
+            tij, c = pair_rule(tol, clear, i, j)
+            hit = pair_collision(parts[i], ZERO3, parts[j], ZERO3, ZERO3, tij, Fraction(1), c)
+            if hit is not None:
+                what = f"are closer than their clearance {fmt(c)}" if c else "overlap"
+                raise PlanError(
+                    f"initial placement: {json.dumps(parts[i].name)} and "
+                    f"{json.dumps(parts[j].name)} {what} ({piece_text(parts[i], hit[1])} and "
+                    f"{piece_text(parts[j], hit[2])})")
+
+
+def _check(assembly_doc, res, tolerance, extra_fixed, clearances=None):
+    parts, tol, clear = _setup(assembly_doc, tolerance, extra_fixed, clearances)
     names = [p.name for p in parts]
     by_name = {p.name: k for k, p in enumerate(parts)}
     if not isinstance(res, dict) or res.get("schema") != "tsep-result":
@@ -615,19 +736,20 @@ def _check(assembly_doc, res, tolerance, extra_fixed):
 
     n = len(parts)
     pos = [ZERO3] * n
-    _check_initial(parts, tol)
+    _check_initial(parts, tol, clear)
     for s, trans in enumerate(steps):
         for i in range(n):
             for j in range(i + 1, n):
                 w = sub(trans[i], trans[j])
                 if w == ZERO3:
                     continue  # a placement already checked
-                hit = pair_collision(parts[i], pos[i], parts[j], pos[j], w, tol, Fraction(1))
+                tij, c = pair_rule(tol, clear, i, j)
+                hit = pair_collision(parts[i], pos[i], parts[j], pos[j], w, tij, Fraction(1), c)
                 if hit is not None:
                     t, a, b = hit
                     raise PlanError(
                         f"step {s}: {json.dumps(parts[i].name)} and {json.dumps(parts[j].name)} "
-                        f"overlap at t = {fmt(t)} of the step (relative translation "
+                        f"{overlap_words(c)} at t = {fmt(t)} of the step (relative translation "
                         f"{fmt_vec(w)}; {piece_text(parts[i], a)} at offset "
                         f"{fmt_vec(pos[i])}, {piece_text(parts[j], b)} at offset "
                         f"{fmt_vec(pos[j])})")
@@ -648,12 +770,14 @@ def _check(assembly_doc, res, tolerance, extra_fixed):
                         f"after the last step: {json.dumps(names[i])} and {json.dumps(names[j])} "
                         f"are in different groups but do not move relative to each other in "
                         f"the last step")
-                hit = pair_collision(parts[i], pos[i], parts[j], pos[j], w, tol, None)
+                tij, c = pair_rule(tol, clear, i, j)
+                hit = pair_collision(parts[i], pos[i], parts[j], pos[j], w, tij, None, c)
                 if hit is not None:
                     t, a, b = hit
                     raise PlanError(
                         f"after the last step: continuing its motion, {json.dumps(names[i])} and "
-                        f"{json.dumps(names[j])} (different groups) overlap at t = {fmt(t)} "
+                        f"{json.dumps(names[j])} (different groups) {overlap_words(c)} at "
+                        f"t = {fmt(t)} "
                         f"beyond the end of step {len(steps) - 1} (relative translation per "
                         f"step {fmt_vec(w)}; {piece_text(parts[i], a)}, "
                         f"{piece_text(parts[j], b)})")
@@ -702,7 +826,7 @@ def check_velocities(res, parts, steps):
                         f"velocities")
 
 
-def check_files(assembly_path, result_path, tolerance=None, extra_fixed=()):
+def check_files(assembly_path, result_path, tolerance=None, extra_fixed=(), clearances=None):
     """check_plan() on two files; unreadable files are errors too."""
     try:
         with open(assembly_path, encoding="utf-8") as f:
@@ -711,7 +835,24 @@ def check_files(assembly_path, result_path, tolerance=None, extra_fixed=()):
             result = json.load(f)
     except (OSError, ValueError) as e:
         return f"cannot read input: {e}"
-    return check_plan(assembly, result, tolerance, extra_fixed)
+    return check_plan(assembly, result, tolerance, extra_fixed, clearances)
+
+
+def parse_clearance(text):
+    """--clearance A:B=C: ((A, B), C) with C read as a double and taken exactly."""
+    names, eq, value = text.rpartition("=")
+    a, colon, b = names.partition(":")
+    if not eq or not colon or not a or not b or ":" in b:
+        raise argparse.ArgumentTypeError(f"expected A:B=C (two part names and a number), got "
+                                         f"{text!r}")
+    try:
+        c = float(value)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"not a number: {value!r}") from None
+    if not math.isfinite(c) or c < 0:
+        raise argparse.ArgumentTypeError(f"a clearance must be a finite number >= 0, got "
+                                         f"{value!r}")
+    return (a, b), Fraction(c)
 
 
 def main(argv):
@@ -722,8 +863,12 @@ def main(argv):
                     help="override the file's tolerance (as tsep check --tolerance)")
     ap.add_argument("--fixed", action="append", default=[],
                     help="hold this part still as well (as tsep check --fixed)")
+    ap.add_argument("--clearance", action="append", default=[], type=parse_clearance,
+                    metavar="A:B=C",
+                    help="parts A and B must keep clearance C (B grown by [-C, C]^3 may not "
+                         "overlap A); adds to and overrides the file's pair rules")
     args = ap.parse_args(argv)
-    error = check_files(args.assembly, args.result, args.tolerance, args.fixed)
+    error = check_files(args.assembly, args.result, args.tolerance, args.fixed, args.clearance)
     if error is None:
         print("ok")
         return 0

@@ -3,7 +3,9 @@
 sliding through a zero-clearance tunnel, motion into a part, a motion that passes through a part
 between two free end points, a swept diagonal past a pillar, a pair that only an edge-edge cross
 product separates, convex pieces and convex meshes (and the refusal of non-convex ones), rotated
-copies, the final-ray rule, fixed parts, groups, velocities and tolerance; and that the plans of
+copies, the final-ray rule, fixed parts, groups, velocities, tolerance and clearance (a peg
+through a neck, diagonal neighbours, octahedra that only an edge x axis cross product of the
+grown pair separates, agreement with the Minkowski difference); and that the plans of
 examples/3d/plans/ are valid.
 
 Run with `python3 -m unittest plan_check_3d_test` or `python3 plan_check_3d_test.py` in this
@@ -47,9 +49,12 @@ def pieces(name, vertex_lists, fixed=False):
     return part
 
 
-def assembly(*parts, tolerance=0.0):
-    return {"format": "tsep-assembly", "version": 1, "dimension": 3, "tolerance": tolerance,
-            "parts": list(parts)}
+def assembly(*parts, tolerance=0.0, pairs=None):
+    doc = {"format": "tsep-assembly", "version": 1, "dimension": 3, "tolerance": tolerance,
+           "parts": list(parts)}
+    if pairs is not None:
+        doc["pairs"] = pairs
+    return doc
 
 
 def result(asm, groups, steps, velocities=None, hands=None):
@@ -98,6 +103,26 @@ SPLIT = [["table"], ["block"]]
 FRAME = boxes("frame", [[0, 0, 0, 10, 10, 1], [0, 0, 3, 10, 10, 4], [0, 0, 1, 4, 10, 3],
                         [6, 0, 1, 10, 10, 3]], fixed=True)
 TUNNEL = assembly(FRAME, box("peg", 4, 4, 1, 6, 6, 3))
+
+# A fixed frame with a chamber [-2, 2]^2 x [0, 4] and above it a square neck [-1.25, 1.25]^2 x
+# [4, 6]; the peg P [-1, 1]^2 x [1, 3] in the chamber, 1 from the floor and the walls (and 1
+# below the neck's shoulders), 0.25 narrower than the neck on each side.
+NECK_FRAME = boxes("frame", [[-4, -4, -1, 4, 4, 0], [-4, -4, 0, -2, 4, 4], [2, -4, 0, 4, 4, 4],
+                             [-2, -4, 0, 2, -2, 4], [-2, 2, 0, 2, 4, 4],
+                             [-4, -4, 4, -1.25, 4, 6], [1.25, -4, 4, 4, 4, 6],
+                             [-1.25, -4, 4, 1.25, -1.25, 6], [-1.25, 1.25, 4, 1.25, 4, 6]],
+                   fixed=True)
+NECK = assembly(NECK_FRAME, box("P", -1, -1, 1, 1, 1, 3))
+NECK_GROUPS = [["frame"], ["P"]]
+NECK_UP = [{"P": [0, 0, 8]}]  # up through the neck and out
+
+# The octahedron |x| + |y| + |z| <= 1 around a centre.
+OCTA = [[1, 0, 0], [-1, 0, 0], [0, 1, 0], [0, -1, 0], [0, 0, 1], [0, 0, -1]]
+
+
+def octahedron(name, centre, fixed=False):
+    return pieces(name, [[[v[k] + centre[k] for k in range(3)] for v in OCTA]], fixed)
+
 
 # Two tetrahedra whose only separating axis is z = (edge of A along x) x (edge of B along y):
 # A's top edge along x at z = 0, B's bottom edge along y at z = eps.
@@ -385,6 +410,158 @@ class PlanCheck3D(unittest.TestCase):
         self.ok(sunk, result(sunk, SPLIT, [{"block": [20, 0, 0]}]), tolerance=0.25)
         self.bad(sunk, result(sunk, SPLIT, [{"block": [20, 0, 0]}]), tolerance=0.125)
 
+    # -- clearance
+
+    def test_clearance_neck(self):
+        res = result(NECK, NECK_GROUPS, NECK_UP)
+        self.ok(NECK, res)
+        # 0.25: the grown neck walls end at x, y = -1 and 1, touching P all the way up.
+        self.ok(NECK, res, clearances={("frame", "P"): 0.25})
+        self.ok(NECK, res, clearances={("P", "frame"): 0.125})
+        err = self.bad(NECK, res, "step 0", '"frame"', '"P"', "closer than their clearance",
+                       clearances={("frame", "P"): 0.25 + 2 ** -20})
+        self.assertIn("come closer than their clearance 262145/1048576", err)
+        self.assertNotIn("initial placement", err)
+        # P is 1 from the floor, the walls and the shoulders: clearance 1 touches the grown
+        # frame (valid at the start), 1.5 does not fit.
+        still = result(NECK, [["frame", "P"]], [])
+        self.ok(NECK, still, clearances={("frame", "P"): 1})
+        self.assertIsNone(plan_check_3d.initial_overlaps(NECK, clearances={("frame", "P"): 1}))
+        self.bad(NECK, res, "step 0", clearances={("frame", "P"): 1})
+        err = self.bad(NECK, still, "initial placement", '"frame"', '"P"',
+                       "closer than their clearance 3/2", clearances={("frame", "P"): 1.5})
+        self.assertEqual(err, plan_check_3d.initial_overlaps(
+            NECK, clearances={("P", "frame"): 1.5}))
+        self.bad(NECK, still, "initial placement", clearances={("frame", "P"): 1 + 2 ** -20})
+        # Sideways by 0.75 keeps 0.25 from the wall; the final ray (up, under the shoulder)
+        # then hits the grown frame.
+        side = result(NECK, NECK_GROUPS, [{"P": [0, 0.75, 0]}])
+        self.bad(NECK, side, "after the last step", "come closer than their clearance 1/4",
+                 clearances={("frame", "P"): 0.25})
+        side = result(NECK, NECK_GROUPS, [{"P": [0, 0.75, 0]}, {"P": [0, -0.75, 0]},
+                                          {"P": [0, 0, 8]}])
+        self.ok(NECK, side, clearances={("frame", "P"): 0.25})
+        self.bad(NECK, side, "step 0", "come closer than their clearance",
+                 clearances={("frame", "P"): 0.25 + 2 ** -20})
+
+    def test_clearance_pair_rules_of_the_file(self):
+        res = result(NECK, NECK_GROUPS, NECK_UP)
+
+        def with_pairs(pairs, tolerance=0.0):
+            return assembly(NECK_FRAME, box("P", -1, -1, 1, 1, 1, 3), tolerance=tolerance,
+                            pairs=pairs)
+        tight = with_pairs([{"parts": ["P", "frame"], "clearance": 0.25 + 2 ** -20}])
+        self.bad(tight, res, "step 0", "closer than their clearance")
+        self.ok(with_pairs([{"parts": ["frame", "P"], "clearance": 0.25}]), res)
+        self.ok(tight, res, clearances={("frame", "P"): 0.25})  # the argument overrides
+        self.ok(tight, res, clearances={("P", "frame"): 0})
+        # A later rule of the same pair replaces an earlier one.
+        self.ok(with_pairs([{"parts": ["P", "frame"], "clearance": 0.5},
+                            {"parts": ["frame", "P"], "tolerance": 0.1}]), res)
+        # The pair's tolerance is 0: the file's tolerance does not relax the clearance.
+        self.bad(with_pairs([{"parts": ["P", "frame"], "clearance": 0.25 + 2 ** -20}],
+                            tolerance=0.5), res, "step 0", "closer than their clearance")
+        self.bad(with_pairs([{"parts": ["P", "frame"], "clearance": 0}]), res, "pair rule 0")
+        self.bad(with_pairs([{"parts": ["P", "P"], "clearance": 1}]), res, "pair rule 0")
+        self.bad(NECK, res, "chair", clearances={("chair", "P"): 1})
+
+    def test_clearance_of_diagonal_neighbours(self):
+        # Unit cubes 0.5 apart along each axis, neighbours only across a corner: the clearance
+        # is an L-infinity distance, so 0.5 touches and 0.5 + 2**-20 does not fit.
+        asm = assembly(box("A", 0, 0, 0, 1, 1, 1), box("B", 1.5, 1.5, 1.5, 2.5, 2.5, 2.5))
+        still = result(asm, [["A", "B"]], [])
+        self.ok(asm, still, clearances={("A", "B"): 0.5})
+        self.bad(asm, still, "initial placement", "closer than their clearance",
+                 clearances={("B", "A"): 0.5 + 2 ** -20})
+
+    def test_clearance_needs_the_edge_axis_cross_products(self):
+        # Octahedra |x| + |y| + |z| <= 1 around (0, 0, 0) (A) and p = (1.5, 1.5, 0) (B). B - A
+        # is the octahedron of radius 2 around p, whose support along n is n.p + 2 |n|_inf;
+        # the L-infinity distance of A and B is 0.5: |m|_inf >= (m.x + m.y) / 2 >= (3 - 2) / 2
+        # for every m in B - A, reached at m = (0.5, 0.5, 0). So clearance 0.5 touches and
+        # 0.5 + 2**-20 does not fit. Along an axis n, B grown by [-c, c]^3 is apart from A iff
+        # n.p >= 2 |n|_inf + c |n|_1 (n.p >= 0). The axes without the cube's edges are the
+        # octahedra's face normals (1, +-1, +-1) and their edge crosses (the coordinate axes):
+        # (1, 1, 1) and (1, 1, -1) need 3 >= 2 + 3c (c <= 1/3), (1, -1, +-1) have n.p = 0, x and
+        # y need 1.5 >= 2 + c, z has n.p = 0: at c = 0.5 none of them separates, and they would
+        # wrongly report an overlap (a missing axis can only make the check reject: each axis
+        # is a valid test on its own). The separating axis is (1, 1, 0) = (edge (1, -1, 0) of
+        # B) x z: 3 >= 2 + 2c, equality at c = 0.5.
+        asm = assembly(octahedron("A", [0, 0, 0], fixed=True), octahedron("B", [1.5, 1.5, 0]))
+        groups = [["A"], ["B"]]
+        half = {("A", "B"): 0.5}
+        more = {("A", "B"): 0.5 + 2 ** -20}
+        self.ok(asm, result(asm, [["A", "B"]], []), clearances=half)
+        self.ok(asm, result(asm, groups, [{"B": [5, 5, 0]}]), clearances=half)
+        self.bad(asm, result(asm, [["A", "B"]], []), "initial placement",
+                 "closer than their clearance", clearances=more)
+        # B slides along the grown facet of normal (1, 1, 0) (n.p stays 3), then leaves.
+        self.ok(asm, result(asm, groups, [{"B": [3, -3, 0]}, {"B": [0, 0, 5]}]),
+                clearances=half)
+        self.ok(asm, result(asm, groups, [{"B": [-1, 1, 7]}]), clearances=half)
+        closer = result(asm, [["A", "B"]], [{"B": [-0.25, -0.25, 0]}])
+        self.bad(asm, closer, "step 0", "come closer than their clearance 1/2", clearances=half)
+        self.ok(asm, closer)  # without a clearance: apart along (1, 1, 1), 2.5 > 2
+        # The old candidate axes alone would reject clearance 0.5; the grown pair's add (1, 1, 0).
+        T = plan_check_3d.part_pieces(asm["parts"][0], "A")[0]
+        U = plan_check_3d.part_pieces(asm["parts"][1], "B")[0]
+        c = Fraction(1, 2)
+
+        def apart(n):
+            s = c * sum(abs(x) for x in n)
+            return T.project(n)[1] <= U.project(n)[0] - s or \
+                U.project(n)[1] + s <= T.project(n)[0]
+        old = plan_check_3d.pair_axes(T, U) + list(plan_check_3d.UNIT)
+        self.assertEqual([n for n in old if apart(n)], [])
+        one = Fraction(1)
+        self.assertEqual([n for n in plan_check_3d.pair_axes(T, U, True) if apart(n)],
+                         [(one, one, Fraction(0))])
+        self.assertIs(plan_check_3d.overlap_times(T, U, plan_check_3d.ZERO3, plan_check_3d.ZERO3,
+                                                  0, c), False)
+
+    def test_clearance_agrees_with_the_minkowski_difference(self):
+        # Random tetrahedra T, U at random offsets d, apart: their L-infinity gap g (the largest
+        # separation along a candidate axis n of the grown pair, divided by |n|_1). With c = g
+        # the grown pieces touch, with g + 2**-20 they overlap; independently: T + d and
+        # U + [-c, c]^3 overlap iff the hull of (T + d) - U (brute-force facets) overlaps the
+        # cube [-c, c]^3 (c = -c). Some cases need an edge x axis cross product.
+        import random
+        rng = random.Random(5)
+        F = Fraction
+        Z = plan_check_3d.ZERO3
+
+        def gap(T, U, d, axes):
+            return max(max(U.project(n)[0] - T.project(n)[1] - plan_check_3d.dot(n, d),
+                           T.project(n)[0] + plan_check_3d.dot(n, d) - U.project(n)[1]) /
+                       sum(abs(x) for x in n) for n in axes)
+        cases = needs_cross = 0
+        for _ in range(60):
+            pa = [tuple(F(rng.randint(0, 4)) for _ in range(3)) for _ in range(4)]
+            pb = [tuple(F(rng.randint(0, 4)) for _ in range(3)) for _ in range(4)]
+            try:
+                T = plan_check_3d.hull_piece(pa, "a")
+                U = plan_check_3d.hull_piece(pb, "b")
+            except plan_check_3d.PlanError:
+                continue  # flat
+            d = tuple(F(rng.randint(-5, 5)) for _ in range(3))
+            g = gap(T, U, d, plan_check_3d.pair_axes(T, U, True))
+            if g <= 0:
+                continue  # the pieces touch or overlap
+            diff = plan_check_3d.hull_piece(
+                [plan_check_3d.sub(plan_check_3d.add(p, d), r) for p in T.verts for r in U.verts],
+                "a - b")
+            for c, overlap in ((g, False), (g + F(1, 2 ** 20), True)):
+                cube = plan_check_3d.box_piece([-c, -c, -c, c, c, c], "cube")
+                self.assertEqual(plan_check_3d.overlap_times(diff, cube, Z, Z, 0) is not False,
+                                 overlap, (pa, pb, d, c))
+                self.assertEqual(plan_check_3d.overlap_times(T, U, d, Z, 0, c) is not False,
+                                 overlap, (pa, pb, d, c))
+            cases += 1
+            old_axes = plan_check_3d.pair_axes(T, U) + list(plan_check_3d.UNIT)
+            needs_cross += gap(T, U, d, old_axes) < g
+        self.assertGreater(cases, 30)
+        self.assertGreater(needs_cross, 4)  # 8 of 42 with this seed
+
     def test_norm_up(self):
         for n in [(1, 1, 1), (3, 4, 12), (1, Fraction(1, 3), 2), (0, 0, 1)]:
             n = tuple(Fraction(c) for c in n)
@@ -436,6 +613,28 @@ class PlanCheck3D(unittest.TestCase):
             p = run(nc, good)
             self.assertEqual(p.returncode, 2, p.stdout)
             self.assertIn("unsupported", p.stdout)
+
+    def test_command_line_clearance(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            a = os.path.join(tmp, "a.json")
+            r = os.path.join(tmp, "r.json")
+            for path, doc in ((a, NECK), (r, result(NECK, NECK_GROUPS, NECK_UP))):
+                with open(path, "w", encoding="utf-8") as f:
+                    json.dump(doc, f)
+            script = os.path.join(HERE, "plan_check_3d.py")
+
+            def run(*args):
+                return subprocess.run([sys.executable, "-B", script, a, r] + list(args),
+                                      capture_output=True, text=True)
+            p = run("--clearance", "frame:P=0.25")
+            self.assertEqual((p.returncode, p.stdout), (0, "ok\n"))
+            p = run("--clearance", "P:frame=0.2500001")
+            self.assertEqual(p.returncode, 1)
+            self.assertIn("closer than their clearance", p.stdout)
+            p = run("--clearance", "frame:P=1.5")
+            self.assertEqual(p.returncode, 1)
+            self.assertIn("initial placement", p.stdout)
+            self.assertEqual(run("--clearance", "frame:P").returncode, 2)  # argparse: usage
 
 
 if __name__ == "__main__":

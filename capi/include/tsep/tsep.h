@@ -269,6 +269,16 @@ TSEP_API int32_t tsep_assembly_set_tolerance(tsep_assembly* assembly, double tol
  * tolerance, overlap neither 0 nor 1. */
 TSEP_API int32_t tsep_assembly_set_pair_rule(tsep_assembly* assembly, int32_t a, int32_t b,
                                              double tolerance, int32_t overlap);
+/* Clearance required between parts a and b (added in 0.3; a rule's "clearance" in the file,
+ * docs/overlap.md): clearance > 0 makes b grown by the cube [-c, c]^d an obstacle a may not
+ * overlap, at the start and all along every plan (no contact, never closer than c along any
+ * axis); the pair has no contact tolerance and never overlaps in the overlap query. It
+ * replaces the pair's rule, as tsep_assembly_set_pair_rule does; clearance 0 removes the
+ * pair's rule. A placement closer than the clearance is TSEP_ERROR_BAD_INPUT when checked.
+ * TSEP_ERROR_INVALID_ARGUMENT: a part out of range, a == b, a negative, NaN or infinite
+ * clearance. */
+TSEP_API int32_t tsep_assembly_set_pair_clearance(tsep_assembly* assembly, int32_t a, int32_t b,
+                                                  double clearance);
 TSEP_API int32_t tsep_assembly_dimension(int32_t* out, const tsep_assembly* assembly);
 TSEP_API int32_t tsep_assembly_part_count(int32_t* out, const tsep_assembly* assembly);
 /* Name of part i (UTF-8), count-then-fill on bytes as in tsep_cell_result_direction_exact. */

@@ -74,12 +74,17 @@ struct CadSource {
 };
 
 // The tolerance model of one pair of parts (the file's "pairs", docs/overlap.md): its own
-// contact tolerance (a press fit: the two may overlap by up to it), and whether the overlap
-// query may let the pair overlap beyond it.
+// contact tolerance (a press fit: the two may overlap by up to it), whether the overlap
+// query may let the pair overlap beyond it, or a clearance the two must keep.
 struct PairRule {
   int a = -1, b = -1;       // part indices, a != b
   double tolerance = -1.0;  // >= 0: this pair's contact tolerance; < 0: the assembly's
   bool overlap = true;      // false: --query overlap keeps the pair within its tolerance
+  // > 0: clearance required. Part b grown by the cube [-c, c]^d (every point moved by up to c
+  // along each axis) may not overlap part a, at the start and all along the plan: the parts
+  // never touch, and never come closer than c along any axis. A rule with a clearance sets no
+  // tolerance (it stays < 0): the pair has tolerance 0, and the overlap query keeps it apart.
+  double clearance = 0.0;
 };
 
 struct Assembly {

@@ -18,6 +18,8 @@
 //    ten thousand times the doubles' error) spares the piece with no rational arithmetic; the
 //    exact test runs only when no facet does.
 // 3. The exact test on the built piece (its facets from the hull, offsets relaxed).
+// For a pair with a clearance, A is the piece of part j grown by the clearance's cube (its own
+// vertices, facets and box), so the three tests hold as they are.
 #include "cspace/lazy_obstacle_3d.hpp"
 
 #include <algorithm>
@@ -211,66 +213,101 @@ ApproxPiece3 approx_piece_3d(const ConvexPolyhedron3& piece) {
 LazyObstacles3::LazyObstacles3(std::vector<std::vector<ConvexPolyhedron3>> pieces, double tolerance)
     : LazyObstacles3(std::move(pieces), std::vector<double>{}, tolerance) {}
 
+LazyObstacles3::Side LazyObstacles3::side_of(std::vector<ConvexPolyhedron3> pieces) {
+  Side out;
+  out.part = Box{{kInf, kInf, kInf}, {-kInf, -kInf, -kInf}};
+  for (const ConvexPolyhedron3& piece : pieces) {
+    Box b{{kInf, kInf, kInf}, {-kInf, -kInf, -kInf}};
+    for (const QPoint3& v : piece.vertices) {
+      const Q* c[3] = {&v.x, &v.y, &v.z};
+      for (int a = 0; a < 3; ++a) {
+        b.lo[a] = std::min(b.lo[a], to_double_down(*c[a]));
+        b.hi[a] = std::max(b.hi[a], to_double_up(*c[a]));
+      }
+    }
+    for (int a = 0; a < 3; ++a) {
+      out.part.lo[a] = std::min(out.part.lo[a], b.lo[a]);
+      out.part.hi[a] = std::max(out.part.hi[a], b.hi[a]);
+    }
+    out.boxes.push_back(b);
+    out.approx.push_back(approx_piece_3d(piece));
+  }
+  out.pieces = std::move(pieces);
+  return out;
+}
+
 LazyObstacles3::LazyObstacles3(std::vector<std::vector<ConvexPolyhedron3>> pieces,
-                               std::vector<double> pair_tolerances, double tolerance)
-    : pieces_(std::move(pieces)) {
-  const std::size_t k = pieces_.size();
-  if (pair_tolerances.empty()) pair_tolerances.assign(k * (k > 0 ? k - 1 : 0) / 2, tolerance);
-  if (pair_tolerances.size() != k * (k > 0 ? k - 1 : 0) / 2) {
+                               std::vector<double> pair_tolerances, double tolerance,
+                               std::vector<double> pair_clearances) {
+  const std::size_t k = pieces.size();
+  const std::size_t n_pairs = k * (k > 0 ? k - 1 : 0) / 2;
+  if (pair_tolerances.empty()) pair_tolerances.assign(n_pairs, tolerance);
+  if (pair_tolerances.size() != n_pairs) {
     throw InternalError("LazyObstacles3: one tolerance per pair expected");
+  }
+  if (pair_clearances.empty()) pair_clearances.assign(n_pairs, 0.0);
+  if (pair_clearances.size() != n_pairs) {
+    throw InternalError("LazyObstacles3: one clearance per pair expected");
   }
   for (const double t : pair_tolerances) {
     if (!(t >= 0.0) || !std::isfinite(t)) throw BadInputError("tolerance must be >= 0");
     tol_q_.push_back(to_rational(t));
   }
   tolerance_ = std::move(pair_tolerances);
-  piece_box_.resize(k);
-  part_box_.assign(k, Box{{kInf, kInf, kInf}, {-kInf, -kInf, -kInf}});
-  for (std::size_t p = 0; p < k; ++p) {
-    for (const ConvexPolyhedron3& piece : pieces_[p]) {
-      Box b{{kInf, kInf, kInf}, {-kInf, -kInf, -kInf}};
-      for (const QPoint3& v : piece.vertices) {
-        const Q* c[3] = {&v.x, &v.y, &v.z};
-        for (int a = 0; a < 3; ++a) {
-          b.lo[a] = std::min(b.lo[a], to_double_down(*c[a]));
-          b.hi[a] = std::max(b.hi[a], to_double_up(*c[a]));
-        }
+  clearance_ = pair_clearances;
+  for (std::size_t p = 0; p < k; ++p) parts_.push_back(side_of(std::move(pieces[p])));
+  // A part grown by the same clearance for several pairs is grown once.
+  grown_.resize(n_pairs);
+  std::vector<std::pair<std::pair<std::size_t, double>, std::shared_ptr<const Side>>> made;
+  for (std::size_t i = 0; i < k; ++i) {
+    for (std::size_t j = i + 1; j < k; ++j) {
+      const std::size_t slot = pair_slot(static_cast<int>(i), static_cast<int>(j));
+      const double c = pair_clearances[slot];
+      if (c == 0.0) continue;
+      if (tolerance_[slot] != 0.0) {
+        throw InternalError("LazyObstacles3: a pair with a clearance and a tolerance");
       }
-      for (int a = 0; a < 3; ++a) {
-        part_box_[p].lo[a] = std::min(part_box_[p].lo[a], b.lo[a]);
-        part_box_[p].hi[a] = std::max(part_box_[p].hi[a], b.hi[a]);
-        scale_ = std::max({scale_, 1.0 + std::fabs(b.lo[a]), 1.0 + std::fabs(b.hi[a])});
+      for (const auto& [key, side] : made) {
+        if (key.first == j && key.second == c) grown_[slot] = side;
       }
-      piece_box_[p].push_back(b);
+      if (!grown_[slot]) {
+        grown_[slot] = std::make_shared<const Side>(side_of(grow_pieces_3d(parts_[j].pieces, c)));
+        made.push_back({{j, c}, grown_[slot]});
+      }
     }
   }
-  approx_.resize(k);
-  for (std::size_t p = 0; p < k; ++p) {
-    for (const ConvexPolyhedron3& piece : pieces_[p]) approx_[p].push_back(approx_piece_3d(piece));
-  }
+  auto widen_scale = [&](const Side& side) {
+    for (const Box& b : side.boxes) {
+      for (int a = 0; a < 3; ++a) {
+        scale_ = std::max({scale_, 1.0 + std::fabs(b.lo[a]), 1.0 + std::fabs(b.hi[a])});
+      }
+    }
+  };
+  for (const Side& side : parts_) widen_scale(side);
+  for (const auto& made_side : made) widen_scale(*made_side.second);
   cache_.resize(k * k);
 }
 
 LazyObstacles3::PairCache& LazyObstacles3::pair_cache(int i, int j) const {
-  std::unique_ptr<PairCache>& pc = cache_[static_cast<std::size_t>(i) * pieces_.size() + j];
+  std::unique_ptr<PairCache>& pc = cache_[static_cast<std::size_t>(i) * parts_.size() + j];
   if (!pc) {
     pc = std::make_unique<PairCache>();
-    pc->slot.assign(pieces_[i].size() * pieces_[j].size(), 0);
+    pc->slot.assign(parts_[i].pieces.size() * parts_[j].pieces.size(), 0);
   }
   return *pc;
 }
 
 bool LazyObstacles3::built_piece(int i, int j, std::size_t a, std::size_t b) const {
-  const std::unique_ptr<PairCache>& pc = cache_[static_cast<std::size_t>(i) * pieces_.size() + j];
-  return pc && pc->slot[a * pieces_[i].size() + b] != 0;
+  const std::unique_ptr<PairCache>& pc = cache_[static_cast<std::size_t>(i) * parts_.size() + j];
+  return pc && pc->slot[a * parts_[i].pieces.size() + b] != 0;
 }
 
 const ObstaclePiece3& LazyObstacles3::piece(int i, int j, std::size_t a, std::size_t b,
                                             const std::function<void()>& tick) const {
   PairCache& pc = pair_cache(i, j);
-  const int slot = pc.slot[a * pieces_[i].size() + b];
+  const int slot = pc.slot[a * parts_[i].pieces.size() + b];
   if (slot > 0) return pc.pieces[slot - 1];
-  ObstaclePiece3 built = obstacle_piece_3d(pieces_[j][a], pieces_[i][b]);
+  ObstaclePiece3 built = obstacle_piece_3d(frame(i, j).pieces[a], parts_[i].pieces[b]);
   relax_offsets_3d(built, tol(i, j));
   const ObstaclePiece3& kept = store(i, j, a, b, std::move(built));
   if (tick) tick();
@@ -280,7 +317,7 @@ const ObstaclePiece3& LazyObstacles3::piece(int i, int j, std::size_t a, std::si
 const ObstaclePiece3& LazyObstacles3::store(int i, int j, std::size_t a, std::size_t b,
                                             ObstaclePiece3 relaxed) const {
   PairCache& pc = pair_cache(i, j);
-  int& slot = pc.slot[a * pieces_[i].size() + b];
+  int& slot = pc.slot[a * parts_[i].pieces.size() + b];
   if (slot == 0) {
     pc.pieces.push_back(std::move(relaxed));
     slot = static_cast<int>(pc.pieces.size());
@@ -313,6 +350,7 @@ bool LazyObstacles3::enters_ordered(int i, int j, const QPoint3& from, const QPo
     m = 1e-9 * s;
   }
   const double t_max = ray ? kInf : 1.0;
+  const Side& fj = frame(i, j);
   const double tolerance = tol(i, j);
   const Q& tol_q = tol_q_[pair_slot(i, j)];
   const double grow = m - tolerance;  // the margin, less the erosion by the tolerance
@@ -322,12 +360,12 @@ bool LazyObstacles3::enters_ordered(int i, int j, const QPoint3& from, const QPo
     const std::array<double, 3> hi{bj.hi[0] - bi.lo[0], bj.hi[1] - bi.lo[1], bj.hi[2] - bi.lo[2]};
     return slab_meets(lo, hi, x0, u, t_max, grow);
   };
-  if (!meets(part_box_[j], part_box_[i])) return false;
-  const std::vector<Box>& boxes_j = piece_box_[j];
-  const std::vector<Box>& boxes_i = piece_box_[i];
+  if (!meets(fj.part, parts_[i].part)) return false;
+  const std::vector<Box>& boxes_j = fj.boxes;
+  const std::vector<Box>& boxes_i = parts_[i].boxes;
   std::size_t tested = 0;
   for (std::size_t a = 0; a < boxes_j.size(); ++a) {
-    if (!meets(boxes_j[a], part_box_[i])) {
+    if (!meets(boxes_j[a], parts_[i].part)) {
       culled_ += static_cast<long>(boxes_i.size());
       continue;
     }
@@ -339,8 +377,8 @@ bool LazyObstacles3::enters_ordered(int i, int j, const QPoint3& from, const QPo
       // The facet tests of many pieces add up too (curved parts meet thousands of them).
       if (tick && (++tested & 63) == 0) tick();
       if (!built_piece(i, j, a, b) &&
-          ((cull && facets_rule_out(approx_[j][a], approx_[i][b], x0, u, ray, tolerance)) ||
-           !facets_allow(pieces_[j][a], pieces_[i][b], from, dir, ray, tol_q))) {
+          ((cull && facets_rule_out(fj.approx[a], parts_[i].approx[b], x0, u, ray, tolerance)) ||
+           !facets_allow(fj.pieces[a], parts_[i].pieces[b], from, dir, ray, tol_q))) {
         ++spared_;
         continue;
       }
@@ -355,11 +393,13 @@ PairSpace3 LazyObstacles3::initial_overlap(int i, int j, const std::function<voi
   PairSpace3 out;
   out.i = i;
   out.j = j;
-  out.pieces_i = static_cast<int>(pieces_[i].size());
-  out.pieces_j = static_cast<int>(pieces_[j].size());
+  out.pieces_i = static_cast<int>(parts_[i].pieces.size());
+  out.pieces_j = static_cast<int>(parts_[j].pieces.size());
   const double tolerance = tol(i, j);
   const Q& tol_q = tol_q_[pair_slot(i, j)];
   out.tolerance = tolerance;
+  const Side& fj = frame(i, j);
+  out.clearance = clearance_[pair_slot(i, j)];
   // The origin strictly inside the relaxed A (+) (-B) needs it inside the piece's box shrunk by
   // the tolerance (test 1) and strictly inside the facets of A and -B (test 2).
   const std::array<double, 3> zero{0.0, 0.0, 0.0};
@@ -369,20 +409,20 @@ PairSpace3 LazyObstacles3::initial_overlap(int i, int j, const std::function<voi
     const std::array<double, 3> hi{bj.hi[0] - bi.lo[0], bj.hi[1] - bi.lo[1], bj.hi[2] - bi.lo[2]};
     return slab_meets(lo, hi, zero, zero, 0.0, grow);
   };
-  if (!overlap(part_box_[j], part_box_[i])) return out;
+  if (!overlap(fj.part, parts_[i].part)) return out;
   const QPoint3 origin{Q(0), Q(0), Q(0)};
   std::size_t tested = 0;
-  for (std::size_t a = 0; a < pieces_[j].size(); ++a) {
-    if (!overlap(piece_box_[j][a], part_box_[i])) continue;
-    for (std::size_t b = 0; b < pieces_[i].size(); ++b) {
-      if (!overlap(piece_box_[j][a], piece_box_[i][b])) continue;
+  for (std::size_t a = 0; a < parts_[j].pieces.size(); ++a) {
+    if (!overlap(fj.boxes[a], parts_[i].part)) continue;
+    for (std::size_t b = 0; b < parts_[i].pieces.size(); ++b) {
+      if (!overlap(fj.boxes[a], parts_[i].boxes[b])) continue;
       if (tick && (++tested & 63) == 0) tick();
-      if (facets_rule_out(approx_[j][a], approx_[i][b], zero, zero, false, tolerance) ||
-          !facets_allow(pieces_[j][a], pieces_[i][b], origin, origin, false, tol_q)) {
+      if (facets_rule_out(fj.approx[a], parts_[i].approx[b], zero, zero, false, tolerance) ||
+          !facets_allow(fj.pieces[a], parts_[i].pieces[b], origin, origin, false, tol_q)) {
         ++spared_;
         continue;
       }
-      ObstaclePiece3 built = obstacle_piece_3d(pieces_[j][a], pieces_[i][b]);
+      ObstaclePiece3 built = obstacle_piece_3d(frame(i, j).pieces[a], parts_[i].pieces[b]);
       out.overlap_depth = std::max(out.overlap_depth, origin_depth_3d(built));
       relax_offsets_3d(built, tolerance);
       out.overlapping = out.overlapping || std::all_of(built.offsets.begin(), built.offsets.end(),

@@ -32,11 +32,14 @@ class LazyObstacles3 {
   // and the contact tolerance every piece is relaxed by (>= 0).
   LazyObstacles3(std::vector<std::vector<ConvexPolyhedron3>> pieces, double tolerance);
   // The same with a tolerance per pair (i < j, upper_pair_index order of pair_rules.hpp; empty:
-  // `tolerance` for every pair).
+  // `tolerance` for every pair) and a clearance per pair (the same order; empty: none): the
+  // pieces of part j of a pair (i, j) with clearance c > 0 are grown by the cube [-c, c]^3
+  // (grow_pieces_3d) for that pair, whose tolerance must be 0.
   LazyObstacles3(std::vector<std::vector<ConvexPolyhedron3>> pieces,
-                 std::vector<double> pair_tolerances, double tolerance);
+                 std::vector<double> pair_tolerances, double tolerance,
+                 std::vector<double> pair_clearances = {});
 
-  int parts() const { return static_cast<int>(pieces_.size()); }
+  int parts() const { return static_cast<int>(parts_.size()); }
 
   // Whether the relative motion x(t) = from + t dir of part i against part j (x = p_i - p_j,
   // i != j) enters the interior of CO(i, j) relaxed by the tolerance: for some t in [0, 1]
@@ -47,8 +50,8 @@ class LazyObstacles3 {
               const std::function<void()>& tick = {}) const;
 
   // The initial placement of pair (i, j), i < j, as build_pair_space_3d reports it: only i, j,
-  // overlapping, overlap_depth and tolerance are set (obstacle stays empty). Only the pieces
-  // whose open bounding boxes overlap can contain the origin; only those are built.
+  // overlapping, overlap_depth, tolerance and clearance are set (obstacle stays empty). Only the
+  // pieces whose open bounding boxes overlap can contain the origin; only those are built.
   PairSpace3 initial_overlap(int i, int j, const std::function<void()>& tick = {}) const;
 
   // Pieces built so far, pieces a box test culled, pieces the facet test spared.
@@ -60,6 +63,14 @@ class LazyObstacles3 {
   struct Box {
     std::array<double, 3> lo, hi;  // rounded outwards
   };
+  // A part's pieces as the tests read them: exact, in doubles, their boxes and the part's.
+  struct Side {
+    std::vector<ConvexPolyhedron3> pieces;
+    std::vector<ApproxPiece3> approx;
+    std::vector<Box> boxes;
+    Box part;
+  };
+  static Side side_of(std::vector<ConvexPolyhedron3> pieces);
   struct PairCache {
     // Per piece (a of part j, b of part i), index a * pieces_i + b: 0 not built, else 1 + the
     // index into `pieces`.
@@ -76,16 +87,21 @@ class LazyObstacles3 {
   bool enters_ordered(int i, int j, const QPoint3& from, const QPoint3& dir, bool ray,
                       const std::function<void()>& tick) const;
 
-  std::vector<std::vector<ConvexPolyhedron3>> pieces_;
-  std::vector<std::vector<ApproxPiece3>> approx_;  // the pieces in doubles (test 2's filter)
-  std::vector<std::vector<Box>> piece_box_;
-  std::vector<Box> part_box_;
+  std::vector<Side> parts_;  // per part
+  // Per pair (pair_slot) with a clearance, its part j grown by it; null for the others.
+  std::vector<std::shared_ptr<const Side>> grown_;
+  // Part j of pair (i, j), i < j, as the pair's obstacle is built from: grown or its own.
+  const Side& frame(int i, int j) const {
+    const std::shared_ptr<const Side>& g = grown_[pair_slot(i, j)];
+    return g ? *g : parts_[j];
+  }
   // The tolerance of pair (i, j), i < j.
   std::size_t pair_slot(int i, int j) const {
-    return static_cast<std::size_t>(upper_pair_index(static_cast<int>(pieces_.size()), i, j));
+    return static_cast<std::size_t>(upper_pair_index(static_cast<int>(parts_.size()), i, j));
   }
   double tol(int i, int j) const { return tolerance_[pair_slot(i, j)]; }
   std::vector<double> tolerance_;  // per pair
+  std::vector<double> clearance_;  // per pair, 0 for none
   std::vector<Q> tol_q_;
   double scale_ = 1.0;  // 1 + the largest |coordinate|: the culling margin's scale
   mutable std::vector<std::unique_ptr<PairCache>> cache_;  // (i, j), i < j, i * k + j

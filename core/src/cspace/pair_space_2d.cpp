@@ -451,10 +451,29 @@ ObstaclePiece2 obstacle_piece_2d(const ConvexPolygon2& a, const ConvexPolygon2& 
   return minkowski(prepare(a, false), prepare(b, true), nullptr);
 }
 
+std::vector<ConvexPolygon2> grow_pieces_2d(const std::vector<ConvexPolygon2>& pieces, double c) {
+  if (!(c > 0.0) || !std::isfinite(c)) throw BadInputError("a clearance must be finite and > 0");
+  const Q q = to_rational(c);
+  const ConvexPolygon2 square{{{-q, -q}, {q, -q}, {q, q}, {-q, q}}};  // symmetric: -square
+  std::vector<ConvexPolygon2> out;
+  out.reserve(pieces.size());
+  for (const ConvexPolygon2& piece : pieces) {
+    out.push_back({obstacle_piece_2d(piece, square).vertices});
+  }
+  return out;
+}
+
 PairSpace2 build_pair_space_2d(int i, int j, const std::vector<ConvexPolygon2>& pieces_i,
                                const std::vector<ConvexPolygon2>& pieces_j, double tol,
-                               bool touching_only) {
+                               bool touching_only, double clearance) {
   if (!(tol >= 0.0) || !std::isfinite(tol)) throw BadInputError("tolerance must be >= 0");
+  if (clearance != 0.0) {
+    if (tol != 0.0) throw InternalError("build_pair_space_2d: a clearance with a tolerance");
+    PairSpace2 out = build_pair_space_2d(i, j, pieces_i, grow_pieces_2d(pieces_j, clearance), 0.0,
+                                         touching_only);
+    out.clearance = clearance;
+    return out;
+  }
   PairSpace2 out;
   out.i = i;
   out.j = j;

@@ -57,6 +57,9 @@ struct PairSpace2 {
   bool overlapping = false;
   int pieces_i = 0, pieces_j = 0;  // convex pieces of the two parts
   double tolerance = 0.0;          // the tol the pair space was built with
+  // The clearance it was built with (PairRule::clearance): > 0, the obstacle is
+  // P_j (+) [-c, c]^2 (+) (-P_i), and `overlapping` means closer than that.
+  double clearance = 0.0;
 };
 
 // |a|_up: the smallest double >= the Euclidean norm of a (exactly: its square is compared in
@@ -78,9 +81,14 @@ ObstaclePiece2 obstacle_piece_2d(const ConvexPolygon2& a, const ConvexPolygon2& 
 // touching_only: only the pieces whose closure contains the origin (the parts' pieces that touch
 // at the placement), as for motions that only start: a piece the origin lies outside blocks no
 // small motion, and a ray from a point of a convex piece meets its interior at once or never.
+// clearance > 0 (a pair that must keep it, PairRule::clearance; tol must be 0 then): the
+// pieces of P_j grown by the square [-c, c]^2 first (grow_pieces_2d).
 PairSpace2 build_pair_space_2d(int i, int j, const std::vector<ConvexPolygon2>& pieces_i,
                                const std::vector<ConvexPolygon2>& pieces_j, double tol,
-                               bool touching_only = false);
+                               bool touching_only = false, double clearance = 0.0);
+
+// Every piece grown by the square [-c, c]^2 (c > 0): its exact Minkowski sum with the square.
+std::vector<ConvexPolygon2> grow_pieces_2d(const std::vector<ConvexPolygon2>& pieces, double c);
 
 // Whether direction u lies in the closed set separate (exact). u must be non-zero (the zero
 // vector is no direction: false).

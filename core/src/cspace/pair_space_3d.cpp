@@ -26,6 +26,7 @@
 #include "cspace/segment_clip.hpp"
 #include "exact/exact_simplex.hpp"
 #include "exact/rounding.hpp"
+#include "io/io_util.hpp"
 #include "tsep/error.hpp"
 
 namespace tsep::detail {
@@ -276,10 +277,37 @@ double origin_depth_3d(const ObstaclePiece3& piece) {
   return inside ? depth_up(piece) : 0.0;
 }
 
+std::vector<ConvexPolyhedron3> grow_pieces_3d(const std::vector<ConvexPolyhedron3>& pieces,
+                                              double c) {
+  if (!(c > 0.0) || !std::isfinite(c)) throw BadInputError("a clearance must be finite and > 0");
+  const Q q = to_rational(c);
+  ConvexPolyhedron3 cube;  // symmetric: -cube = cube; a box piece grows to a box at once
+  for (int corner = 0; corner < 8; ++corner) {
+    cube.vertices.push_back({corner & 1 ? q : -q, corner & 2 ? q : -q, corner & 4 ? q : -q});
+  }
+  cube.normals = {{Q(-1), Q(0), Q(0)}, {Q(0), Q(-1), Q(0)}, {Q(0), Q(0), Q(-1)},
+                  {Q(0), Q(0), Q(1)},  {Q(0), Q(1), Q(0)},  {Q(1), Q(0), Q(0)}};
+  cube.offsets.assign(6, q);
+  std::vector<ConvexPolyhedron3> out;
+  out.reserve(pieces.size());
+  for (const ConvexPolyhedron3& piece : pieces) {
+    ObstaclePiece3 grown = obstacle_piece_3d(piece, cube);
+    out.push_back({std::move(grown.vertices), std::move(grown.normals), std::move(grown.offsets)});
+  }
+  return out;
+}
+
 PairSpace3 build_pair_space_3d(int i, int j, const std::vector<ConvexPolyhedron3>& pieces_i,
                                const std::vector<ConvexPolyhedron3>& pieces_j, double tol,
-                               const std::function<void()>& tick) {
+                               const std::function<void()>& tick, double clearance) {
   if (!(tol >= 0.0) || !std::isfinite(tol)) throw BadInputError("tolerance must be >= 0");
+  if (clearance != 0.0) {
+    if (tol != 0.0) throw InternalError("build_pair_space_3d: a clearance with a tolerance");
+    PairSpace3 out =
+        build_pair_space_3d(i, j, pieces_i, grow_pieces_3d(pieces_j, clearance), 0.0, tick);
+    out.clearance = clearance;
+    return out;
+  }
   PairSpace3 out;
   out.i = i;
   out.j = j;
@@ -329,11 +357,20 @@ bool segment_avoids_obstacle_3d(const std::vector<ObstaclePiece3>& obstacle, con
 
 void throw_if_overlapping_3d(const Assembly& a, const std::vector<PairSpace3>& pairs,
                              double tolerance) {
-  std::ostringstream overlaps;
-  int n_overlap = 0;
+  std::ostringstream overlaps, close;
+  int n_overlap = 0, n_close = 0;
   for (const PairSpace3& pr : pairs) {
     // Exact: the origin strictly inside a relaxed piece (overlap_depth > tolerance then).
     if (!pr.overlapping) continue;
+    if (pr.clearance > 0) {
+      // Inside the obstacle grown by the clearance.
+      if (n_close++ < 10) {
+        close << (n_close > 1 ? "; " : "") << '"' << a.parts[pr.i].name << "\" and \""
+              << a.parts[pr.j].name << "\" (clearance " << number_text(pr.clearance) << ' '
+              << a.units << ')';
+      }
+      continue;
+    }
     if (n_overlap++ < 10) {
       overlaps << (n_overlap > 1 ? "; " : "") << '"' << a.parts[pr.i].name << "\" and \""
                << a.parts[pr.j].name << "\" by " << pr.overlap_depth << ' ' << a.units;
@@ -346,6 +383,12 @@ void throw_if_overlapping_3d(const Assembly& a, const std::vector<PairSpace3>& p
     msg << "initial placement overlaps beyond the tolerance " << tolerance << ": "
         << overlaps.str();
     if (n_overlap > 10) msg << " (and " << n_overlap - 10 << " more pairs)";
+    throw BadInputError(msg.str());
+  }
+  if (n_close > 0) {
+    std::ostringstream msg;
+    msg << "initial placement: parts closer than their clearance: " << close.str();
+    if (n_close > 10) msg << " (and " << n_close - 10 << " more pairs)";
     throw BadInputError(msg.str());
   }
 }

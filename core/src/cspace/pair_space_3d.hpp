@@ -39,6 +39,9 @@ struct PairSpace3 {
   // tolerance implies !overlapping; the converse holds up to the roundings of |a|.
   double overlap_depth = 0.0;
   double tolerance = 0.0;  // the tol the pair space was built with
+  // The clearance it was built with (PairRule::clearance): > 0, the obstacle is
+  // P_j (+) [-c, c]^3 (+) (-P_i), and `overlapping` means closer than that.
+  double clearance = 0.0;
 };
 
 // conv(A (+) (-B)) for convex polyhedra A (of the frame part j) and B (of the moving part i),
@@ -73,9 +76,16 @@ double origin_depth_3d(const ObstaclePiece3& piece);
 // As in 2D, parts may then overlap by up to tol per pair of convex pieces; an overlap spread
 // over several pieces can be deeper in the union.
 // `tick`, when set, is called after every pair of pieces: it may throw to stop a long build.
+// clearance > 0 (a pair that must keep it, PairRule::clearance; tol must be 0 then): the
+// pieces of P_j grown by the cube [-c, c]^3 first (grow_pieces_3d).
 PairSpace3 build_pair_space_3d(int i, int j, const std::vector<ConvexPolyhedron3>& pieces_i,
                                const std::vector<ConvexPolyhedron3>& pieces_j, double tol = 0.0,
-                               const std::function<void()>& tick = {});
+                               const std::function<void()>& tick = {}, double clearance = 0.0);
+
+// Every piece grown by the cube [-c, c]^3 (c > 0): its exact Minkowski sum with the cube (the
+// hull of the vertices moved to the cube's corners).
+std::vector<ConvexPolyhedron3> grow_pieces_3d(const std::vector<ConvexPolyhedron3>& pieces,
+                                              double c);
 
 // Whether the segment {start + t (end - start) : 0 <= t <= 1} of relative motion avoids the
 // interior {x : a_k.x < c_k for every k} of every obstacle piece, exactly (touching a facet,

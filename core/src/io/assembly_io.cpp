@@ -500,7 +500,8 @@ Assembly parse_assembly_json(const std::string& text) { return parse_assembly_js
 
 namespace {
 
-// "pairs": [{"parts": [a, b], "tolerance": t, "overlap": false}, ...] (docs/overlap.md).
+// "pairs": [{"parts": [a, b], "tolerance": t, "overlap": false}, {"parts": [c, d],
+// "clearance": g}, ...] (docs/overlap.md).
 void parse_pair_rules(const json& pairs,
                       const std::unordered_map<std::string, std::size_t>& index_of,
                       Assembly& assembly) {
@@ -513,7 +514,7 @@ void parse_pair_rules(const json& pairs,
     if (!rule.is_object()) {
       throw BadInputError(label + " must be an object (got " + brief_json(rule) + ")");
     }
-    check_keys(rule, {"parts", "tolerance", "overlap"}, label);
+    check_keys(rule, {"parts", "tolerance", "overlap", "clearance"}, label);
     const json* names = member(rule, "parts");
     if (names == nullptr || !names->is_array() || names->size() != 2 || !(*names)[0].is_string() ||
         !(*names)[1].is_string()) {
@@ -544,6 +545,17 @@ void parse_pair_rules(const json& pairs,
                             ")");
       }
       pr.overlap = ov->get<bool>();
+    }
+    if (const json* cl = member(rule, "clearance")) {
+      const double c = finite_number(*cl, label + ": \"clearance\"");
+      if (!(c > 0)) {
+        throw BadInputError(label + ": \"clearance\" must be > 0 (got " + brief_json(*cl) + ")");
+      }
+      if (member(rule, "tolerance") != nullptr || member(rule, "overlap") != nullptr) {
+        throw BadInputError(label + ": a pair with a \"clearance\" takes no \"tolerance\" and " +
+                            "no \"overlap\" (it may neither touch nor overlap)");
+      }
+      pr.clearance = c;
     }
     assembly.pair_rules.push_back(pr);
   }

@@ -9,6 +9,7 @@
 #include <map>
 #include <sstream>
 
+#include "io/io_util.hpp"
 #include "limits.hpp"
 #include "lp/linear_program.hpp"
 #include "oneshot/fewest_hands.hpp"
@@ -839,8 +840,8 @@ void add_pair_spaces_2d(Scene2& sc, const std::function<void()>& tick) {
   for (int i = 0; i < sc.k; ++i) {
     for (int j = i + 1; j < sc.k; ++j) {
       if (tick) tick();
-      sc.pairs.push_back(
-          build_pair_space_2d(i, j, sc.pieces[i], sc.pieces[j], sc.tolerance_of(i, j)));
+      sc.pairs.push_back(build_pair_space_2d(i, j, sc.pieces[i], sc.pieces[j],
+                                             sc.tolerance_of(i, j), false, sc.clearance_of(i, j)));
     }
   }
 }
@@ -849,7 +850,10 @@ Scene2 build_scene_2d(const Assembly& a, const QueryOptions& opt) {
   Scene2 sc;
   sc.k = static_cast<int>(a.parts.size());
   sc.tolerance = opt.tolerance >= 0.0 ? opt.tolerance : a.tolerance;
-  if (!a.pair_rules.empty()) sc.pair_tolerance = pair_tolerances(a, sc.tolerance);
+  if (!a.pair_rules.empty()) {
+    sc.pair_tolerance = pair_tolerances(a, sc.tolerance);
+    sc.pair_clearance = pair_clearances(a);
+  }
   sc.fixed.assign(sc.k, 0);
   for (int i = 0; i < sc.k; ++i) sc.fixed[i] = a.parts[i].fixed;
   for (int i : opt.extra_fixed) {
@@ -860,7 +864,17 @@ Scene2 build_scene_2d(const Assembly& a, const QueryOptions& opt) {
   add_pair_spaces_2d(sc, build_tick(opt));
   std::ostringstream overlaps;
   int n_overlap = 0;
+  std::ostringstream close;
+  int n_close = 0;
   for (const PairSpace2& pr : sc.pairs) {
+    if (pr.overlapping && pr.clearance > 0) {
+      if (n_close++ < 10) {
+        close << (n_close > 1 ? "; " : "") << '"' << a.parts[pr.i].name << "\" and \""
+              << a.parts[pr.j].name << "\" (clearance " << number_text(pr.clearance) << ' '
+              << a.units << ')';
+      }
+      continue;
+    }
     if (pr.overlapping && n_overlap++ < 10) {
       overlaps << (n_overlap > 1 ? "; " : "") << '"' << a.parts[pr.i].name << "\" and \""
                << a.parts[pr.j].name << "\" by " << pr.overlap_depth << ' ' << a.units;
@@ -873,6 +887,12 @@ Scene2 build_scene_2d(const Assembly& a, const QueryOptions& opt) {
     if (sc.pair_tolerance.empty()) msg << ' ' << sc.tolerance;
     msg << ": " << overlaps.str();
     if (n_overlap > 10) msg << " (and " << n_overlap - 10 << " more pairs)";
+    throw BadInputError(msg.str());
+  }
+  if (n_close > 0) {
+    std::ostringstream msg;
+    msg << "initial placement: parts closer than their clearance: " << close.str();
+    if (n_close > 10) msg << " (and " << n_close - 10 << " more pairs)";
     throw BadInputError(msg.str());
   }
   return sc;

@@ -21,6 +21,9 @@ struct Scene2 {
   // The contact tolerance of each pair (pair_index order; Assembly::pair_rules), with which its
   // pair space is built; empty: `tolerance` for every pair.
   std::vector<double> pair_tolerance;
+  // The clearance each pair must keep (pair_index order; PairRule::clearance), 0 for none;
+  // empty: none does.
+  std::vector<double> pair_clearance;
   // The sequence query's model of a tolerance: false, the floorgraph at tolerance 0 dilated by
   // the diamond (a placement is allowed when its penetration depth is at most the tolerance);
   // true, the floorgraph of the pieces relaxed one by one, as in 3D (every contact may be
@@ -31,6 +34,9 @@ struct Scene2 {
   int pair_index(int i, int j) const { return i * k - i * (i + 1) / 2 + (j - i - 1); }
   double tolerance_of(int i, int j) const {
     return pair_tolerance.empty() ? tolerance : pair_tolerance[pair_index(i, j)];
+  }
+  double clearance_of(int i, int j) const {
+    return pair_clearance.empty() ? 0.0 : pair_clearance[pair_index(i, j)];
   }
   const PairSpace2& pair(int i, int j) const { return pairs[pair_index(i, j)]; }
 };
@@ -49,7 +55,8 @@ double apart_scale_2d(const Scene2& scene, const std::vector<QPoint2>& start,
 // Parts with equal velocities (exact), in part order; the resting group first.
 std::vector<std::vector<int>> groups_by_velocity(const std::vector<QPoint2>& velocities);
 
-// The pair spaces of every pair of sc.pieces (with sc.tolerance_of the pair), replacing sc.pairs;
+// The pair spaces of every pair of sc.pieces (with sc.tolerance_of and sc.clearance_of the
+// pair), replacing sc.pairs;
 // when no part is fixed, the first one is held still (only relative motion matters). `tick` (may be
 // empty) is called before each pair and may throw (BuildStopped) to stop.
 void add_pair_spaces_2d(Scene2& sc, const std::function<void()>& tick = {});

@@ -57,7 +57,8 @@ std::vector<const PairSpace3*> moving_pairs(const Scene3& sc, const QueryResult&
   } else if (!sc.pairs_built) {
     built.reserve(wanted.size());  // no reallocation: the pointers below stay valid
     for (const auto& [i, j] : wanted) {
-      built.push_back(build_pair_space_3d(i, j, sc.pieces[i], sc.pieces[j], sc.tolerance_of(i, j)));
+      built.push_back(build_pair_space_3d(i, j, sc.pieces[i], sc.pieces[j], sc.tolerance_of(i, j),
+                                          {}, sc.clearance_of(i, j)));
     }
     for (const PairSpace3& pr : built) out.push_back(&pr);
   } else {
@@ -173,6 +174,10 @@ std::string verify_plan_3d(const Scene3& sc, const QueryResult& r) {
           if (first || d < lo_i) lo_i = d;
           first = false;
         }
+      }
+      // Part j grown by a clearance's cube reaches c |w|_1 further along w.
+      if (const double c = sc.clearance_of(pr.i, pr.j); c > 0) {
+        hi_j += to_rational(c) * Q(abs(w.x) + abs(w.y) + abs(w.z));
       }
       if (hi_j - lo_i >= wx) {
         err << "parts " << pr.i << " and " << pr.j << " are not apart after the last step";

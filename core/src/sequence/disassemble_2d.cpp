@@ -21,13 +21,12 @@ Scene2 group_scene_2d(const Scene2& root, const std::vector<char>& user_fixed,
   Scene2 sc;
   sc.k = static_cast<int>(parts.size());
   sc.tolerance = root.tolerance;
-  if (!root.pair_tolerance.empty()) {
-    for (std::size_t a = 0; a < parts.size(); ++a) {
-      for (std::size_t b = a + 1; b < parts.size(); ++b) {
-        // Groups list their parts in root order.
-        sc.pair_tolerance.push_back(
-            root.tolerance_of(std::min(parts[a], parts[b]), std::max(parts[a], parts[b])));
-      }
+  for (std::size_t a = 0; a < parts.size(); ++a) {
+    for (std::size_t b = a + 1; b < parts.size(); ++b) {
+      // Groups list their parts in root order.
+      const int i = std::min(parts[a], parts[b]), j = std::max(parts[a], parts[b]);
+      if (!root.pair_tolerance.empty()) sc.pair_tolerance.push_back(root.tolerance_of(i, j));
+      if (!root.pair_clearance.empty()) sc.pair_clearance.push_back(root.clearance_of(i, j));
     }
   }
   for (int p : parts) {

@@ -440,6 +440,7 @@ struct Geo2 {
     sc.fixed = base.fixed;
     sc.tolerance = base.tolerance;
     sc.pair_tolerance = tol;
+    sc.pair_clearance = base.pair_clearance;
     sc.per_piece = true;
     add_pair_spaces_2d(sc, build_tick(o));
     return sc;
@@ -474,7 +475,10 @@ struct Geo3 {
     sc.cache->pairs.resize(static_cast<std::size_t>(sc.k) * (sc.k - 1) / 2);
     sc.tolerance = base.tolerance;
     sc.root_tolerance = std::make_shared<const std::vector<double>>(tol);
-    sc.lazy = std::make_shared<LazyObstacles3>(sc.pieces, tol, base.tolerance);
+    sc.root_clearance = base.root_clearance;
+    sc.lazy = std::make_shared<LazyObstacles3>(
+        sc.pieces, tol, base.tolerance,
+        base.root_clearance ? *base.root_clearance : std::vector<double>{});
     sc.pairs_built = false;
     sc.build_tick = build_tick_3d(o);
     return sc;
@@ -618,6 +622,14 @@ QueryResult overlap_query(const Assembly& a, const typename Geo::Scene& base,
     return finish(first);
   }
   if (first.verdict == Verdict::kUndecided) return finish(first);
+  if (std::none_of(allowed.begin(), allowed.end(), [](char c) { return c != 0; })) {
+    // No pair may overlap ("overlap": false, clearances): relaxing changes nothing, and the
+    // first search is the proof for every depth.
+    summary.lower = bound;
+    QueryResult out;
+    out.verdict = Verdict::kNotSeparable;
+    return finish(out);
+  }
 
   // Depths are multiples i * unit of the grid (overlap_unit), up to the bound rounded down
   // to it. Upwards from 2^18 units (about 2^-12 of the bound), doubling (searches with little

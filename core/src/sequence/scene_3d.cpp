@@ -78,7 +78,11 @@ double apart_scale_3d(const Scene3& sc, const std::vector<QPoint3>& start,
       const QPoint3 w = sub3(vel[i], vel[j]);
       if (is_zero3(w)) continue;
       const std::vector<std::pair<Q, Q>>& s = support(w);
-      const Q extent = s[j].second - s[i].first;
+      Q extent = s[j].second - s[i].first;
+      // Part j grown by a clearance's cube: its support grows by c |w|_1.
+      if (const double c = sc.clearance_of(i, j); c > 0) {
+        extent += to_rational(c) * Q(abs(w.x) + abs(w.y) + abs(w.z));
+      }
       const Q t = (extent - dot3(w, sub3(start[i], start[j]))) / dot3(w, w);
       if (t >= need) need = t;
     }
@@ -104,7 +108,8 @@ void ensure_pair_spaces_3d(const Scene3& sc) {
   for (int i = 0; i < sc.k; ++i) {
     for (int j = i + 1; j < sc.k; ++j) {
       sc.pairs.push_back(build_pair_space_3d(i, j, sc.pieces[i], sc.pieces[j],
-                                             sc.tolerance_of(i, j), sc.build_tick));
+                                             sc.tolerance_of(i, j), sc.build_tick,
+                                             sc.clearance_of(i, j)));
     }
   }
   sc.pairs_built = true;
@@ -241,16 +246,25 @@ Scene3 build_scene_3d(const Assembly& a, const QueryOptions& opt) {
   // until a query needs them (the grid search of voxel puzzles does not; it moves the unrelaxed
   // boxes, whose plans are valid for the relaxed ones too: grid_search_3d.hpp).
   // Other parts are checked on the lazy pieces: only the pieces of pairs whose open boxes
-  // overlap are built, and the pair spaces wait as well.
+  // overlap are built, and the pair spaces wait as well. So are parts with clearances (the grid
+  // search is off then: sequence_3d.cpp).
   hold_first_if_none_fixed_3d(sc);
   if (!a.pair_rules.empty()) {
     sc.root_tolerance = std::make_shared<const std::vector<double>>(pair_tolerances(a, tol));
-    sc.lazy = std::make_shared<LazyObstacles3>(sc.pieces, *sc.root_tolerance, tol);
+    std::vector<double> clearances = pair_clearances(a);
+    if (!clearances.empty()) {
+      sc.root_clearance = std::make_shared<const std::vector<double>>(std::move(clearances));
+    }
+    sc.lazy = std::make_shared<LazyObstacles3>(
+        sc.pieces, *sc.root_tolerance, tol,
+        sc.root_clearance ? *sc.root_clearance : std::vector<double>{});
   } else {
     sc.lazy = std::make_shared<LazyObstacles3>(sc.pieces, tol);
   }
   sc.pairs_built = false;
-  if (const auto boxes = boxes_of(sc)) {
+  // Parts that keep a clearance are checked on the (grown) lazy pieces.
+  const auto boxes = sc.root_clearance ? std::nullopt : boxes_of(sc);
+  if (boxes) {
     throw_if_boxes_overlap_3d(a, *boxes, sc);
   } else {
     std::vector<PairSpace3> report;

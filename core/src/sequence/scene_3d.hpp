@@ -55,6 +55,14 @@ struct Scene3 {
     return (*root_tolerance)[upper_pair_index(cache->k, std::min(root[i], root[j]),
                                               std::max(root[i], root[j]))];
   }
+  // The clearance each root pair must keep (PairRule::clearance; the same order), null when no
+  // pair has one. The lazy pieces are built with it.
+  std::shared_ptr<const std::vector<double>> root_clearance;
+  double clearance_of(int i, int j) const {
+    if (!root_clearance) return 0.0;
+    return (*root_clearance)[upper_pair_index(cache->k, std::min(root[i], root[j]),
+                                              std::max(root[i], root[j]))];
+  }
   // Called while pair spaces are built (ensure_pair_spaces_3d): throws BuildStopped when the
   // query's time limit passes or its progress callback cancels, so that a model too large to
   // prepare ends undecided instead of running on. Empty: no limit.

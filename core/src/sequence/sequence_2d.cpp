@@ -104,9 +104,9 @@ void bound_groups_2d(const Assembly& assembly, const Scene2& sc,
   };
   g.verify = [&sc](const QueryResult& r) { return verify_plan_2d(sc, r); };
   g.locked = [&](int m) {
-    // The contacts of a dilated model are not modelled.
+    // The contacts of a dilated model, or of parts that keep a clearance, are not modelled.
     for (const PairSpace2& pr : sc.pairs) {
-      if (pr.tolerance != 0.0) return false;
+      if (pr.tolerance != 0.0 || pr.clearance != 0.0) return false;
     }
     Scene2 local = sc;
     for (PairSpace2& pr : local.pairs) {

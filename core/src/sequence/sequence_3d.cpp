@@ -114,6 +114,7 @@ Scene3 group_scene_3d(const Scene3& root, const std::vector<char>& user_fixed,
   sc.lazy = root.lazy;
   sc.tolerance = root.tolerance;
   sc.root_tolerance = root.root_tolerance;
+  sc.root_clearance = root.root_clearance;
   for (int p : parts) {
     sc.fixed.push_back(user_fixed[p]);
     sc.root.push_back(root.root[p]);
@@ -203,9 +204,10 @@ QueryResult sequence_3d(const Assembly& assembly, const Scene3& sc, const QueryO
   problem.parts = sc.k;
   problem.dim = 3;
   problem.fixed = sc.fixed;
-  if (opt.grid_search && opt.query == Query::kSequence) {
+  if (opt.grid_search && opt.query == Query::kSequence && !sc.root_clearance) {
     // Voxel puzzles: unit axis moves of groups first (grid_search_3d.hpp); a plan found there
-    // proves separability, running out of placements proves nothing.
+    // proves separability, running out of placements proves nothing. It moves the boxes as they
+    // are, so not where parts must keep a clearance.
     GridSearchStats grid;
     auto stop = [&] {
       const double used = std::chrono::duration<double>(Clock::now() - t0).count();
