@@ -39,8 +39,12 @@ target_link_libraries(tsep PRIVATE tsep_core)
 # keeps the export table to tsep_*, and --exclude-libs hides the archives' symbols as well.
 target_link_options(tsep PRIVATE
   "LINKER:--exclude-libs,ALL"
-  "LINKER:--version-script=${CMAKE_CURRENT_SOURCE_DIR}/libtsep.map"
-  "LINKER:--no-undefined")
+  "LINKER:--version-script=${CMAKE_CURRENT_SOURCE_DIR}/libtsep.map")
+# Every symbol resolved at link time, but in the fuzz build: Clang's sanitizer runtimes come with
+# the executable there (fuzz/CMakeLists.txt), not with the library.
+if(NOT TSEP_BUILD_FUZZ)
+  target_link_options(tsep PRIVATE "LINKER:--no-undefined")
+endif()
 tsep_set_warnings(tsep)
 
 install(TARGETS tsep EXPORT tsepTargets

@@ -27,7 +27,8 @@ thread_local const char* t_message_ptr = "";
 
 void set_last_error(std::string_view message) noexcept {
   try {
-    t_message.assign(message.data(), message.size());
+    // One line, whatever the message carries (tsep/error.hpp).
+    t_message = tsep::one_line(std::string(message));
     t_message_ptr = t_message.c_str();
   } catch (...) {
     t_message_ptr = "out of memory (while recording an error message)";

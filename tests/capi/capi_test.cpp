@@ -1669,6 +1669,18 @@ TEST(AssemblyQuery, ThreeDimensionalBoxesAnswerEveryQuery) {
   EXPECT_EQ(int_of(tsep_result_verdict, r.get()), TSEP_VERDICT_SEPARABLE);
 }
 
+TEST(AssemblyBuild, ErrorMessagesAreOneLine) {
+  // A name with a newline, used twice (found by fuzz_capi): the message escapes it.
+  ContextPtr context = make_context();
+  AssemblyPtr a = make_assembly(context.get(), 2);
+  const double box[4] = {0, 0, 1, 1};
+  ASSERT_EQ(tsep_assembly_add_boxes_part(a.get(), "a\nb", 0, 1, box), TSEP_OK);
+  EXPECT_EQ(tsep_assembly_add_boxes_part(a.get(), "a\nb", 0, 1, box), TSEP_ERROR_BAD_INPUT);
+  const std::string m = tsep_last_error_message();
+  EXPECT_EQ(m.find('\n'), std::string::npos) << m;
+  EXPECT_NE(m.find("a\\nb"), std::string::npos) << m;
+}
+
 TEST(AssemblyBuild, NamesMustBeUniqueAndNonEmpty) {
   ContextPtr context = make_context();
   AssemblyPtr a = block_on_table(context.get());

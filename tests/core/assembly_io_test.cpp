@@ -323,5 +323,25 @@ TEST(AssemblyIo, OtherFormatsAreRecognisedByContent) {
   std::remove(stl.c_str());
 }
 
+// Every error is one line (fuzz_assembly_json found both): a part name with a newline, and the
+// excerpt of malformed JSON that quotes a string with one, come out escaped.
+TEST(AssemblyIo, ErrorMessagesAreOneLine) {
+  EXPECT_STREQ(BadInputError("a\nb\r\tc\x01").what(), "a\\nb\\r\\tc\\x01");
+  EXPECT_STREQ(IoError(std::string("x\ny")).what(), "x\\ny");
+  EXPECT_STREQ(UnsupportedError("\x7f").what(), "\\x7f");
+  for (const std::string doc :
+       {std::string(R"({"format": "tsep-assembly", "version": 1, "dimension": 2, "parts": [)"
+                    R"({"name": "a\nb", "boxes": [[0, 0, 1, 1]]},)"
+                    R"({"name": "a\nb", "boxes": [[2, 0, 3, 1]]}]})"),
+        std::string("{\"format\": \"tsep-assembly\", \"comment\": \"line\none\" x}")}) {
+    try {
+      parse_assembly_json(doc);
+      ADD_FAILURE() << "accepted";
+    } catch (const BadInputError& e) {
+      EXPECT_EQ(std::string(e.what()).find('\n'), std::string::npos) << e.what();
+    }
+  }
+}
+
 }  // namespace
 }  // namespace tsep
