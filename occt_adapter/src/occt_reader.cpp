@@ -11,6 +11,7 @@
 #include <Interface_Static.hxx>
 #include <Message.hxx>
 #include <Message_Messenger.hxx>
+#include <Message_Printer.hxx>
 #include <Message_PrinterOStream.hxx>
 #include <STEPCAFControl_Reader.hxx>
 #include <STEPConstruct_Tool.hxx>
@@ -41,6 +42,7 @@
 #include <map>
 #include <mutex>
 #include <optional>
+#include <sstream>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -270,6 +272,64 @@ std::vector<PartSource> assign_names(std::vector<NamedPart> named) {
   return parts;
 }
 
+// BRepTools::Read reports format errors on std::cout, which belongs to the CLI's --json
+// document: they are kept while it runs, for the error message.
+class CaptureCout {
+ public:
+  CaptureCout() : saved_(std::cout.rdbuf(text_.rdbuf())) {}
+  ~CaptureCout() { std::cout.rdbuf(saved_); }
+  CaptureCout(const CaptureCout&) = delete;
+  CaptureCout& operator=(const CaptureCout&) = delete;
+  std::string text() const { return text_.str(); }
+
+ private:
+  std::ostringstream text_;
+  std::streambuf* saved_;
+};
+
+// What OpenCASCADE said, as the tail of an error message: " (its words)" on one line, or "".
+std::string occt_words(std::string text) {
+  // The STEP parser's frame: colours, "**** ERR StepFile : ", trailing stars.
+  std::string clean;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    if (text[i] == '\x1b') {
+      while (i < text.size() && text[i] != 'm') ++i;
+      continue;
+    }
+    clean += text[i] == '\n' || text[i] == '\r' ? ' ' : text[i];
+  }
+  for (const char* frame : {"**** ERR StepFile : ", "****"}) {
+    for (std::size_t at; (at = clean.find(frame)) != std::string::npos;) {
+      clean.erase(at, std::string(frame).size());
+    }
+  }
+  const std::size_t a = clean.find_first_not_of(' ');
+  if (a == std::string::npos) return "";
+  clean = clean.substr(a, clean.find_last_not_of(' ') - a + 1);
+  for (std::size_t at; (at = clean.find("  ")) != std::string::npos;) clean.erase(at, 1);
+  if (clean.size() > 200) clean = clean.substr(0, 200) + "...";
+  return " (OpenCASCADE: " + clean + ")";
+}
+
+// Collects OpenCASCADE's failure messages of the current read (quiet_occt_messages installs it)
+// instead of printing them: they become part of tsep's one-line error.
+class CollectingPrinter final : public Message_Printer {
+ public:
+  CollectingPrinter() { SetTraceLevel(Message_Fail); }
+  static std::string& text() {
+    static thread_local std::string t;
+    return t;
+  }
+
+ protected:
+  void send(const TCollection_AsciiString& message, const Message_Gravity gravity) const override {
+    if (gravity < Message_Fail) return;
+    std::string& t = text();
+    if (!t.empty()) t += "; ";
+    t += message.ToCString();
+  }
+};
+
 void load_step(const std::string& path, bool rigid, CadTree& tree) {
   Handle(XCAFApp_Application) app = XCAFApp_Application::GetApplication();
   app->NewDocument("MDTV-XCAF", tree.doc);
@@ -286,8 +346,10 @@ void load_step(const std::string& path, bool rigid, CadTree& tree) {
   reader.SetGDTMode(false);
   reader.SetMatMode(false);
   reader.SetViewMode(false);
+  CollectingPrinter::text().clear();
   if (reader.ReadFile(path.c_str()) != IFSelect_RetDone) {
-    throw BadInputError(path + ": malformed STEP file (the STEP parser rejected it)");
+    throw BadInputError(path + ": malformed STEP file (the STEP parser rejected it)" +
+                        occt_words(CollectingPrinter::text()));
   }
   TColStd_SequenceOfAsciiString lengths, angles, solid_angles;
   reader.ChangeReader().FileUnits(lengths, angles, solid_angles);
@@ -323,29 +385,18 @@ void load_step(const std::string& path, bool rigid, CadTree& tree) {
   tree.parts = assign_names(std::move(named));
 }
 
-// BRepTools::Read reports format errors on std::cout, which belongs to the CLI's --json
-// document: send them to std::cerr while it runs.
-class CoutToCerr {
- public:
-  CoutToCerr() : saved_(std::cout.rdbuf(std::cerr.rdbuf())) {}
-  ~CoutToCerr() { std::cout.rdbuf(saved_); }
-  CoutToCerr(const CoutToCerr&) = delete;
-  CoutToCerr& operator=(const CoutToCerr&) = delete;
-
- private:
-  std::streambuf* saved_;
-};
-
 void load_brep(const std::string& path, CadTree& tree) {
   TopoDS_Shape shape;
   BRep_Builder builder;
   bool ok = false;
+  std::string said;
   {
-    const CoutToCerr redirect;
+    const CaptureCout capture;
     ok = BRepTools::Read(shape, path.c_str(), builder);
+    said = capture.text();
   }
   if (!ok || shape.IsNull()) {
-    throw BadInputError(path + ": malformed BREP file");
+    throw BadInputError(path + ": malformed BREP file" + occt_words(said));
   }
   tree.file_units = "mm";
   int k = 0;
@@ -383,7 +434,7 @@ void quiet_occt_messages() {
   std::call_once(once, [] {
     const Handle(Message_Messenger)& messenger = Message::DefaultMessenger();
     messenger->ChangePrinters().Clear();
-    messenger->AddPrinter(new Message_PrinterOStream("cerr", Standard_False, Message_Fail));
+    messenger->AddPrinter(new CollectingPrinter());
   });
 }
 

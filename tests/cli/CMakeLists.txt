@@ -530,6 +530,10 @@ add_test(NAME cli.overlap
 add_test(NAME cli.clearance
   COMMAND "${Python3_EXECUTABLE}" -B "${CMAKE_CURRENT_SOURCE_DIR}/clearance_test.py" ${_tsep}
           "${PROJECT_SOURCE_DIR}")
+# Bad inputs made on the fly: the documented exit code and one error line (catalogue_test.py).
+add_test(NAME cli.catalogue
+  COMMAND "${Python3_EXECUTABLE}" -B "${CMAKE_CURRENT_SOURCE_DIR}/catalogue_test.py" ${_tsep}
+          "${PROJECT_SOURCE_DIR}")
 # --max-memory on every kind of query, --time-limit on 1,000 parts (tests/cli/limits_test.py).
 add_test(NAME cli.limits
   COMMAND "${Python3_EXECUTABLE}" -B "${CMAKE_CURRENT_SOURCE_DIR}/limits_test.py" ${_tsep}

@@ -5,6 +5,7 @@
 #include <cctype>
 #include <climits>
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <set>
@@ -28,142 +29,9 @@ namespace {
 
 using detail::brief_json;
 using detail::finite_number;
+using detail::parse_document;
 using detail::quote;
 using nlohmann::json;
-
-// Builds the same DOM as json::parse, but knows where it is. json::parse reports neither the
-// JSON path of a syntax error nor the part a number that overflows a double (1e400) belongs to,
-// and it silently keeps the last of two equal keys: a part with two "boxes" would lose one.
-class LocatingBuilder final : public nlohmann::json_sax<json> {
- public:
-  json root;
-  std::string error;  // the one-line message when parsing stopped
-
-  bool null() override { return put(json(nullptr)); }
-  bool boolean(bool v) override { return put(json(v)); }
-  bool number_integer(number_integer_t v) override { return put(json(v)); }
-  bool number_unsigned(number_unsigned_t v) override { return put(json(v)); }
-  bool number_float(number_float_t v, const string_t& /*text*/) override { return put(json(v)); }
-  bool string(string_t& v) override {
-    capture_name(v);
-    return put(json(std::move(v)));
-  }
-  bool binary(binary_t& v) override { return put(json::binary(std::move(v))); }
-  bool start_object(std::size_t /*elements*/) override { return open(json::object(), false); }
-  bool key(string_t& k) override {
-    Frame& f = frames_.back();
-    if (!f.keys.insert(k).second) {
-      f.key = k;
-      error = prefix() + "key " + quote(k) + " appears twice in one object (at " + path() + ")";
-      return false;
-    }
-    f.key = k;
-    return true;
-  }
-  bool end_object() override { return close(); }
-  bool start_array(std::size_t /*elements*/) override { return open(json::array(), true); }
-  bool end_array() override { return close(); }
-  bool parse_error(std::size_t /*position*/, const std::string& /*last_token*/,
-                   const nlohmann::detail::exception& ex) override {
-    const std::string where = path();
-    const std::string at = where.empty() ? "" : " at " + where;
-    if (dynamic_cast<const json::out_of_range*>(&ex) != nullptr) {
-      // The only out_of_range of the parser: a number beyond the range of a double.
-      error = prefix() + "number" + at + " does not fit a double (" + ex.what() + ")";
-    } else {
-      error = prefix() + "malformed JSON" + at + " (" + ex.what() + ")";
-    }
-    return false;
-  }
-
- private:
-  struct Frame {
-    json* value = nullptr;
-    bool is_array = false;
-    std::size_t index = 0;  // arrays: the element being read
-    std::string key;        // objects: the key whose value is being read
-    std::set<std::string> keys;
-  };
-
-  // Element pointers stay valid: a container only grows while it is the innermost open one.
-  json* insert(json&& v) {
-    if (frames_.empty()) {
-      root = std::move(v);
-      return &root;
-    }
-    Frame& f = frames_.back();
-    if (f.is_array) {
-      f.value->push_back(std::move(v));
-      return &f.value->back();
-    }
-    json& slot = (*f.value)[f.key];
-    slot = std::move(v);
-    return &slot;
-  }
-  bool put(json&& v) {
-    insert(std::move(v));
-    if (!frames_.empty() && frames_.back().is_array) ++frames_.back().index;
-    return true;
-  }
-  bool open(json&& container, bool is_array) {
-    json* p = insert(std::move(container));
-    Frame f;
-    f.value = p;
-    f.is_array = is_array;
-    frames_.push_back(std::move(f));
-    return true;
-  }
-  bool close() {
-    frames_.pop_back();
-    if (!frames_.empty() && frames_.back().is_array) ++frames_.back().index;
-    return true;
-  }
-  bool in_parts() const {
-    return frames_.size() >= 2 && !frames_[0].is_array && frames_[0].key == "parts" &&
-           frames_[1].is_array;
-  }
-  void capture_name(const std::string& v) {
-    if (frames_.size() == 3 && in_parts() && !frames_[2].is_array && frames_[2].key == "name") {
-      names_[frames_[1].index] = v;
-    }
-  }
-  // `part "frame": ` or `part 3: ` when the position lies inside parts[i], else "".
-  std::string prefix() const {
-    if (!in_parts()) return "";
-    const std::size_t i = frames_[1].index;
-    const auto it = names_.find(i);
-    return detail::part_label(it == names_.end() ? "" : it->second, i) + ": ";
-  }
-  std::string path() const {
-    std::string p;
-    for (const Frame& f : frames_) {
-      if (f.is_array) {
-        p += '[';  // not "[" + s: GCC 12 warns falsely (-Wrestrict) on that form
-        p += std::to_string(f.index);
-        p += ']';
-      } else if (!f.key.empty()) {
-        if (!p.empty()) p += '.';
-        p += f.key;
-      }
-    }
-    return p;
-  }
-
-  std::vector<Frame> frames_;
-  std::unordered_map<std::size_t, std::string> names_;  // parts[i].name, when already read
-};
-
-json parse_document(const std::string& text) {
-  LocatingBuilder builder;
-  bool ok = false;
-  try {
-    ok = json::sax_parse(text, &builder);
-  } catch (const json::exception& e) {
-    throw BadInputError(std::string("unreadable JSON (") + e.what() + ")");
-  }
-  if (!ok) throw BadInputError(builder.error.empty() ? "malformed JSON" : builder.error);
-  return std::move(builder.root);
-}
 
 const json* member(const json& object, const char* key) {
   const auto it = object.find(key);
@@ -641,6 +509,9 @@ Assembly parse_assembly_json_in(const std::string& text, const std::string& base
       }
     } catch (const BadInputError& e) {
       throw BadInputError(label + ": " + e.what());
+    } catch (const IoError& e) {
+      // A "mesh_file" that cannot be read: which part wanted it.
+      throw IoError(label + ": \"mesh_file\": " + e.what());
     }
     assembly.parts.push_back(std::move(part));
   }
@@ -661,6 +532,31 @@ const char* recognised_other_format(const std::string& text) {
     return "BREP";
   }
   return nullptr;
+}
+
+}  // namespace
+
+namespace {
+
+// What a file that no reader takes looks like, for its error message: what it resembles (a
+// truncated binary STL, an ASCII STL without facets), else the formats tried.
+std::string unrecognised_file(const std::string& text) {
+  std::string out =
+      "not a file tsep reads (neither a tsep-assembly JSON document, an STL or OBJ mesh, a voxel "
+      "puzzle, nor a STEP or BREP file)";
+  // The size a binary STL of this header would have.
+  auto as_binary_stl = [&] {
+    std::uint32_t n = 0;
+    for (int b = 3; b >= 0; --b) n = n * 256 + static_cast<unsigned char>(text[80 + b]);
+    return "as a binary STL its header gives " + std::to_string(n) + " triangles, which need " +
+           std::to_string(84 + 50 * static_cast<std::uint64_t>(n)) + " bytes, and the file has " +
+           std::to_string(text.size());
+  };
+  const bool solid = text.compare(0, 5, "solid") == 0;
+  if (solid)
+    out += "; it starts as an ASCII STL (\"solid\") but no \"facet\" or \"endsolid\" follows";
+  if (text.size() >= 84) out += std::string(solid ? ", and " : "; ") + as_binary_stl();
+  return out;
 }
 
 }  // namespace
@@ -719,7 +615,13 @@ Assembly read_assembly_file(const std::string& path, const ReadOptions& options,
   if (const char* other = recognised_other_format(text)) return read_cad(other);
   try {
     return parse_assembly_json_in(text, std::filesystem::path(path).parent_path().string());
+  } catch (const IoError& e) {
+    throw IoError(path + ": " + e.what());
   } catch (const BadInputError& e) {
+    const std::size_t first = text.find_first_not_of(" \t\r\n");
+    if (first != std::string::npos && text[first] != '{' && text[first] != '[') {
+      throw BadInputError(path + ": " + unrecognised_file(text));
+    }
     throw BadInputError(path + ": " + e.what());
   }
 }

@@ -55,21 +55,18 @@ std::vector<double> parse_coefficients(const json& a, int d, const std::string& 
 }  // namespace
 
 Cell parse_cell_json(const std::string& text) {
-  json doc;
-  try {
-    doc = json::parse(text);
-  } catch (const json::parse_error& e) {
-    throw BadInputError(std::string("malformed JSON (") + e.what() + ")");
-  } catch (const json::exception& e) {
-    // e.g. a number too large for a double (1e400)
-    throw BadInputError(std::string("unreadable JSON (") + e.what() + ")");
-  }
+  // Strict: a key twice in one object is an error (json::parse would keep the last one, and a
+  // row's second "b" would silently change the cell).
+  const json doc = detail::parse_document(text);
   if (!doc.is_object()) throw BadInputError("a tsep-cell document must be a JSON object");
   if (!doc.contains("format") || doc["format"] != "tsep-cell") {
     throw BadInputError("not a tsep-cell document (\"format\" must be \"tsep-cell\")");
   }
   if (!doc.contains("version") || !doc["version"].is_number_integer() || doc["version"] != 1) {
-    throw BadInputError("unsupported tsep-cell version (expected 1)");
+    throw BadInputError(
+        "unsupported tsep-cell version " +
+        (doc.contains("version") ? detail::brief_json(doc["version"]) : std::string("(none)")) +
+        " (expected 1)");
   }
   if (!doc.contains("dimension") || !doc["dimension"].is_number_integer()) {
     throw BadInputError("\"dimension\" must be an integer");

@@ -223,7 +223,9 @@ std::vector<MeshObject> parse_ascii_stl(std::string_view text) {
             throw BadInputError(where() + ": a vertex has three coordinates (got " +
                                 std::to_string(t.size() - 1) + ")");
           }
-          if (corners == 3) throw BadInputError(where() + ": a facet has three vertices");
+          if (corners == 3) {
+            throw BadInputError(where() + ": a facet has three vertices (got a fourth)");
+          }
           const Vec3 p{number(t[1], where()), number(t[2], where()), number(t[3], where())};
           corner[corners++] = builder.vertex(p);
         } else if (iequal(key, "endloop")) {

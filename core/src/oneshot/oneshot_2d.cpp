@@ -142,7 +142,21 @@ QueryResult single_2d(const Assembly&, const Scene2& sc, const QueryOptions& opt
       }
     }
   }
-  std::sort(crit.begin(), crit.end(), angle_less);
+  // Sorting millions of exact directions (a thousand parts) takes longer than a time limit may
+  // allow: the comparisons look at the clock now and then.
+  struct OutOfTime {};
+  std::size_t compared = 0;
+  try {
+    std::sort(crit.begin(), crit.end(), [&](const QPoint2& a, const QPoint2& b) {
+      if ((++compared & 0xFFFF) == 0 && out_of_time(opt, t0)) throw OutOfTime{};
+      return angle_less(a, b);
+    });
+  } catch (const OutOfTime&) {
+    res.verdict = Verdict::kUndecided;
+    res.reason = time_or_memory();
+    res.stats.seconds = since(t0);
+    return res;
+  }
   crit.erase(std::unique(crit.begin(), crit.end(), same_direction), crit.end());
   // Candidates: one direction inside each open region first, then the critical directions
   // themselves. A region's candidate may be any direction strictly inside it (the blocking graph
