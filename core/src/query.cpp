@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "cspace/pair_space_3d.hpp"
+#include "geometry/convex_pieces_3d.hpp"
 #include "limits.hpp"
 #include "oneshot/scene_2d.hpp"
 #include "sequence/overlap.hpp"
@@ -173,8 +174,18 @@ QueryResult check_assembly(const Assembly& input, const QueryOptions& options) {
     if (first == then) throw std::invalid_argument("precedence constraint of a part on itself");
   }
   QueryResult r;
-  // A lone 3D part's geometry is still validated (a bad mesh is bad input whatever is asked).
-  if (a.dimension == 3 && a.parts.size() < 2) detail::check_assembly_3d(a);
+  // A lone 3D part's geometry is still validated (a bad mesh is bad input whatever is asked),
+  // but a mesh is not decomposed: nothing moves against it (the decomposition of a mesh of
+  // 30,000 triangles takes a minute, outside any time limit).
+  if (a.dimension == 3 && a.parts.size() < 2) {
+    for (const Part& p : a.parts) {
+      if (p.kind == GeometryKind::kMesh) {
+        detail::validate_part_3d(p);
+      } else {
+        detail::convex_pieces_3d(p);  // boxes and convex pieces: each hull must have volume
+      }
+    }
+  }
   if (a.parts.size() < 2) {
     // Nothing to separate: one part (or none) is trivially apart from the rest.
     r.query = options.query;

@@ -393,16 +393,4 @@ void throw_if_overlapping_3d(const Assembly& a, const std::vector<PairSpace3>& p
   }
 }
 
-void check_assembly_3d(const Assembly& a) {
-  std::vector<std::vector<ConvexPolyhedron3>> pieces;
-  for (const Part& p : a.parts) pieces.push_back(convex_pieces_3d(p));
-  std::vector<PairSpace3> pairs;
-  const int k = static_cast<int>(a.parts.size());
-  for (int i = 0; i < k; ++i) {
-    for (int j = i + 1; j < k; ++j)
-      pairs.push_back(build_pair_space_3d(i, j, pieces[i], pieces[j], a.tolerance));
-  }
-  throw_if_overlapping_3d(a, pairs, a.tolerance);
-}
-
 }  // namespace tsep::detail

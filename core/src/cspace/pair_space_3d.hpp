@@ -94,11 +94,6 @@ std::vector<ConvexPolyhedron3> grow_pieces_3d(const std::vector<ConvexPolyhedron
 bool segment_avoids_obstacle_3d(const std::vector<ObstaclePiece3>& obstacle, const QPoint3& start,
                                 const QPoint3& end);
 
-// The checks every 3D query starts with: each part's geometry (convex_pieces_3d: meshes
-// validated and decomposed), then the initial placement: BadInputError naming every pair that
-// overlaps beyond the assembly's tolerance (depths in its units, at most 10 listed).
-void check_assembly_3d(const Assembly& assembly);
-
 // BadInputError naming every pair (at most 10 listed) that is `overlapping` (exact, with the
 // tolerance the pairs were built with: `tolerance`, given for the message), with its depth in
 // the assembly's units.
