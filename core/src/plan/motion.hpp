@@ -3,10 +3,12 @@
 #pragma once
 
 #include <algorithm>
+#include <cmath>
 #include <vector>
 
 #include "cspace/pair_space_2d.hpp"
 #include "geometry/convex_pieces_3d.hpp"
+#include "tsep/error.hpp"
 
 namespace tsep::detail {
 
@@ -83,7 +85,16 @@ double apart_scale(const std::vector<Pair>& pairs, const std::vector<P>& start,
     if (t >= need) need = t;
   }
   double scale = 1.0;
-  while (Q(scale) <= need) scale *= 2.0;
+  while (Q(scale) <= need) {
+    scale *= 2.0;
+    // Beyond the doubles (coordinates near their limit; found by fuzz_capi): no plan step can
+    // carry the parts apart, which is bad input rather than a crash in GMP.
+    if (!std::isfinite(scale)) {
+      throw BadInputError(
+          "the parts are too large to move apart in doubles (coordinates near "
+          "1e308)");
+    }
+  }
   return scale;
 }
 

@@ -88,7 +88,16 @@ double apart_scale_3d(const Scene3& sc, const std::vector<QPoint3>& start,
     }
   }
   double scale = 1.0;
-  while (Q(scale) <= need) scale *= 2.0;
+  while (Q(scale) <= need) {
+    scale *= 2.0;
+    // Beyond the doubles (coordinates near their limit; found by fuzz_capi): no plan step can
+    // carry the parts apart, which is bad input rather than a crash in GMP.
+    if (!std::isfinite(scale)) {
+      throw BadInputError(
+          "the parts are too large to move apart in doubles (coordinates near "
+          "1e308)");
+    }
+  }
   return scale;
 }
 
