@@ -65,6 +65,22 @@ std::vector<std::vector<int>> groups_of_equal_velocity(const std::vector<P>& vel
   return groups;
 }
 
+// The smallest power of two T >= 1 with T > need, as a double. Beyond the doubles
+// (coordinates near their limit; found by fuzz_capi): no plan step can carry the parts apart,
+// which is bad input rather than a crash in GMP.
+inline double power_of_two_above(const Q& need) {
+  double scale = 1.0;
+  while (Q(scale) <= need) {
+    scale *= 2.0;
+    if (!std::isfinite(scale)) {
+      throw BadInputError(
+          "the parts are too large to move apart in doubles (coordinates near "
+          "1e308)");
+    }
+  }
+  return scale;
+}
+
 // The smallest power of two T >= 1 such that, from `start`, moving every part on by T times its
 // velocity puts every pair (i, j) with distinct velocities beyond its obstacle along their
 // relative velocity w: T |w|^2 > max_v w.v - w.(start_i - start_j) over the obstacle's vertices.
@@ -84,18 +100,7 @@ double apart_scale(const std::vector<Pair>& pairs, const std::vector<P>& start,
     const Q t = (extent - Ops::dot(w, Ops::sub(start[pr.i], start[pr.j]))) / Ops::dot(w, w);
     if (t >= need) need = t;
   }
-  double scale = 1.0;
-  while (Q(scale) <= need) {
-    scale *= 2.0;
-    // Beyond the doubles (coordinates near their limit; found by fuzz_capi): no plan step can
-    // carry the parts apart, which is bad input rather than a crash in GMP.
-    if (!std::isfinite(scale)) {
-      throw BadInputError(
-          "the parts are too large to move apart in doubles (coordinates near "
-          "1e308)");
-    }
-  }
-  return scale;
+  return power_of_two_above(need);
 }
 
 }  // namespace tsep::detail

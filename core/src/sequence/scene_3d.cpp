@@ -87,18 +87,7 @@ double apart_scale_3d(const Scene3& sc, const std::vector<QPoint3>& start,
       if (t >= need) need = t;
     }
   }
-  double scale = 1.0;
-  while (Q(scale) <= need) {
-    scale *= 2.0;
-    // Beyond the doubles (coordinates near their limit; found by fuzz_capi): no plan step can
-    // carry the parts apart, which is bad input rather than a crash in GMP.
-    if (!std::isfinite(scale)) {
-      throw BadInputError(
-          "the parts are too large to move apart in doubles (coordinates near "
-          "1e308)");
-    }
-  }
-  return scale;
+  return power_of_two_above(need);
 }
 
 std::vector<std::vector<int>> groups_by_velocity_3d(const std::vector<QPoint3>& vel) {
