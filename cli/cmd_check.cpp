@@ -48,18 +48,20 @@ int32_t query_code(const std::string& name) {
 
 // CLI::NonNegativeNumber names its range with DBL_MAX printed in full, and lets "inf" through,
 // which the library refuses as an invalid argument (exit 70): these say what is wanted.
-CLI::Validator finite_number(bool positive) {
+// `bounded`: a length (a tolerance, an overlap), at most 1e30 like every magnitude of an
+// assembly (docs/assembly-format.md).
+CLI::Validator finite_number(bool positive, bool bounded = false) {
   return CLI::Validator(
-      [positive](std::string& text) -> std::string {
+      [positive, bounded](std::string& text) -> std::string {
         // from_chars takes no leading '+', which a person may well type.
         const char* begin = text.data() + (!text.empty() && text[0] == '+' ? 1 : 0);
         const char* end = text.data() + text.size();
         double v = 0.0;
         const auto res = std::from_chars(begin, end, v);
         if (begin == end || res.ec != std::errc() || res.ptr != end || !std::isfinite(v) ||
-            v < 0.0 || (positive && v == 0.0)) {
-          return std::string("must be a finite number ") + (positive ? "> 0" : ">= 0") + " (got " +
-                 text + ")";
+            v < 0.0 || (positive && v == 0.0) || (bounded && v > 1e30)) {
+          return std::string("must be a finite number ") + (positive ? "> 0" : ">= 0") +
+                 (bounded ? " and at most 1e30" : "") + " (got " + text + ")";
         }
         return std::string();
       },
@@ -67,6 +69,7 @@ CLI::Validator finite_number(bool positive) {
 }
 const CLI::Validator kFiniteNonNegative = finite_number(false);
 const CLI::Validator kFinitePositive = finite_number(true);  // --deflection
+const CLI::Validator kLength = finite_number(false, true);   // --tolerance, --max-overlap
 
 // --problem, --solution: a whole number >= 0 that fits the C ABI's int32_t.
 const CLI::Validator kIndex(
@@ -731,7 +734,7 @@ CLI::App* setup_check(CLI::App& app, CheckCommandOptions& options) {
                 "Print the tsep-result JSON document on stdout (diagnostics on stderr)");
   cmd->add_option("--tolerance", options.tolerance,
                   "Contact tolerance >= 0 in the file's units (default: the file's)")
-      ->check(kFiniteNonNegative)
+      ->check(kLength)
       ->type_name("T");
   cmd->add_option("--time-limit", options.time_limit,
                   "Give up (undecided, exit 2) after SECONDS (0: no limit)")
@@ -840,7 +843,7 @@ CLI::App* setup_check(CLI::App& app, CheckCommandOptions& options) {
   cmd->add_option("--max-overlap", options.max_overlap,
                   "overlap: the largest overlap (penetration depth, file units) a pair may be "
                   "given (default: 5% of the assembly's largest extent)")
-      ->check(kFiniteNonNegative)
+      ->check(kLength)
       ->type_name("X");
   cmd->add_option("--pair-tolerance", options.pair_tolerance,
                   "The pair's own contact tolerance T >= 0 (a press fit), replacing the file's "
@@ -873,11 +876,11 @@ std::pair<std::string, double> pair_and_number(const std::string& text, const ch
     char* end = nullptr;
     x = std::strtod(number.c_str(), &end);
     ok = !number.empty() && end == number.c_str() + number.size() && std::isfinite(x) &&
-         (positive ? x > 0 : x >= 0);
+         (positive ? x > 0 : x >= 0) && x <= 1e30;
   }
   if (!ok) {
     throw UsageError{std::string(option) + ": \"" + text + "\" is not " + form + " with a number " +
-                     (positive ? "> 0" : ">= 0")};
+                     (positive ? "> 0" : ">= 0") + " and at most 1e30"};
   }
   return {text.substr(0, eq), x};
 }

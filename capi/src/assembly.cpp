@@ -348,7 +348,8 @@ int32_t tsep_assembly_set_tolerance(tsep_assembly* assembly, double tolerance) {
   return guard([&] {
     constexpr const char* kFn = "tsep_assembly_set_tolerance";
     require(assembly != nullptr, kFn, "assembly is NULL");
-    require(std::isfinite(tolerance) && tolerance >= 0.0, kFn, "tolerance must be finite and >= 0");
+    require(std::isfinite(tolerance) && tolerance >= 0.0 && tolerance <= tsep::kMaxMagnitude, kFn,
+            "tolerance must be finite, >= 0 and at most 1e30");
     assembly->assembly.tolerance = tolerance + 0.0;  // -0 becomes +0, as in the file reader
     return TSEP_OK;
   });
@@ -362,7 +363,8 @@ int32_t tsep_assembly_set_pair_rule(tsep_assembly* assembly, int32_t a, int32_t 
     const auto k = static_cast<int32_t>(assembly->assembly.parts.size());
     require(a >= 0 && a < k && b >= 0 && b < k, kFn, "a part index is out of range");
     require(a != b, kFn, "a pair needs two different parts");
-    require(!std::isnan(tolerance) && !std::isinf(tolerance), kFn, "tolerance is not finite");
+    require(std::isfinite(tolerance) && tolerance <= tsep::kMaxMagnitude, kFn,
+            "tolerance is not finite or beyond 1e30");
     require(overlap == 0 || overlap == 1, kFn, "overlap is neither 0 nor 1");
     auto& rules = assembly->assembly.pair_rules;
     drop_pair_rule(rules, a, b);
@@ -384,7 +386,8 @@ int32_t tsep_assembly_set_pair_clearance(tsep_assembly* assembly, int32_t a, int
     const auto k = static_cast<int32_t>(assembly->assembly.parts.size());
     require(a >= 0 && a < k && b >= 0 && b < k, kFn, "a part index is out of range");
     require(a != b, kFn, "a pair needs two different parts");
-    require(std::isfinite(clearance) && clearance >= 0.0, kFn, "clearance must be finite and >= 0");
+    require(std::isfinite(clearance) && clearance >= 0.0 && clearance <= tsep::kMaxMagnitude, kFn,
+            "clearance must be finite, >= 0 and at most 1e30");
     auto& rules = assembly->assembly.pair_rules;
     drop_pair_rule(rules, a, b);
     if (clearance > 0.0) {

@@ -52,8 +52,8 @@ tsep::QueryOptions query_options(const tsep_query_options& o, int32_t part_count
   require(o.query >= 0 && o.query < static_cast<int32_t>(std::size(kQueries)), function,
           "options->query is not a TSEP_QUERY_* value");
   q.query = kQueries[o.query];
-  require(!std::isnan(o.tolerance) && !(std::isinf(o.tolerance) && o.tolerance > 0.0), function,
-          "options->tolerance is NaN or infinite");
+  require(!std::isnan(o.tolerance) && !(o.tolerance > tsep::kMaxMagnitude), function,
+          "options->tolerance is NaN, infinite or beyond 1e30");
   q.tolerance = o.tolerance < 0.0 ? -1.0 : o.tolerance;
   // An infinite time limit is no limit, which the core's comparison already does right.
   require(!std::isnan(o.time_limit) && o.time_limit >= 0.0, function,
@@ -94,7 +94,8 @@ tsep::QueryOptions query_options(const tsep_query_options& o, int32_t part_count
   q.max_groups = o.max_groups;
   require(o.max_memory >= 0, function, "options->max_memory is negative");
   q.max_memory = static_cast<long long>(o.max_memory);
-  require(std::isfinite(o.max_overlap), function, "options->max_overlap is not finite");
+  require(std::isfinite(o.max_overlap) && o.max_overlap <= tsep::kMaxMagnitude, function,
+          "options->max_overlap is not finite or beyond 1e30");
   q.max_overlap = o.max_overlap;
   require(o.before_count >= 0, function, "options->before_count is negative");
   require(o.before_count == 0 || o.before_parts != nullptr, function,

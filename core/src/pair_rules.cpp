@@ -31,9 +31,9 @@ std::vector<double> pair_tolerances(const Assembly& a, double global) {
       continue;
     }
     if (r.tolerance < 0) continue;
-    if (!std::isfinite(r.tolerance)) {
+    if (!std::isfinite(r.tolerance) || r.tolerance > kMaxMagnitude) {
       throw BadInputError("the tolerance of the pair \"" + a.parts[r.a].name + "\" and \"" +
-                          a.parts[r.b].name + "\" must be a finite number >= 0");
+                          a.parts[r.b].name + "\" must be a finite number >= 0 and at most 1e30");
     }
     out[p] = r.tolerance;
   }
@@ -57,8 +57,9 @@ std::vector<double> pair_clearances(const Assembly& a) {
     const int p = checked_pair(a, r);
     const std::string pair =
         "the pair \"" + a.parts[r.a].name + "\" and \"" + a.parts[r.b].name + '"';
-    if (!(r.clearance >= 0) || !std::isfinite(r.clearance)) {
-      throw BadInputError("the clearance of " + pair + " must be a finite number >= 0");
+    if (!(r.clearance >= 0) || !std::isfinite(r.clearance) || r.clearance > kMaxMagnitude) {
+      throw BadInputError("the clearance of " + pair +
+                          " must be a finite number >= 0 and at most 1e30");
     }
     if (r.clearance > 0 && r.tolerance >= 0) {
       throw BadInputError(pair + " has a clearance and a tolerance; a clearance allows no contact");

@@ -8,6 +8,7 @@
 
 #include "cspace/pair_space_3d.hpp"
 #include "geometry/convex_pieces_3d.hpp"
+#include "io/io_util.hpp"
 #include "limits.hpp"
 #include "oneshot/scene_2d.hpp"
 #include "sequence/overlap.hpp"
@@ -159,6 +160,10 @@ QueryResult check_assembly(const Assembly& input, const QueryOptions& options) {
   detail::reset_memory_limit();
   Assembly a = input;
   normalize_assembly(a);
+  if (!(options.tolerance < 0.0) && !(options.tolerance <= kMaxMagnitude)) {
+    throw BadInputError("the tolerance must be a finite number >= 0 and at most 1e30 (got " +
+                        detail::number_text(options.tolerance) + ")");
+  }
   if (a.dimension != 2 && a.dimension != 3) {
     throw std::invalid_argument("assembly dimension must be 2 or 3");
   }
@@ -214,8 +219,8 @@ QueryResult check_assembly(const Assembly& input, const QueryOptions& options) {
     return r;
   }
   if (options.query == Query::kOverlap && !(options.max_overlap < 0.0) &&
-      !std::isfinite(options.max_overlap)) {
-    throw std::invalid_argument("max_overlap must be finite");
+      !(options.max_overlap <= kMaxMagnitude)) {
+    throw std::invalid_argument("max_overlap must be finite and at most 1e30");
   }
   if (a.dimension == 3) return check_3d(a, options);
   // The placement is validated first, so that a bad file is reported as such whatever is asked.

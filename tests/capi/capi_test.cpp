@@ -1439,6 +1439,113 @@ TEST(AssemblyQuery, SvgDrawingCountThenFill) {
   EXPECT_EQ(tsep_result_svg(&length, nullptr, 0, nullptr), TSEP_ERROR_INVALID_ARGUMENT);
 }
 
+// Numbers beyond 1e30 in magnitude are bad input (docs/assembly-format.md): fuzz_capi found
+// coordinates near 1e308 that overflowed the doubles of the pair spaces and the apart scale
+// (fuzz/seeds/capi/finding_*.bin). Up to 1e30 is valid input with verified plans.
+TEST(AssemblyQuery, MagnitudesBeyond1e30AreBadInput) {
+  ContextPtr context = make_context();
+  {
+    AssemblyPtr a = make_assembly(context.get(), 2);
+    EXPECT_EQ(add_rectangle(a.get(), "far", 0, 0, 0, 1e31, 1), TSEP_ERROR_BAD_INPUT);
+    const std::string m = tsep_last_error_message();
+    EXPECT_NE(m.find("1e30"), std::string::npos) << m;
+    EXPECT_NE(m.find("\"far\""), std::string::npos) << m;
+    EXPECT_EQ(add_rectangle(a.get(), "far", 0, 0, 0, 1e308, 1), TSEP_ERROR_BAD_INPUT);
+  }
+  {
+    AssemblyPtr a = make_assembly(context.get(), 3);
+    const double box[6] = {-1e300, 0, 0, 1, 1, 1};
+    EXPECT_EQ(tsep_assembly_add_boxes_part(a.get(), "deep", 0, 1, box), TSEP_ERROR_BAD_INPUT);
+  }
+  // A block 1e30 wide on a table as wide: it leaves upwards, by a plan the exact check passed.
+  AssemblyPtr a = make_assembly(context.get(), 2);
+  ASSERT_EQ(add_rectangle(a.get(), "table", 1, -1e30, 0, 1e30, 1), TSEP_OK);
+  ASSERT_EQ(add_rectangle(a.get(), "block", 0, -1e30, 1, 1e30, 2), TSEP_OK);
+  for (const int32_t q : {TSEP_QUERY_SINGLE, TSEP_QUERY_SEQUENCE, TSEP_QUERY_DISASSEMBLE}) {
+    QueryResultPtr r = run_query(a.get(), q);
+    ASSERT_NE(r, nullptr) << q;
+    EXPECT_EQ(int_of(tsep_result_verdict, r.get()), TSEP_VERDICT_SEPARABLE) << q;
+    if (q == TSEP_QUERY_SINGLE) {
+      const std::vector<double> v = velocity_of(r.get(), 1);
+      ASSERT_EQ(v.size(), 2u);
+      EXPECT_EQ(v[0], 0.0);
+      EXPECT_GT(v[1], 0.0);
+    }
+  }
+  // The same limit holds for the tolerances, the clearance and the overlap bound: the setters
+  // and the options refuse them as arguments out of range.
+  EXPECT_EQ(tsep_assembly_set_tolerance(a.get(), 2e30), TSEP_ERROR_INVALID_ARGUMENT);
+  EXPECT_NE(std::string(tsep_last_error_message()).find("1e30"), std::string::npos);
+  EXPECT_EQ(tsep_assembly_set_pair_rule(a.get(), 0, 1, 2e30, 1), TSEP_ERROR_INVALID_ARGUMENT);
+  EXPECT_EQ(tsep_assembly_set_pair_clearance(a.get(), 0, 1, 2e30), TSEP_ERROR_INVALID_ARGUMENT);
+  tsep_result* r = nullptr;
+  tsep_query_options o = query_options(TSEP_QUERY_SINGLE);
+  o.tolerance = 2e30;
+  EXPECT_EQ(tsep_assembly_check(&r, a.get(), &o), TSEP_ERROR_INVALID_ARGUMENT);
+  o = query_options(TSEP_QUERY_OVERLAP);
+  o.max_overlap = 2e30;
+  EXPECT_EQ(tsep_assembly_check(&r, a.get(), &o), TSEP_ERROR_INVALID_ARGUMENT);
+  EXPECT_EQ(r, nullptr);
+  // At the limit they are accepted: a tolerance of 1e30 makes the block's contact a contact.
+  ASSERT_EQ(tsep_assembly_set_tolerance(a.get(), 1e30), TSEP_OK);
+  QueryResultPtr wide = run_query(a.get(), TSEP_QUERY_SINGLE);
+  ASSERT_NE(wide, nullptr);
+  EXPECT_EQ(int_of(tsep_result_verdict, wide.get()), TSEP_VERDICT_SEPARABLE);
+}
+
+TEST(AssemblyQuery, TinyAndUnitCoordinatesInOnePiece) {
+  ContextPtr context = make_context();
+  const double tiny = 4.6872437000274667e-301;
+  {
+    AssemblyPtr a = make_assembly(context.get(), 3);
+    const int32_t counts[1] = {7};
+    const double first[21] = {1.5,  15.999987419037712,
+                              -5,   1,
+                              1,    -1.5,
+                              -4.5, tiny,
+                              1,    -5,
+                              -5,   1,
+                              -5,   -5,
+                              -5,   -5,
+                              -5,   -5,
+                              -5,   -5,
+                              -5};
+    const double second[21] = {1.5,  15.999987419037712,
+                               -5,   1,
+                               1,    -1.5,
+                               -4.5, tiny,
+                               1,    -1,
+                               -5,   -7,
+                               1,    -1.5,
+                               -1.5, -1.5,
+                               -1.5, -1.5,
+                               -1.5, -1.5,
+                               -1.5};
+    ASSERT_EQ(tsep_assembly_add_convex_part(a.get(), "first", 0, 1, counts, first), TSEP_OK);
+    ASSERT_EQ(tsep_assembly_add_convex_part(a.get(), "second", 0, 1, counts, second), TSEP_OK);
+    tsep_query_options o = query_options(TSEP_QUERY_SINGLE);
+    o.tolerance = 0.125;
+    tsep_result* r = nullptr;
+    EXPECT_EQ(tsep_assembly_check(&r, a.get(), &o), TSEP_ERROR_BAD_INPUT);
+    const std::string m = tsep_last_error_message();
+    EXPECT_NE(m.find("\"first\" and \"second\""), std::string::npos) << m;
+  }
+  // A wedge on a table with one vertex 1e-301 above it: within the tolerance, it leaves upwards.
+  AssemblyPtr a = make_assembly(context.get(), 3);
+  const double table[6] = {-10, -10, -1, 10, 10, 0};
+  ASSERT_EQ(tsep_assembly_add_boxes_part(a.get(), "table", 1, 1, table), TSEP_OK);
+  const int32_t counts[1] = {4};
+  const double wedge[12] = {0, 0, 0, 1, 0, 0, 0, 1, tiny, 0, 0, 1};
+  ASSERT_EQ(tsep_assembly_add_convex_part(a.get(), "wedge", 0, 1, counts, wedge), TSEP_OK);
+  for (const int32_t q : {TSEP_QUERY_SINGLE, TSEP_QUERY_SEQUENCE, TSEP_QUERY_OVERLAP}) {
+    tsep_query_options o = query_options(q);
+    o.tolerance = 0.125;
+    QueryResultPtr r = run_query(a.get(), o);
+    ASSERT_NE(r, nullptr) << q;
+    EXPECT_EQ(int_of(tsep_result_verdict, r.get()), TSEP_VERDICT_SEPARABLE) << q;
+  }
+}
+
 TEST(AssemblyQuery, OverlapIsBadInputNamingBothParts) {
   ContextPtr context = make_context();
   AssemblyPtr a = make_assembly(context.get(), 2);

@@ -313,14 +313,23 @@ CASES = [
         "[0, 0, 1, 1, 1, 2]", "[0, 0, 1, 1, 1, 1e400]"), CHECK, 65, 'part "big"'),
     ("json.string_coordinate", assembly([TABLE2, box2("s", 0, 1, 1, "2")]), CHECK, 65,
      'part "s"'),
-    # A huge but finite coordinate is valid input (exact arithmetic on the doubles): a block of
-    # width 1e300 on the table leaves upwards.
-    ("json.1e300_box", assembly([TABLE2, box2("wide", 0, 1, 1e300, 2)]), SINGLE, 0,
+    # Magnitudes up to 1e30 are valid input (docs/assembly-format.md): a block of width 1e30 on
+    # the table leaves upwards. Beyond, the number is refused with its place and the limit
+    # (fuzz_capi found coordinates near 1e308 that overflowed the doubles of the pair spaces).
+    ("json.1e30_box", assembly([TABLE2, box2("wide", 0, 1, 1e30, 2)]), SINGLE, 0,
      '"verdict":"separable"'),
-    ("json.1e300_box_3d", assembly([TABLE3, box3("wide", (0, 0, 1), (1e300, 1, 2))], 3), SINGLE,
+    ("json.1e30_box_3d", assembly([TABLE3, box3("wide", (0, 0, 1), (1e30, 1, 2))], 3), SINGLE,
      0, '"verdict":"separable"'),
-    ("json.1e300_overlap", assembly([TABLE2, box2("wide", -1e300, 0.5, 1e300, 2)]), SINGLE, 65,
+    ("json.1e30_overlap", assembly([TABLE2, box2("wide", -1e30, 0.5, 1e30, 2)]), SINGLE, 65,
      '"table" and "wide"'),
+    ("json.1e300_box", assembly([TABLE2, box2("wide", 0, 1, 1e300, 2)]), SINGLE, 65,
+     'part "wide": xmax of box 0 is 1e+300, beyond the largest magnitude tsep accepts (1e30)'),
+    ("json.1e31_ring", assembly([TABLE2, ring("g", [[0, 1], [1, 1], [0, -1e31]])]), CHECK, 65,
+     'part "g": outer ring vertex 2: y is'),
+    ("json.1e300_box_3d", assembly([TABLE3, box3("wide", (0, 0, 1), (1e300, 1, 2))], 3), SINGLE,
+     65, 'part "wide": xmax of box 0 is 1e+300'),
+    ("json.1e31_tolerance", assembly([TABLE2, box2("b", 0, 1, 1, 2)], tolerance=1e31), CHECK, 65,
+     "tolerance"),
     # ---- parts ----
     ("json.no_parts", assembly([]), CHECK, 65, '"parts" is empty'),
     # One part is valid input (docs/assembly-format.md): nothing to separate, the trivial

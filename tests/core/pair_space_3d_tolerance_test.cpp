@@ -173,6 +173,42 @@ TEST(PairSpace3Tolerance, NormUpIsTheSmallestDoubleAboveTheNorm) {
   EXPECT_EQ(norm_up_3d(qp(3, 4, 12)), 13.0);  // exact norms are exact
 }
 
+// The rational bounds agree with the doubles where those exist, and hold beyond them: the integer
+// normals of pieces whose vertices mix 1 and 1e-301 have entries near 2^2000 (found by fuzz_capi:
+// "norm_down: norm exceeds the double range" from a 3D tolerance query).
+TEST(PairSpace3Tolerance, RationalNormBoundsHoldAtEveryMagnitude) {
+  const std::vector<QPoint3> small = {qp(1, 0, 0),  qp(1, 1, 0),  qp(1, 1, 1),
+                                      qp(3, 4, 12), qp(-7, 2, 5), qp(123456789, -987654321, 5)};
+  for (const QPoint3& a : small) {
+    EXPECT_EQ(norm_up_3d_q(a), Q(norm_up_3d(a)));
+    EXPECT_EQ(norm_down_3d_q(a), Q(norm_down_3d(a)));
+  }
+  EXPECT_EQ(norm_up_3d_q(qp(0, 0, 0)), Q(0));
+  for (const long e : {-3000L, -1100L, -60L, 0L, 60L, 1100L, 3000L}) {
+    for (const QPoint3& base : small) {
+      Q scale(1);
+      if (e >= 0) {
+        mpq_mul_2exp(scale.get_mpq_t(), scale.get_mpq_t(), static_cast<mp_bitcnt_t>(e));
+      } else {
+        mpq_div_2exp(scale.get_mpq_t(), scale.get_mpq_t(), static_cast<mp_bitcnt_t>(-e));
+      }
+      // An entry 2^-1100 below the others too: subnormal or zero in any double guess.
+      const QPoint3 a{base.x * scale, base.y * scale, base.z * scale + scale / Q(7)};
+      const Q up = norm_up_3d_q(a), down = norm_down_3d_q(a);
+      EXPECT_GE(up * up, dot3(a, a)) << e;
+      EXPECT_LE(down * down, dot3(a, a)) << e;
+      EXPECT_GT(down, 0) << e;
+      // As tight as the doubles at that scale: within 2^-50 relative.
+      EXPECT_LE((up - down) * Q(std::ldexp(1.0, 50)), up) << e;
+    }
+  }
+  // Exact norms stay exact at any scale.
+  Q big(1);
+  mpq_mul_2exp(big.get_mpq_t(), big.get_mpq_t(), 2000);
+  EXPECT_EQ(norm_up_3d_q({Q(3) * big, Q(4) * big, Q(12) * big}), Q(13) * big);
+  EXPECT_EQ(norm_down_3d_q({Q(3) * big, Q(-4) * big, Q(12) * big}), Q(13) * big);
+}
+
 TEST(PairSpace3Tolerance, RelaxedPiecesMatchTheBruteForceOnRandomPairs) {
   std::mt19937 rng(20240611);
   std::uniform_int_distribution<int> coord(0, 16);

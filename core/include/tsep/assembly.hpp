@@ -73,6 +73,12 @@ struct CadSource {
   std::shared_ptr<const void> model;  // the adapter's model (its B-rep shapes), opaque
 };
 
+// The largest magnitude of a coordinate, tolerance, clearance or overlap bound tsep accepts
+// (docs/assembly-format.md): beyond any physical model in any unit (the observable universe is
+// about 1e30 mm across), and small enough that every product and sum the geometry forms from
+// such numbers stays within the doubles.
+inline constexpr double kMaxMagnitude = 1e30;
+
 // The tolerance model of one pair of parts (the file's "pairs", docs/overlap.md): its own
 // contact tolerance (a press fit: the two may overlap by up to it), whether the overlap
 // query may let the pair overlap beyond it, or a clearance the two must keep.

@@ -140,7 +140,7 @@ bool facets_allow(const ConvexPolyhedron3& a, const ConvexPolyhedron3& b, const 
       normal = {-m.x, -m.y, -m.z};
       offset = max_dot(a.vertices, normal) + b.offsets[k - na];
     }
-    if (sgn(tol) > 0) offset -= tol * to_rational(norm_down_3d(normal));
+    if (sgn(tol) > 0) offset -= tol * norm_down_3d_q(normal);
     rhs = offset - dot3(normal, s);
     slope = dot3(normal, d);
     ++k;

@@ -107,6 +107,48 @@ ObstaclePiece3 obstacle_piece_3d(const ConvexPolyhedron3& a, const ConvexPolyhed
   return {std::move(hull->vertices), std::move(hull->normals), std::move(hull->offsets)};
 }
 
+namespace {
+
+// floor(log2 |q|) within one, for q != 0: the bit lengths of numerator and denominator.
+long log2_estimate(const Q& q) {
+  return static_cast<long>(mpz_sizeinbase(q.get_num_mpz_t(), 2)) -
+         static_cast<long>(mpz_sizeinbase(q.get_den_mpz_t(), 2));
+}
+
+// q * 2^e, exactly.
+Q times_power_of_two(const Q& q, long e) {
+  Q r;
+  if (e >= 0) {
+    mpq_mul_2exp(r.get_mpq_t(), q.get_mpq_t(), static_cast<mp_bitcnt_t>(e));
+  } else {
+    mpq_div_2exp(r.get_mpq_t(), q.get_mpq_t(), static_cast<mp_bitcnt_t>(-e));
+  }
+  return r;
+}
+
+Q norm_bound_3d(const QPoint3& a, bool up) {
+  long e = 0;
+  bool any = false;
+  for (const Q* c : {&a.x, &a.y, &a.z}) {
+    if (sgn(*c) == 0) continue;
+    e = any ? std::max(e, log2_estimate(*c)) : log2_estimate(*c);
+    any = true;
+  }
+  if (!any) return Q(0);
+  // The largest entry lands in [1/4, 4): its square and the root are far inside the doubles, and
+  // entries 2^-1074 below it become subnormal or 0 in the guess only, not in the exact square.
+  const QPoint3 s{times_power_of_two(a.x, -e), times_power_of_two(a.y, -e),
+                  times_power_of_two(a.z, -e)};
+  const double guess = std::hypot(to_double(s.x), to_double(s.y), to_double(s.z));
+  const double root = up ? sqrt_up(dot3(s, s), guess) : sqrt_down(dot3(s, s), guess);
+  return times_power_of_two(to_rational(root), e);
+}
+
+}  // namespace
+
+Q norm_up_3d_q(const QPoint3& a) { return norm_bound_3d(a, true); }
+Q norm_down_3d_q(const QPoint3& a) { return norm_bound_3d(a, false); }
+
 double norm_up_3d(const QPoint3& a) {
   const double s = std::hypot(to_double(a.x), to_double(a.y), to_double(a.z));
   if (!std::isfinite(s)) throw std::overflow_error("norm_up: norm exceeds the double range");
@@ -127,8 +169,8 @@ namespace {
 double depth_up(const ObstaclePiece3& piece) {
   double depth = std::numeric_limits<double>::infinity();
   for (std::size_t k = 0; k < piece.normals.size(); ++k) {
-    const double down = norm_down_3d(piece.normals[k]);  // >= 1: a non-zero integer normal
-    depth = std::min(depth, to_double_up(piece.offsets[k] / to_rational(down)));
+    const Q down = norm_down_3d_q(piece.normals[k]);  // >= 1: a non-zero integer normal
+    depth = std::min(depth, to_double_up(piece.offsets[k] / down));
   }
   return depth;
 }
@@ -203,7 +245,7 @@ std::optional<ObstaclePiece3> relax_obstacle_piece_3d(const ObstaclePiece3& piec
   const std::size_t n = piece.normals.size();
   std::vector<Q> c(n);
   for (std::size_t k = 0; k < n; ++k) {
-    c[k] = piece.offsets[k] - q_tol * to_rational(norm_up_3d(piece.normals[k]));
+    c[k] = piece.offsets[k] - q_tol * norm_up_3d_q(piece.normals[k]);
   }
   if (const auto box = axis_box(piece)) {
     // Boxes (voxels, furniture) stay boxes: |e_a|_up = 1, every facet moves in by tol; empty or
@@ -267,7 +309,7 @@ void relax_offsets_3d(ObstaclePiece3& piece, double tol) {
   if (tol == 0.0) return;
   const Q q_tol = to_rational(tol);
   for (std::size_t k = 0; k < piece.normals.size(); ++k) {
-    piece.offsets[k] -= q_tol * to_rational(norm_up_3d(piece.normals[k]));
+    piece.offsets[k] -= q_tol * norm_up_3d_q(piece.normals[k]);
   }
 }
 

@@ -49,9 +49,16 @@ struct PairSpace3 {
 ObstaclePiece3 obstacle_piece_3d(const ConvexPolyhedron3& a, const ConvexPolyhedron3& b);
 
 // |a|_up: the smallest double >= the Euclidean norm of a (exact: sqrt_up), as norm_up in 2D.
+// std::overflow_error when the norm is beyond the doubles.
 double norm_up_3d(const QPoint3& a);
 // |a|_down: the largest double <= the Euclidean norm of a (exact: sqrt_down).
 double norm_down_3d(const QPoint3& a);
+// The same bounds as exact rationals, for vectors of any magnitude: the integer normals of pieces
+// whose vertices mix magnitudes far apart (1 and 1e-300) have entries beyond the doubles. a is
+// scaled by a power of two so that its largest entry is near 1, its norm bounded there as above,
+// and the bound scaled back exactly: within the doubles, the same value as norm_up_3d.
+Q norm_up_3d_q(const QPoint3& a);
+Q norm_down_3d_q(const QPoint3& a);
 
 // The piece relaxed by a contact tolerance tol >= 0: every constraint a_k.x <= c_k becomes
 // a_k.x <= c'_k = c_k - tol * |a_k|_up (an exact rational model that never relaxes less than

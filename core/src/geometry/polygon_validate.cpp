@@ -42,10 +42,21 @@ struct Ring {
 
 std::string num(std::size_t i) { return std::to_string(i); }
 
+// Finite and within kMaxMagnitude; `what` names the number for the message.
+void check_number(double v, const std::string& what) {
+  if (!std::isfinite(v)) throw BadInputError(what + " is not finite");
+  if (std::abs(v) > kMaxMagnitude) {
+    throw BadInputError(what + " is " + detail::number_text(v) +
+                        ", beyond the largest magnitude tsep accepts (1e30)");
+  }
+}
+
 Ring clean_ring(const std::vector<Vec2>& in, std::string name) {
   for (std::size_t k = 0; k < in.size(); ++k) {
     if (!std::isfinite(in[k].x) || !std::isfinite(in[k].y))
       throw BadInputError(name + " vertex " + num(k) + " is not finite");
+    check_number(in[k].x, name + " vertex " + num(k) + ": x");
+    check_number(in[k].y, name + " vertex " + num(k) + ": y");
   }
   Ring r;
   r.name = std::move(name);
@@ -217,9 +228,16 @@ bool finite(const Vec3& v) {
   return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
 }
 
+void check_vertex(const Vec3& v, const std::string& what) {
+  if (!finite(v)) throw BadInputError(what + " is not finite");
+  check_number(v.x, what + ": x");
+  check_number(v.y, what + ": y");
+  check_number(v.z, what + ": z");
+}
+
 void check_mesh(const Mesh3& mesh) {
   for (std::size_t k = 0; k < mesh.vertices.size(); ++k) {
-    if (!finite(mesh.vertices[k])) throw BadInputError("mesh vertex " + num(k) + " is not finite");
+    check_vertex(mesh.vertices[k], "mesh vertex " + num(k));
   }
   // Closedness and orientation are checked by the 3D geometry; these are the cheap necessities.
   if (mesh.vertices.size() < 4) {
@@ -248,6 +266,8 @@ void check_box3(const Box3& b, std::size_t index) {
   for (int a = 0; a < 3; ++a) {
     if (!std::isfinite(lo[a]) || !std::isfinite(hi[a]))
       throw BadInputError(what + " has a coordinate that is not finite");
+    check_number(lo[a], what + ": " + kAxes[a] + "min");
+    check_number(hi[a], what + ": " + kAxes[a] + "max");
     if (!(lo[a] < hi[a])) {
       throw BadInputError(what + ": " + kAxes[a] + "min must be less than " + kAxes[a] +
                           "max (got " + detail::number_text(lo[a]) + " and " +
@@ -259,8 +279,7 @@ void check_box3(const Box3& b, std::size_t index) {
 void check_convex_piece(const ConvexPiece3& piece, std::size_t index) {
   const std::string what = "convex piece " + num(index);
   for (std::size_t k = 0; k < piece.vertices.size(); ++k) {
-    if (!finite(piece.vertices[k]))
-      throw BadInputError(what + " vertex " + num(k) + " is not finite");
+    check_vertex(piece.vertices[k], what + " vertex " + num(k));
   }
   if (piece.vertices.size() < 4) {
     throw BadInputError(what + " has " + num(piece.vertices.size()) +
@@ -342,6 +361,7 @@ void normalize_assembly(Assembly& assembly) {
     throw BadInputError("the tolerance must be a finite number >= 0 (got " +
                         detail::number_text(assembly.tolerance) + ")");
   }
+  check_number(assembly.tolerance, "the tolerance");
   if (assembly.parts.empty()) throw BadInputError("the assembly has no parts");
   std::unordered_map<std::string, std::size_t> index_of;
   std::vector<std::vector<Polygon2>> regions(assembly.parts.size());

@@ -139,7 +139,15 @@ std::vector<double> parse_box(const json& v, int d, const std::string& what) {
     throw BadInputError(what + " must be [" + form + "] (got " + brief_json(v) + ")");
   }
   std::vector<double> c(2 * d);
-  for (int k = 0; k < 2 * d; ++k) c[k] = finite_number(v[k], std::string(names[k]) + " of " + what);
+  for (int k = 0; k < 2 * d; ++k) {
+    const std::string name = std::string(names[k]) + " of " + what;
+    c[k] = finite_number(v[k], name);
+    // Here too, so that a 2D box is named as such and not as the ring it becomes.
+    if (std::abs(c[k]) > kMaxMagnitude) {
+      throw BadInputError(name + " is " + detail::number_text(c[k]) +
+                          ", beyond the largest magnitude tsep accepts (1e30)");
+    }
+  }
   return c;
 }
 

@@ -96,7 +96,7 @@ std::vector<Row> rows_3d(const ObstaclePiece3& piece) {
   std::vector<Row> rows;
   for (std::size_t k = 0; k < piece.normals.size(); ++k) {
     const QPoint3& n = piece.normals[k];
-    rows.push_back({{n.x, n.y, n.z}, piece.offsets[k], to_rational(norm_up_3d(n))});
+    rows.push_back({{n.x, n.y, n.z}, piece.offsets[k], norm_up_3d_q(n)});
   }
   return rows;
 }
