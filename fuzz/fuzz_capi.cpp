@@ -8,6 +8,7 @@
 #include <fuzzer/FuzzedDataProvider.h>
 
 #include <cmath>
+#include <cstdarg>
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
@@ -27,6 +28,27 @@ namespace {
   std::abort();
 }
 
+// TSEP_FUZZ_TRACE=1: every call and its numbers on stderr (%.17g), to rebuild a finding as a
+// test.
+bool tracing() {
+  static const bool on = std::getenv("TSEP_FUZZ_TRACE") != nullptr;
+  return on;
+}
+
+void trace(const char* format, ...) {
+  if (!tracing()) return;
+  va_list args;
+  va_start(args, format);
+  std::vfprintf(stderr, format, args);
+  va_end(args);
+}
+
+void trace_numbers(const char* what, const std::vector<double>& v) {
+  trace("  %s:", what);
+  for (const double x : v) trace(" %.17g", x);
+  trace("\n");
+}
+
 // A status of a call that may fail on bad arguments: OK or a documented error with a message.
 void expect_status(const char* what, int32_t status) {
   if (status == TSEP_OK) return;
@@ -36,7 +58,7 @@ void expect_status(const char* what, int32_t status) {
 }
 
 double coordinate(FuzzedDataProvider& in) {
-  switch (in.ConsumeIntegralInRange<int>(0, 15)) {
+  switch (in.ConsumeIntegralInRange<int>(0, 17)) {
     case 0:
       return std::numeric_limits<double>::quiet_NaN();
     case 1:
@@ -45,6 +67,10 @@ double coordinate(FuzzedDataProvider& in) {
       return in.ConsumeFloatingPoint<double>();  // anything, huge ones included
     case 3:
       return in.ConsumeFloatingPointInRange<double>(-16.0, 16.0);
+    case 4:  // up to the largest magnitude accepted (1e30), and a little beyond
+      return in.ConsumeFloatingPointInRange<double>(-1.5e30, 1.5e30);
+    case 5:  // tiny, subnormals included
+      return in.ConsumeFloatingPointInRange<double>(-1e-300, 1e-300);
     default:
       return 0.5 * in.ConsumeIntegralInRange<int>(-16, 16);
   }
@@ -68,6 +94,8 @@ void add_part(FuzzedDataProvider& in, tsep_assembly* a, int32_t dim) {
       if (boxes > 0 && in.ConsumeBool()) {
         for (int32_t k = 0; k < dim; ++k) c[dim + k] = c[k] + 0.5 * in.ConsumeIntegralInRange(1, 8);
       }
+      trace("add_boxes_part \"%s\" fixed %d boxes %d\n", n.c_str(), fixed, boxes);
+      trace_numbers("coords", c);
       expect_status("add_boxes_part", tsep_assembly_add_boxes_part(a, n.c_str(), fixed, boxes,
                                                                    c.empty() ? nullptr : c.data()));
       break;
@@ -82,6 +110,10 @@ void add_part(FuzzedDataProvider& in, tsep_assembly* a, int32_t dim) {
       }
       std::vector<double> xy(2 * total);
       for (double& x : xy) x = coordinate(in);
+      trace("add_polygon_part \"%s\" fixed %d rings %d sizes", n.c_str(), fixed, rings);
+      for (const int32_t z : sizes) trace(" %d", z);
+      trace("\n");
+      trace_numbers("xy", xy);
       expect_status("add_polygon_part",
                     tsep_assembly_add_polygon_part(a, n.c_str(), fixed, rings,
                                                    sizes.empty() ? nullptr : sizes.data(),
@@ -95,6 +127,10 @@ void add_part(FuzzedDataProvider& in, tsep_assembly* a, int32_t dim) {
       for (double& x : xyz) x = coordinate(in);
       std::vector<int32_t> tri(3 * static_cast<std::size_t>(nt));
       for (int32_t& t : tri) t = in.ConsumeIntegralInRange<int32_t>(-1, nv);
+      trace("add_mesh_part \"%s\" fixed %d vertices %d triangles %d:", n.c_str(), fixed, nv, nt);
+      for (const int32_t t : tri) trace(" %d", t);
+      trace("\n");
+      trace_numbers("xyz", xyz);
       expect_status(
           "add_mesh_part",
           tsep_assembly_add_mesh_part(a, n.c_str(), fixed, nv, xyz.empty() ? nullptr : xyz.data(),
@@ -111,6 +147,10 @@ void add_part(FuzzedDataProvider& in, tsep_assembly* a, int32_t dim) {
       }
       std::vector<double> xyz(3 * total);
       for (double& x : xyz) x = coordinate(in);
+      trace("add_convex_part \"%s\" fixed %d pieces %d counts", n.c_str(), fixed, pieces);
+      for (const int32_t z : counts) trace(" %d", z);
+      trace("\n");
+      trace_numbers("xyz", xyz);
       expect_status("add_convex_part",
                     tsep_assembly_add_convex_part(a, n.c_str(), fixed, pieces,
                                                   counts.empty() ? nullptr : counts.data(),
@@ -185,8 +225,14 @@ void run_query(FuzzedDataProvider& in, const tsep_assembly* a) {
     o.before_parts = before;
     o.before_count = 1;
   }
+  trace(
+      "check query %d tolerance %.17g target %d min_hands %d max_groups %d max_overlap %.17g "
+      "before %d (%d < %d)\n",
+      o.query, o.tolerance, o.target, o.min_hands, o.max_groups, o.max_overlap, o.before_count,
+      before[0], before[1]);
   tsep_result* r = nullptr;
   const int32_t status = tsep_assembly_check(&r, a, &o);
+  trace("  -> %d %s\n", status, status == TSEP_OK ? "" : tsep_last_error_message());
   expect_status("check", status);
   if (status != TSEP_OK) {
     if (r != nullptr) finding("a result with an error status", status);
@@ -206,6 +252,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   tsep_assembly* a = nullptr;
   const int32_t dim = in.ConsumeIntegralInRange<int32_t>(1, 4);  // 1 and 4: invalid
   const int32_t created = tsep_assembly_create(&a, context, dim);
+  trace("assembly_create dimension %d -> %d\n", dim, created);
   expect_status("assembly_create", created);
   if (created == TSEP_OK) {
     for (int step = 0; step < 24 && in.remaining_bytes() > 0; ++step) {
@@ -217,22 +264,29 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         case 2:
           add_part(in, a, dim);
           break;
-        case 3:
-          expect_status("set_tolerance", tsep_assembly_set_tolerance(a, coordinate(in)));
+        case 3: {
+          const double t = coordinate(in);
+          trace("set_tolerance %.17g\n", t);
+          expect_status("set_tolerance", tsep_assembly_set_tolerance(a, t));
           break;
-        case 4:
-          expect_status(
-              "set_pair_rule",
-              tsep_assembly_set_pair_rule(a, in.ConsumeIntegralInRange<int32_t>(-1, k),
-                                          in.ConsumeIntegralInRange<int32_t>(-1, k), coordinate(in),
-                                          in.ConsumeIntegralInRange<int32_t>(0, 2)));
+        }
+        case 4: {
+          const int32_t i = in.ConsumeIntegralInRange<int32_t>(-1, k);
+          const int32_t j = in.ConsumeIntegralInRange<int32_t>(-1, k);
+          const double t = coordinate(in);
+          const int32_t overlap = in.ConsumeIntegralInRange<int32_t>(0, 2);
+          trace("set_pair_rule %d %d tolerance %.17g overlap %d\n", i, j, t, overlap);
+          expect_status("set_pair_rule", tsep_assembly_set_pair_rule(a, i, j, t, overlap));
           break;
-        case 5:
-          expect_status("set_pair_clearance",
-                        tsep_assembly_set_pair_clearance(
-                            a, in.ConsumeIntegralInRange<int32_t>(-1, k),
-                            in.ConsumeIntegralInRange<int32_t>(-1, k), coordinate(in)));
+        }
+        case 5: {
+          const int32_t i = in.ConsumeIntegralInRange<int32_t>(-1, k);
+          const int32_t j = in.ConsumeIntegralInRange<int32_t>(-1, k);
+          const double c = coordinate(in);
+          trace("set_pair_clearance %d %d %.17g\n", i, j, c);
+          expect_status("set_pair_clearance", tsep_assembly_set_pair_clearance(a, i, j, c));
           break;
+        }
         case 6: {
           const std::string n = name(in);
           int32_t found = 0;

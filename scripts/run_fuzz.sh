@@ -4,6 +4,9 @@
 # (default 30) from a seed corpus of the examples, the test data and fuzz/seeds. A crash, a
 # sanitizer report, an undocumented exception, a leak or an input slower than 20 s is a failure;
 # the input is kept in build-fuzz/findings/ and printed as the command that reproduces it.
+# FUZZ_SEED (default 1) fixes libFuzzer's random seed, so that a run is the same sequence of
+# inputs wherever it runs (a faster machine goes further along it); FUZZ_SEED=0 draws a new
+# seed each run, for hunting.
 # Installs its packages (group "fuzz" of scripts/packages.txt) like build.sh.
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -11,6 +14,7 @@ root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 "${root}/scripts/setup_deps.sh" fuzz
 build_dir=${BUILD_DIR:-${root}/build-fuzz}
 seconds=${FUZZ_SECONDS:-30}
+fuzz_seed=${FUZZ_SEED:-1}
 flags="-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all"
 CC=clang CXX=clang++ cmake -S "${root}" -B "${build_dir}" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_C_FLAGS="${flags}" -DCMAKE_CXX_FLAGS="${flags}" \
@@ -42,9 +46,9 @@ export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
 mkdir -p "${build_dir}/findings"
 failed=()
 for t in "${targets[@]}"; do
-  echo "fuzz: ${t} for ${seconds} s"
+  echo "fuzz: ${t} for ${seconds} s, seed ${fuzz_seed}"
   # -rss_limit_mb: the readers' own limits (puzzle grids, gunzip) keep far below it.
-  if ! "${build_dir}/fuzz/${t}" -max_total_time="${seconds}" -timeout=20 -rss_limit_mb=2560 \
+  if ! "${build_dir}/fuzz/${t}" -max_total_time="${seconds}" -seed="${fuzz_seed}" -timeout=20 -rss_limit_mb=2560 \
       -max_len=16384 -print_final_stats=1 -artifact_prefix="${build_dir}/findings/${t}-" \
       "${corpus}/${t}" > "${build_dir}/${t}.log" 2>&1; then
     failed+=("${t}")
