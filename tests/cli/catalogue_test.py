@@ -415,8 +415,15 @@ CASES = [
                      [[0.5, 0, 1]],
                      triangles=CUBE_T[:4] + [[0, 1, 5], [0, 5, 4]] + CUBE_T[6:] + [[0, 8, 1]])),
      CHECK, 65, "triangle 12"),
-    ("json.mesh_repeated_corner", mesh3(cube_mesh(triangles=CUBE_T + [[0, 0, 1]])), CHECK, 65,
-     "triangle 12"),
+    # Zero-area triangles of an otherwise closed mesh are removed (docs/assembly-format.md): a
+    # "triangle" that repeats a corner, and a sliver along an edge split at its midpoint.
+    ("json.mesh_repeated_corner", mesh3(cube_mesh(triangles=CUBE_T + [[0, 0, 1]])), SINGLE, 0,
+     '"verdict":"separable"'),
+    ("json.mesh_sliver_removed",
+     mesh3(cube_mesh(vertices=[[a + b for a, b in zip(p, (0, 0, 1))] for p in CUBE_V] +
+                     [[0.5, 0, 1]],
+                     triangles=CUBE_T[:4] + [[0, 8, 5], [8, 1, 5]] + CUBE_T[5:] + [[1, 8, 0]])),
+     SINGLE, 0, '"verdict":"separable"'),
     ("json.mesh_index_out_of_range",
      mesh3(cube_mesh(triangles=CUBE_T[:2] + [[4, 5, 99]] + CUBE_T[3:])), CHECK, 65,
      'part "lid": triangle 2 refers to vertex 99, but the mesh has 8 vertices'),

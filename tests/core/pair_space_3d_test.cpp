@@ -215,6 +215,94 @@ void expect_bad_mesh(const Part& p, const std::string& text) {
   }
 }
 
+// The triangle with directed edge (a, b), rotated so that it starts with a.
+std::size_t triangle_with(const Mesh3& m, int a, int b) {
+  for (std::size_t t = 0; t < m.triangles.size(); ++t) {
+    for (int e = 0; e < 3; ++e) {
+      if (m.triangles[t][e] == a && m.triangles[t][(e + 1) % 3] == b) return t;
+    }
+  }
+  throw InternalError("test: no triangle with that edge");
+}
+std::array<int, 3> rotated_to(const std::array<int, 3>& t, int a) {
+  int e = 0;
+  while (t[e] != a) ++e;
+  return {t[e], t[(e + 1) % 3], t[(e + 2) % 3]};
+}
+
+// A sliver, as tessellations leave them where a face meets an edge: the midpoint m of edge (a, b)
+// splits the triangle on one side, and the zero-area (b, m, a) closes the mesh again.
+// Returns m; `mid` >= 0: that vertex is the midpoint (the same one on both sides of an edge).
+int insert_sliver(Mesh3& m, int a, int b, int mid = -1) {
+  if (mid < 0) {
+    const Vec3 &p = m.vertices[a], &q = m.vertices[b];
+    m.vertices.push_back({(p.x + q.x) / 2, (p.y + q.y) / 2, (p.z + q.z) / 2});
+    mid = static_cast<int>(m.vertices.size()) - 1;
+  }
+  const std::size_t t = triangle_with(m, a, b);
+  const int x = rotated_to(m.triangles[t], a)[2];
+  m.triangles[t] = {a, mid, x};
+  m.triangles.push_back({mid, b, x});
+  m.triangles.push_back({b, mid, a});
+  return mid;
+}
+
+// A vertex under two indices, as at a pole or apex of a tessellated B-rep: the triangle (a, v, x)
+// takes a copy a' of a, and the zero-area (a, v, a') and (a, a', x) close the mesh again.
+void split_vertex(Mesh3& m, int a, int v) {
+  m.vertices.push_back(m.vertices[a]);
+  const int copy = static_cast<int>(m.vertices.size()) - 1;
+  const std::size_t t = triangle_with(m, a, v);
+  const int x = rotated_to(m.triangles[t], a)[2];
+  m.triangles[t] = {copy, v, x};
+  m.triangles.push_back({a, v, copy});
+  m.triangles.push_back({a, copy, x});
+}
+
+Q total_volume(const std::vector<ConvexPolyhedron3>& pieces) {
+  Q total = 0;
+  for (const ConvexPolyhedron3& p : pieces) total += volume_3d(p);
+  return total;
+}
+
+// Zero-area triangles of a closed mesh are removed exactly (docs/step.md): C_Elec_3x5.4.step and
+// brl-cad_test.brep were refused for them at every deflection.
+TEST(ConvexPieces3, ZeroAreaTrianglesOfAClosedMeshAreRemoved) {
+  for (const bool l_shape : {false, true}) {
+    Part p = l_shape ? l_mesh("lid") : cube_mesh("lid");
+    const Q volume = l_shape ? Q(3) : Q(1);
+    const Mesh3 clean = p.mesh;
+    insert_sliver(p.mesh, p.mesh.triangles[0][0], p.mesh.triangles[0][1]);
+    split_vertex(p.mesh, p.mesh.triangles[5][0], p.mesh.triangles[5][1]);
+    insert_sliver(p.mesh, p.mesh.triangles[8][1], p.mesh.triangles[8][2]);
+    ASSERT_EQ(p.mesh.triangles.size(), clean.triangles.size() + 6);
+    EXPECT_NO_THROW(validate_part_3d(p));
+    const std::vector<ConvexPolyhedron3> pieces = convex_pieces_3d(p);
+    EXPECT_EQ(total_volume(pieces), volume);
+    // The same set: the pieces of the clean mesh, point for point at the corners and midpoints.
+    Part q = p;
+    q.mesh = clean;
+    const std::vector<ConvexPolyhedron3> reference = convex_pieces_3d(q);
+    for (const ConvexPolyhedron3& r : reference) {
+      for (const QPoint3& v : r.vertices) EXPECT_TRUE(in_some_piece(pieces, v));
+    }
+    for (const ConvexPolyhedron3& r : pieces) {
+      for (const QPoint3& v : r.vertices) EXPECT_TRUE(in_some_piece(reference, v));
+    }
+    // Slivers on both sides of one edge, with one midpoint: the split of the first across the
+    // second leaves two triangles that repeat it.
+    Part twice = l_shape ? l_mesh("lid") : cube_mesh("lid");
+    const int a = twice.mesh.triangles[2][0], b = twice.mesh.triangles[2][1];
+    insert_sliver(twice.mesh, b, a, insert_sliver(twice.mesh, a, b));
+    EXPECT_EQ(total_volume(convex_pieces_3d(twice)), volume);
+  }
+  // A needle (brl-cad_test.brep's solid 2 snapped flat): every triangle has zero area, and the
+  // message says so rather than naming one of them.
+  Part sheet = cube_mesh("sheet");
+  for (Vec3& v : sheet.mesh.vertices) v = {v.x + 2 * v.y + 4 * v.z, 0, 0};
+  expect_bad_mesh(sheet, "the mesh has zero volume (every triangle has zero area)");
+}
+
 TEST(ConvexPieces3, BadMeshesAreBadInputNamingThePart) {
   Part p = cube_mesh("lid");
   p.mesh.triangles[4][2] = 99;

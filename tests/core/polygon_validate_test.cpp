@@ -153,8 +153,9 @@ TEST(PolygonValidate, DecisionsAreExact) {
   const Ring& r = thin.parts[0].regions[0].outer;
   EXPECT_EQ(r[0].x, 0.0);  // (0,0),(1,1),(2,y) is the counterclockwise order
   EXPECT_EQ(r[2].y, y);
-  // Coordinates of very different magnitude: a triangle of size 1e300 with a hole of size 1e-15.
-  Assembly tiny = assembly_2d({polygon_part("tiny", {{0, 0}, {1e300, 0}, {0, 1e300}},
+  // Coordinates of very different magnitude: a triangle of size 1e30 (the largest magnitude
+  // accepted) with a hole of size 1e-15.
+  Assembly tiny = assembly_2d({polygon_part("tiny", {{0, 0}, {1e30, 0}, {0, 1e30}},
                                             {{{1, 1}, {1 + 1e-15, 1}, {1, 1 + 1e-15}}})});
   EXPECT_NO_THROW(normalize_assembly(tiny));
 }

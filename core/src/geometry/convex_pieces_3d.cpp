@@ -194,6 +194,8 @@ std::vector<QPoint3> validated_mesh(const Mesh3& mesh, const std::string& name, 
   // Directed edge (a, b) -> number of triangles using it in that direction.
   std::map<std::pair<int, int>, int> directed;
   Q six_volume = 0;
+  long first_flat = -1;
+  std::size_t flat = 0;
   for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
     const auto& tri = mesh.triangles[t];
     const std::string what = name + ": mesh triangle " + std::to_string(t);
@@ -202,9 +204,19 @@ std::vector<QPoint3> validated_mesh(const Mesh3& mesh, const std::string& name, 
         throw BadInputError(what + " has vertex index " + std::to_string(i) +
                             " out of range (the mesh has " + std::to_string(nv) + " vertices)");
     const QPoint3 n = cross(sub(v[tri[1]], v[tri[0]]), sub(v[tri[2]], v[tri[0]]));
-    if (is_zero(n)) throw BadInputError(what + " is degenerate (zero area)");
+    if (is_zero(n)) {
+      if (first_flat < 0) first_flat = static_cast<long>(t);
+      ++flat;
+    }
     six_volume += dot3(v[tri[0]], cross(v[tri[1]], v[tri[2]]));
     for (int e = 0; e < 3; ++e) ++directed[{tri[e], tri[(e + 1) % 3]}];
+  }
+  // A solid flat as a sheet (a B-rep box of zero thickness) has nothing but such triangles.
+  if (flat == mesh.triangles.size())
+    throw BadInputError(name + ": the mesh has zero volume (every triangle has zero area)");
+  if (first_flat >= 0) {
+    throw BadInputError(name + ": mesh triangle " + std::to_string(first_flat) +
+                        " is degenerate (zero area)");
   }
   // Closed: every edge in exactly two triangles; consistently oriented: once each way.
   for (const auto& [edge, count] : directed) {
@@ -288,12 +300,161 @@ std::vector<Mesh3> mesh_components_3d(const Mesh3& mesh) {
 
 namespace {
 
+// Every directed edge once, and its reverse once: the combinatorics of a closed oriented mesh.
+bool edges_pair_up(const std::vector<std::array<int, 3>>& tris) {
+  std::map<std::pair<int, int>, int> directed;
+  for (const auto& t : tris) {
+    for (int e = 0; e < 3; ++e) {
+      if (++directed[{t[e], t[(e + 1) % 3]}] > 1) return false;
+    }
+  }
+  for (const auto& [edge, count] : directed) {
+    if (directed.count({edge.second, edge.first}) == 0) return false;
+  }
+  return true;
+}
+
+// The mesh without its zero-area triangles, the same closed surface (docs/step.md). Exact: no
+// coordinate changes.
+// 1. An edge of length zero (two indices of one point, as a tessellation leaves them where a
+//    B-rep edge degenerates) is collapsed: its ends become one index, and the triangles that
+//    then repeat an index, which had zero area, go.
+// 2. A triangle whose three vertices lie on one line, the middle one c strictly between the ends
+//    a and b (a sliver where a face meets an edge), goes, and the triangle across its long edge,
+//    (a, b, d), becomes (a, c, d) and (c, b, d).
+// The mesh as it was when a zero-area triangle cannot be removed so, or when the result is not
+// closed and consistently oriented: the checks then report the mesh in the user's numbering.
+Mesh3 without_zero_area_triangles(const Mesh3& mesh) {
+  const int nv = static_cast<int>(mesh.vertices.size());
+  for (const auto& tri : mesh.triangles) {
+    for (int i : tri) {
+      if (i < 0 || i >= nv) return mesh;  // reported by the checks
+    }
+  }
+  for (const Vec3& v : mesh.vertices) {
+    if (!std::isfinite(v.x) || !std::isfinite(v.y) || !std::isfinite(v.z)) return mesh;
+  }
+  auto q = [&](int i) {
+    const Vec3& v = mesh.vertices[static_cast<std::size_t>(i)];
+    return QPoint3{Q(v.x), Q(v.y), Q(v.z)};
+  };
+  auto same_point = [&](int i, int j) {
+    const Vec3 &u = mesh.vertices[static_cast<std::size_t>(i)],
+               &v = mesh.vertices[static_cast<std::size_t>(j)];
+    return u.x == v.x && u.y == v.y && u.z == v.z;
+  };
+  auto flat = [&](const std::array<int, 3>& t) {
+    if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) return true;
+    const QPoint3 a = q(t[0]);
+    return is_zero(cross(sub(q(t[1]), a), sub(q(t[2]), a)));
+  };
+  bool any = false;
+  for (const auto& t : mesh.triangles) any = any || flat(t);
+  if (!any) return mesh;
+
+  // 1. Zero-length edges collapse (union-find over their ends, the smallest index kept).
+  std::vector<int> parent(static_cast<std::size_t>(nv));
+  for (int v = 0; v < nv; ++v) parent[static_cast<std::size_t>(v)] = v;
+  auto find = [&](int v) {
+    while (parent[static_cast<std::size_t>(v)] != v) {
+      v = parent[static_cast<std::size_t>(v)] =
+          parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(v)])];
+    }
+    return v;
+  };
+  for (const auto& t : mesh.triangles) {
+    for (int e = 0; e < 3; ++e) {
+      const int i = t[e], j = t[(e + 1) % 3];
+      if (i != j && same_point(i, j)) {
+        const int a = find(i), b = find(j);
+        if (a != b) parent[static_cast<std::size_t>(std::max(a, b))] = std::min(a, b);
+      }
+    }
+  }
+  std::vector<std::array<int, 3>> tris;
+  tris.reserve(mesh.triangles.size());
+  for (const auto& t : mesh.triangles) {
+    const std::array<int, 3> r = {find(t[0]), find(t[1]), find(t[2])};
+    if (r[0] != r[1] && r[1] != r[2] && r[0] != r[2]) tris.push_back(r);
+  }
+
+  // 2. Collinear slivers.
+  std::vector<char> alive(tris.size(), 1);
+  std::map<std::pair<int, int>, std::size_t> edge_of;  // directed edge -> its triangle
+  auto index_edges = [&](std::size_t t) {
+    for (int e = 0; e < 3; ++e) edge_of[{tris[t][e], tris[t][(e + 1) % 3]}] = t;
+  };
+  auto drop_edges = [&](std::size_t t) {
+    for (int e = 0; e < 3; ++e) {
+      const auto it = edge_of.find({tris[t][e], tris[t][(e + 1) % 3]});
+      if (it != edge_of.end() && it->second == t) edge_of.erase(it);
+    }
+  };
+  std::vector<std::size_t> slivers;
+  for (std::size_t t = 0; t < tris.size(); ++t) {
+    index_edges(t);
+    if (flat(tris[t])) slivers.push_back(t);
+  }
+  // Each round removes one sliver; a split makes new ones only when d is on the line too.
+  std::size_t rounds = 0;
+  while (!slivers.empty()) {
+    if (++rounds > 4 * mesh.triangles.size() + 16) return mesh;
+    const std::size_t t = slivers.back();
+    slivers.pop_back();
+    if (!alive[t]) continue;
+    const std::array<int, 3> tri = tris[t];
+    if (tri[0] == tri[1] || tri[1] == tri[2] || tri[0] == tri[2]) {
+      // A split of a sliver across another whose middle is the same vertex: (x, y, y) has the
+      // edges x -> y and y -> x, which partner each other, and goes.
+      drop_edges(t);
+      alive[t] = 0;
+      continue;
+    }
+    // The middle vertex: (a - c) . (b - c) < 0 on a line puts c strictly between a and b.
+    int m = -1;
+    for (int k = 0; k < 3 && m < 0; ++k) {
+      const QPoint3 c = q(tri[k]);
+      if (sgn(dot3(sub(q(tri[(k + 2) % 3]), c), sub(q(tri[(k + 1) % 3]), c))) < 0) m = k;
+    }
+    if (m < 0) return mesh;  // two indices of one point that no edge joins
+    const int c = tri[m], b = tri[(m + 1) % 3], a = tri[(m + 2) % 3];
+    // The sliver is (a, c, b): its long edge runs b -> a, so its neighbour there has a -> b.
+    const auto across = edge_of.find({a, b});
+    if (across == edge_of.end() || across->second == t || !alive[across->second]) return mesh;
+    const std::size_t n = across->second;
+    const std::array<int, 3> nt = tris[n];
+    int k = 0;
+    while (!(nt[k] == a && nt[(k + 1) % 3] == b)) ++k;
+    const int d = nt[(k + 2) % 3];
+    drop_edges(t);
+    drop_edges(n);
+    alive[t] = 0;
+    tris[n] = {a, c, d};
+    tris.push_back({c, b, d});
+    alive.push_back(1);
+    index_edges(n);
+    index_edges(tris.size() - 1);
+    if (flat(tris[n])) slivers.push_back(n);
+    if (flat(tris.back())) slivers.push_back(tris.size() - 1);
+  }
+  Mesh3 out;
+  out.vertices = mesh.vertices;
+  for (std::size_t t = 0; t < tris.size(); ++t) {
+    if (alive[t]) out.triangles.push_back(tris[t]);
+  }
+  // Nothing left (a solid of no volume), or a mesh open anyway: the checks say more on the mesh
+  // as it was.
+  if (out.triangles.empty() || !edges_pair_up(out.triangles)) return mesh;
+  return out;
+}
+
 // The connected components of a mesh (triangles sharing vertices), each with its own vertex
 // numbering, when there are several and each encloses a positive volume: a union of closed
 // solids (a rigid sub-assembly, several shells in one file part), which may touch or overlap as
 // boxes and pieces may. Otherwise (one component, or one of negative volume: the inner shell of
 // a cavity, which belongs with the shell around it) the mesh whole.
-std::vector<Mesh3> solids_of(const Mesh3& mesh) {
+std::vector<Mesh3> solids_of(const Mesh3& input) {
+  const Mesh3 mesh = without_zero_area_triangles(input);
   const std::vector<Mesh3> out = mesh_components_3d(mesh);
   if (out.size() < 2) return {mesh};
   for (const Vec3& v : mesh.vertices) {
