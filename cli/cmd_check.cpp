@@ -825,7 +825,8 @@ CLI::App* setup_check(CLI::App& app, CheckCommandOptions& options) {
            options.has_deflection = true;
          },
          "STEP/BREP: linear deflection of the tessellation in mm, > 0 (default: 0.001 x the "
-         "model's diagonal, within [0.001, 1] mm); the contact tolerance is twice it plus 2^-9 mm")
+         "model's diagonal, within [1e-6, 1] mm); the contact tolerance is twice it plus twice "
+         "the vertex grid (2^-10 mm, finer below a deflection of 1/16 mm)")
       ->check(kFinitePositive)
       ->type_name("MM");
   cmd->add_flag("--rigid-subassemblies", options.rigid_subassemblies,

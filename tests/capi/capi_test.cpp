@@ -2827,6 +2827,51 @@ TEST(CadFiles, As1ThroughTheAdapter) {
   EXPECT_EQ(tsep_assembly_cad_info(&info, a.get()), TSEP_ERROR_STRUCT_SIZE);
 }
 
+// Small models are meshed at their own scale (docs/step.md): the vertex grid is 2^-6 of the
+// deflection when that is finer than 2^-10 mm, and the automatic deflection goes down to 1e-6 mm.
+// Both files were refused before, for zero-area triangles and a self-intersection the coarse
+// grid made, and for a solid it snapped flat.
+TEST(CadFiles, SmallModelsAreMeshedAtTheirScale) {
+  ContextPtr context = make_context();
+  struct Case {
+    const char* file;
+    double max_deflection;  // 0.001 of the model's diagonal, at most
+    const char* moving;
+  };
+  for (const Case& c : {Case{"C_Elec_3x5.4.step", 0.01, "C_Elec_3x54#2"},
+                        Case{"brl-cad_test.brep", 1e-5, "solid2"}}) {
+    const std::string path = std::string(TSEP_CAD_DATA_DIR) + "/" + c.file;
+    AssemblyPtr a = load_v2(context.get(), path, nullptr);
+    ASSERT_TRUE(a) << c.file;
+    int32_t parts = 0;
+    ASSERT_EQ(tsep_assembly_part_count(&parts, a.get()), TSEP_OK);
+    EXPECT_EQ(parts, 2) << c.file;
+    tsep_cad_info info{};
+    info.struct_size = sizeof info;
+    ASSERT_EQ(tsep_assembly_cad_info(&info, a.get()), TSEP_OK) << tsep_last_error_message();
+    EXPECT_GT(info.deflection, 0.0) << c.file;
+    EXPECT_LT(info.deflection, c.max_deflection) << c.file;
+    const int bits = std::clamp(6 - std::ilogb(info.deflection), 10, 60);
+    EXPECT_GT(bits, 10) << c.file;
+    EXPECT_EQ(info.tolerance, 2.0 * info.deflection + std::ldexp(2.0, -bits)) << c.file;
+    const QueryResultPtr result = run_query(a.get(), TSEP_QUERY_SINGLE);
+    ASSERT_TRUE(result) << c.file;
+    int32_t verdict = -1, verified = 0, moves = 0, part = -1;
+    ASSERT_EQ(tsep_result_verdict(&verdict, result.get()), TSEP_OK);
+    ASSERT_EQ(tsep_result_verified(&verified, result.get()), TSEP_OK);
+    EXPECT_EQ(verdict, TSEP_VERDICT_SEPARABLE) << c.file;
+    EXPECT_EQ(verified, 1) << c.file;
+    ASSERT_EQ(tsep_result_step_move_count(&moves, result.get(), 0), TSEP_OK);
+    ASSERT_EQ(moves, 1) << c.file;
+    ASSERT_EQ(tsep_result_step_move(&part, nullptr, 0, result.get(), 0, 0), TSEP_OK);
+    EXPECT_EQ(part, 1) << c.file;
+    EXPECT_EQ(text_of([&](size_t* l, char* b, size_t n) {
+                return tsep_assembly_part_name(l, b, n, a.get(), part);
+              }),
+              c.moving);
+  }
+}
+
 TEST(CadFiles, OverlapsAreBadInputAndOtherAssembliesHaveNoCadModel) {
   ContextPtr context = make_context();
   tsep_assembly* raw = nullptr;

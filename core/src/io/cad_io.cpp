@@ -104,11 +104,22 @@ const occt::Plugin& plugin_or_throw(const std::string& what) {
   return *l.plugin;
 }
 
-constexpr int kCadGridBits = 10;  // 2^-10 mm: about 1 micrometre
+// Tessellation vertices snap to a dyadic grid of 2^-g mm (docs/step.md): g = kCadGridBits, about
+// a micrometre, or finer for a fine deflection, so that the grid stays 2^kGridBelowDeflection
+// below it. A coarser grid folds the thin triangles of small parts: a 3 mm capacitor
+// (C_Elec_3x5.4.step) snapped to 2^-10 mm had zero-area and self-intersecting triangles, a
+// 4 micrometre model (brl-cad_test.brep) a solid snapped flat.
+constexpr int kCadGridBits = 10;
+constexpr int kGridBelowDeflection = 6;
+constexpr int kFinestGridBits = 60;
 
-double snap(double v) {
-  return std::ldexp(std::nearbyint(std::ldexp(v, kCadGridBits)), -kCadGridBits);
+int grid_bits(double deflection) {
+  if (!(deflection > 0.0) || !std::isfinite(deflection)) return kCadGridBits;
+  const int e = std::ilogb(deflection);  // 2^e <= deflection < 2^(e+1)
+  return std::clamp(kGridBelowDeflection - e, kCadGridBits, kFinestGridBits);
 }
+
+double snap(double v, int bits) { return std::ldexp(std::nearbyint(std::ldexp(v, bits)), -bits); }
 
 // The adapter's model, kept with the assembly (type-erased in CadSource) so that overlap
 // volumes need not read the file again.
@@ -161,10 +172,11 @@ Assembly read_cad_assembly(const std::string& path, const std::string& format,
     p.mesh = s.mesh;
     // Tessellation vertices are arbitrary doubles: as exact rationals their products carry up to
     // 53-bit numerators per coordinate, which the exact geometry pays for in every gcd and in
-    // the simplex fallbacks of the floorgraphs. Snapped to a dyadic grid of 2^-kCadGridBits mm
+    // the simplex fallbacks of the floorgraphs. Snapped to a dyadic grid of 2^-grid_bits mm
     // (welded vertices snap alike, so the mesh stays closed) a metre-sized model needs 20 bits;
     // the contact tolerance covers the shift (cad_contact_tolerance).
-    for (Vec3& v : p.mesh.vertices) v = {snap(v.x), snap(v.y), snap(v.z)};
+    const int bits = grid_bits(m.deflection);
+    for (Vec3& v : p.mesh.vertices) v = {snap(v.x, bits), snap(v.y, bits), snap(v.z, bits)};
     a.parts.push_back(std::move(p));
     src.paths.push_back(s.path);
     src.faces.push_back(s.faces);
@@ -217,9 +229,9 @@ Assembly read_cad_assembly(const std::string& path, const std::string& format,
 // Chords of two tessellated surfaces that touch in the model cut up to the deflection into each
 // other (a vertex on the true surface against the other's chord); twice it leaves room for
 // BRepMesh's deflection being a target rather than a bound, plus the grid snap, which moves a
-// vertex by at most sqrt(3)/2 * 2^-kCadGridBits in each of the two parts.
+// vertex by at most sqrt(3)/2 * 2^-g (grid_bits) in each of the two parts.
 double cad_contact_tolerance(double deflection) {
-  return 2.0 * deflection + std::ldexp(2.0, -kCadGridBits);
+  return 2.0 * deflection + std::ldexp(2.0, -grid_bits(deflection));
 }
 
 std::vector<CadPairOverlap> cad_overlap_volumes(const Assembly& assembly,

@@ -31,8 +31,11 @@ struct CadReadOptions {
   bool rigid_subassemblies = false;
 };
 
-inline constexpr double kMinAutoDeflection = 0.001;  // mm
-inline constexpr double kMaxAutoDeflection = 1.0;    // mm
+// The automatic deflection is 0.001 of the model's diagonal within these. The lower bound is
+// ten times OpenCASCADE's Precision::Confusion (1e-7): a model a few micrometres across
+// (brl-cad_test.brep) is meshed at its own scale, not at 0.001 mm, a fifth of its size.
+inline constexpr double kMinAutoDeflection = 1e-6;  // mm
+inline constexpr double kMaxAutoDeflection = 1.0;   // mm
 
 // The located B-rep solids of a CadModel (OCCT shapes, opaque here): lets find_overlaps work
 // without reading the file again. Owned by libtsep_occt code: do not unload the library while a

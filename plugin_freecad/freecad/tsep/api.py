@@ -5,8 +5,9 @@ Geometry comes from FreeCAD's own tessellation (Part's `Shape.tessellate`), so n
 OpenCASCADE is loaded: every solid of the given objects, in the document's global coordinates
 (placements of App::Part containers and App::Link objects composed), becomes one part named by
 its object's Label (`Label#2`, ... when an object has several solids). The mesh vertices are
-snapped to a grid of 2^-10 mm, as the STEP reader does, and the contact tolerance is derived from
-the tessellation as there: twice the deflection plus 2^-9 mm, so that touching faces and
+snapped to the STEP reader's grid (2^-10 mm, finer for a deflection below 1/16 mm), and the
+contact tolerance is derived from the tessellation as there: twice the deflection plus twice the
+grid, so that touching faces and
 zero-clearance cylinders are contacts, not overlaps.
 """
 import math
@@ -17,17 +18,27 @@ import FreeCAD
 
 from . import _native
 
-GRID_BITS = 10  # the STEP reader's grid (core/src/io/cad_io.cpp): 2^-10 mm
-MIN_DEFLECTION, MAX_DEFLECTION = 0.001, 1.0
+# The STEP reader's grid (core/src/io/cad_io.cpp, docs/step.md): 2^-10 mm, or 2^6 below the
+# deflection when that is finer, at most 2^-60 mm.
+GRID_BITS, GRID_BELOW_DEFLECTION, FINEST_GRID_BITS = 10, 6, 60
+MIN_DEFLECTION, MAX_DEFLECTION = 1e-6, 1.0
+
+
+def grid_bits(deflection: float) -> int:
+    """The grid of the mesh vertices is 2^-grid_bits(deflection) mm."""
+    if not (deflection > 0 and math.isfinite(deflection)):
+        return GRID_BITS
+    e = math.frexp(deflection)[1] - 1  # 2^e <= deflection < 2^(e+1), as std::ilogb
+    return min(max(GRID_BELOW_DEFLECTION - e, GRID_BITS), FINEST_GRID_BITS)
 
 
 def contact_tolerance(deflection: float) -> float:
     """The tolerance the STEP reader derives from a deflection (docs/step.md)."""
-    return 2.0 * deflection + math.ldexp(2.0, -GRID_BITS)
+    return 2.0 * deflection + math.ldexp(2.0, -grid_bits(deflection))
 
 
-def _snap(x: float) -> float:
-    return math.ldexp(round(math.ldexp(x, GRID_BITS)), -GRID_BITS)
+def _snap(x: float, bits: int) -> float:
+    return math.ldexp(round(math.ldexp(x, bits)), -bits)
 
 
 @dataclass
@@ -127,7 +138,7 @@ def collect(objects: Optional[Iterable] = None, doc=None,
 
 
 def default_deflection(model: Model) -> float:
-    """0.001 times the diagonal of the parts' box, within [0.001, 1] mm (the STEP reader's)."""
+    """0.001 times the diagonal of the parts' box, within [1e-6, 1] mm (the STEP reader's)."""
     box = model.parts[0].solid.BoundBox
     for p in model.parts[1:]:
         box.add(p.solid.BoundBox)
@@ -139,11 +150,12 @@ def mesh_of(solid, deflection: float) -> Tuple[List[Tuple[float, float, float]],
     """The solid's closed triangle mesh: FreeCAD's tessellation, vertices snapped to the grid
     and welded, triangles that the snap made degenerate dropped."""
     points, facets = solid.tessellate(deflection)
+    bits = grid_bits(deflection)
     index: Dict[Tuple[float, float, float], int] = {}
     vertices: List[Tuple[float, float, float]] = []
     remap = []
     for p in points:
-        key = (_snap(p.x), _snap(p.y), _snap(p.z))
+        key = (_snap(p.x, bits), _snap(p.y, bits), _snap(p.z, bits))
         k = index.get(key)
         if k is None:
             k = index[key] = len(vertices)
