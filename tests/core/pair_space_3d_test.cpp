@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <random>
 #include <set>
@@ -336,7 +337,25 @@ TEST(ConvexPieces3, BadMeshesAreBadInputNamingThePart) {
   // down through the bottom face.
   p = cube_mesh("lid");
   p.mesh.vertices[6] = {1, 1, -0.5};
-  expect_bad_mesh(p, "the mesh intersects itself");
+  expect_bad_mesh(p, "the mesh intersects itself (triangles ");
+  // The message names a pair that meets: one of the two has the moved corner.
+  try {
+    convex_pieces_3d(p);
+  } catch (const BadInputError& e) {
+    int first = -1, second = -1;
+    const std::string m = e.what();
+    ASSERT_EQ(std::sscanf(m.c_str() + m.find("(triangles "), "(triangles %d and %d meet)", &first,
+                          &second),
+              2)
+        << m;
+    ASSERT_LT(first, second);
+    ASSERT_LT(second, static_cast<int>(p.mesh.triangles.size()));
+    const auto has6 = [&](int t) {
+      const auto& tri = p.mesh.triangles[static_cast<std::size_t>(t)];
+      return tri[0] == 6 || tri[1] == 6 || tri[2] == 6;
+    };
+    EXPECT_TRUE(has6(first) || has6(second)) << m;
+  }
   p.mesh.triangles.clear();
   expect_bad_mesh(p, "the mesh has no triangles");
 }

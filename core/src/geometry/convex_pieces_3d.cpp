@@ -235,8 +235,14 @@ std::vector<QPoint3> validated_mesh(const Mesh3& mesh, const std::string& name, 
   if (sgn(six_volume) < 0)
     throw BadInputError(name + ": the mesh has inward-facing normals (negative volume)");
   if (sgn(six_volume) == 0) throw BadInputError(name + ": the mesh has zero volume");
-  if (mesh_self_intersects_3d(mesh, name))
-    throw BadInputError(name + ": the mesh intersects itself");
+  std::pair<int, int> crossing{-1, -1};
+  if (mesh_self_intersects_3d(mesh, name, &crossing)) {
+    throw BadInputError(name + ": the mesh intersects itself" +
+                        (crossing.first >= 0
+                             ? " (triangles " + std::to_string(crossing.first) + " and " +
+                                   std::to_string(crossing.second) + " meet)"
+                             : std::string()));
+  }
   volume = six_volume / 6;
   return v;
 }

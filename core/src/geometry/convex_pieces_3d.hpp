@@ -62,8 +62,10 @@ void validate_part_3d(const Part& part);
 // Implemented in mesh_self_intersection_3d.cpp, on a mesh that convex_pieces_3d
 // has validated; `what` prefixes error messages. UnsupportedError for a non-manifold vertex.
 // Whether two triangles meet other than in their shared vertices and edges (CGAL
-// Polygon_mesh_processing::does_self_intersect, exact predicates).
-bool mesh_self_intersects_3d(const Mesh3& mesh, const std::string& what);
+// Polygon_mesh_processing::does_self_intersect, exact predicates); when they do, the pair of
+// triangle indices that comes first (the smaller index first) in *pair (when not null).
+bool mesh_self_intersects_3d(const Mesh3& mesh, const std::string& what,
+                             std::pair<int, int>* pair = nullptr);
 // Convex pieces that tile the solid of a validated mesh, by binary space partition along the
 // triangles' planes (bsp_decomposition_3d.cpp; exact, no CGAL), and *volume (when not null)
 // their total volume. `tick` (may be empty) is called once per cell and may throw to stop.

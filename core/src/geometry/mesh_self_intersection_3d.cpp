@@ -5,7 +5,9 @@
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
 #include <CGAL/Surface_mesh.h>
 
+#include <iterator>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "geometry/convex_pieces_3d.hpp"
@@ -37,8 +39,23 @@ CGAL::Surface_mesh<typename Kernel::Point_3> to_surface_mesh(const Mesh3& mesh,
 
 }  // namespace
 
-bool mesh_self_intersects_3d(const Mesh3& mesh, const std::string& what) {
-  return CGAL::Polygon_mesh_processing::does_self_intersect(to_surface_mesh<Epick>(mesh, what));
+bool mesh_self_intersects_3d(const Mesh3& mesh, const std::string& what,
+                             std::pair<int, int>* pair) {
+  using SM = CGAL::Surface_mesh<Epick::Point_3>;
+  const SM sm = to_surface_mesh<Epick>(mesh, what);
+  if (!CGAL::Polygon_mesh_processing::does_self_intersect(sm)) return false;
+  if (pair != nullptr) {
+    // Every pair only now, for the message: face k is triangle k (added in order, none failed).
+    std::vector<std::pair<SM::Face_index, SM::Face_index>> pairs;
+    CGAL::Polygon_mesh_processing::self_intersections(sm, std::back_inserter(pairs));
+    *pair = {-1, -1};
+    for (const auto& [f, g] : pairs) {
+      std::pair<int, int> p{static_cast<int>(f.idx()), static_cast<int>(g.idx())};
+      if (p.first > p.second) std::swap(p.first, p.second);
+      if (pair->first < 0 || p < *pair) *pair = p;
+    }
+  }
+  return true;
 }
 
 }  // namespace tsep::detail
