@@ -5,9 +5,10 @@ add_executable(tsep_cli
   library.cpp
   cmd_cell.cpp
   cmd_check.cpp
+  cmd_batch.cpp
 )
 set_target_properties(tsep_cli PROPERTIES OUTPUT_NAME tsep)
-target_link_libraries(tsep_cli PRIVATE tsep::tsep CLI11::CLI11)
+target_link_libraries(tsep_cli PRIVATE tsep::tsep CLI11::CLI11 nlohmann_json::nlohmann_json)
 tsep_set_warnings(tsep_cli)
 
 include(GNUInstallDirs)

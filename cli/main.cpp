@@ -7,6 +7,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "cmd_batch.hpp"
 #include "cmd_cell.hpp"
 #include "cmd_check.hpp"
 #include "exit_codes.hpp"
@@ -42,6 +43,8 @@ int run(int argc, char** argv) {
   CLI::App* check_cmd = setup_check(app, check_options);
   CellCommandOptions cell_options;
   CLI::App* cell = setup_cell(app, cell_options);
+  BatchCommandOptions batch_options;
+  CLI::App* batch = setup_batch(app, batch_options);
 
   try {
     app.parse(argc, argv);
@@ -53,6 +56,7 @@ int run(int argc, char** argv) {
   }
   if (check_cmd->parsed()) return run_check(check_options);
   if (cell->parsed()) return run_cell(cell_options);
+  if (batch->parsed()) return run_batch(batch_options);
   print_error("a subcommand is required (see 'tsep --help')");
   return kUsage;
 }

@@ -538,3 +538,9 @@ add_test(NAME cli.catalogue
 add_test(NAME cli.limits
   COMMAND "${Python3_EXECUTABLE}" -B "${CMAKE_CURRENT_SOURCE_DIR}/limits_test.py" ${_tsep}
           "${PROJECT_SOURCE_DIR}")
+
+# tsep batch: folders, lists and globs, results as JSON lines equal to check alone, resuming,
+# timeouts and crashes in their own processes (tests/cli/batch_test.py).
+add_test(NAME cli.batch
+  COMMAND "${Python3_EXECUTABLE}" -B "${CMAKE_CURRENT_SOURCE_DIR}/batch_test.py" ${_tsep}
+          "${PROJECT_SOURCE_DIR}")
