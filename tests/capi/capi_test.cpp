@@ -2835,13 +2835,18 @@ TEST(CadFiles, SmallModelsAreMeshedAtTheirScale) {
   ContextPtr context = make_context();
   struct Case {
     const char* file;
-    double max_deflection;  // 0.001 of the model's diagonal, at most
+    double deflection;      // asked for; 0: automatic
+    double max_deflection;  // of the one used
     const char* moving;
   };
-  for (const Case& c : {Case{"C_Elec_3x5.4.step", 0.01, "C_Elec_3x54#2"},
-                        Case{"brl-cad_test.brep", 1e-5, "solid2"}}) {
+  // The capacitor at 0.02 mm (its automatic 0.008 mm meshes the same way, slower): with the
+  // grid of 2^-10 mm it intersected itself there.
+  for (const Case& c : {Case{"C_Elec_3x5.4.step", 0.02, 0.021, "C_Elec_3x54#2"},
+                        Case{"brl-cad_test.brep", 0.0, 1e-5, "solid2"}}) {
     const std::string path = std::string(TSEP_CAD_DATA_DIR) + "/" + c.file;
-    AssemblyPtr a = load_v2(context.get(), path, nullptr);
+    tsep_load_options options = load_options(0, 0);
+    options.deflection = c.deflection;
+    AssemblyPtr a = load_v2(context.get(), path, &options);
     ASSERT_TRUE(a) << c.file;
     int32_t parts = 0;
     ASSERT_EQ(tsep_assembly_part_count(&parts, a.get()), TSEP_OK);

@@ -258,14 +258,15 @@ def mode_as1_disassemble(tsep, tool, tmp, data_dir, file_name="as1-tu-203.stp"):
 
 
 def mode_joystick(tsep, tool, tmp, data_dir):
-    # A real file whose lid tessellates into a non-manifold mesh: refused (exit 64, not
-    # supported) with the solid and the deflection named, after the cheap mesh checks, before
-    # the B-rep overlap check and the convex pieces of the other solids.
+    # A real file whose lid pinches (a non-manifold vertex of its mesh, which is fine) and whose
+    # tessellation crosses itself there: refused (exit 65) with the solid, a pair of triangles
+    # that meet and the deflection named, after the cheap mesh checks, before the B-rep overlap
+    # check and the convex pieces of the other solids.
     path = os.path.join(data_dir, "0051_flipping_joystick_assembly.stp")
     rc, out, err = run([tsep, "check", path])
-    expect(rc == 64, f"exit {rc}, expected 64: {err}")
+    expect(rc == 65, f"exit {rc}, expected 65: {err}")
     expect(out == "", f"stdout: {out!r}")
-    expect('part "Joystick Lid:1"' in err and "non-manifold" in err, err)
+    expect('part "Joystick Lid:1"' in err and "the mesh intersects itself (triangles " in err, err)
     expect("the tessellation of the solid, deflection" in err, err)
 
 

@@ -360,6 +360,47 @@ TEST(ConvexPieces3, BadMeshesAreBadInputNamingThePart) {
   expect_bad_mesh(p, "the mesh has no triangles");
 }
 
+// Two cubes of one mesh meeting only at a corner, one vertex index for both: a non-manifold
+// vertex, as BRepMesh leaves where two faces of a B-rep pinch (the AnalysisSitus joystick's lid,
+// KiCad's battery holder). Its fans are tested as touching there only, and the part is their
+// union; a real crossing elsewhere is still found.
+TEST(ConvexPieces3, PinchedVertexOfTwoFansIsFine) {
+  Part p = cube_mesh("pinch");
+  const Part q = cube_mesh();
+  auto index_of = [](const Mesh3& m, const Vec3& v) {
+    for (std::size_t k = 0; k < m.vertices.size(); ++k) {
+      if (m.vertices[k].x == v.x && m.vertices[k].y == v.y && m.vertices[k].z == v.z)
+        return static_cast<int>(k);
+    }
+    throw InternalError("test: no such vertex");
+  };
+  const int pinch = index_of(p.mesh, {1, 1, 1});
+  const int origin = index_of(q.mesh, {0, 0, 0});
+  std::vector<int> map(q.mesh.vertices.size());
+  for (std::size_t k = 0; k < q.mesh.vertices.size(); ++k) {
+    if (static_cast<int>(k) == origin) {
+      map[k] = pinch;
+      continue;
+    }
+    const Vec3& v = q.mesh.vertices[k];
+    p.mesh.vertices.push_back({v.x + 1, v.y + 1, v.z + 1});
+    map[k] = static_cast<int>(p.mesh.vertices.size()) - 1;
+  }
+  for (const auto& t : q.mesh.triangles)
+    p.mesh.triangles.push_back({map[t[0]], map[t[1]], map[t[2]]});
+  EXPECT_NO_THROW(validate_part_3d(p));
+  const auto pieces = convex_pieces_3d(p);
+  EXPECT_EQ(total_volume(pieces), Q(2));
+  EXPECT_TRUE(in_some_piece(pieces, {Q(1, 2), Q(1, 2), Q(1, 2)}));
+  EXPECT_TRUE(in_some_piece(pieces, {Q(3, 2), Q(3, 2), Q(3, 2)}));
+  EXPECT_FALSE(in_some_piece(pieces, {Q(3, 2), Q(1, 2), Q(1, 2)}));
+  // The second cube's corner (2, 2, 2) pulled to (0.5, 0.5, 0.5), into the first: its faces
+  // cross the first cube's beyond the pinch.
+  Part crossing = p;
+  crossing.mesh.vertices[static_cast<std::size_t>(index_of(p.mesh, {2, 2, 2}))] = {0.5, 0.5, 0.5};
+  expect_bad_mesh(crossing, "the mesh intersects itself (triangles ");
+}
+
 TEST(ConvexPieces3, OverlappingSolidsInOneMeshAreTheirUnion) {
   // Two closed outward cubes in one mesh (a rigid union, as of boxes or pieces, or the solids of
   // a rigid sub-assembly), overlapping: each is checked and decomposed on its own, and the part

@@ -60,7 +60,8 @@ std::vector<Mesh3> mesh_components_3d(const Mesh3& mesh);
 void validate_part_3d(const Part& part);
 
 // Implemented in mesh_self_intersection_3d.cpp, on a mesh that convex_pieces_3d
-// has validated; `what` prefixes error messages. UnsupportedError for a non-manifold vertex.
+// has validated; `what` prefixes error messages. A non-manifold vertex (fans of triangles that
+// meet only there) is fine: its fans are tested as touching there only.
 // Whether two triangles meet other than in their shared vertices and edges (CGAL
 // Polygon_mesh_processing::does_self_intersect, exact predicates); when they do, the pair of
 // triangle indices that comes first (the smaller index first) in *pair (when not null).
