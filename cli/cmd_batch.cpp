@@ -7,6 +7,7 @@
 #include <glob.h>
 #include <poll.h>
 #include <signal.h>
+#include <sys/prctl.h>
 #include <sys/resource.h>
 #include <sys/time.h>
 #include <sys/wait.h>
@@ -16,6 +17,7 @@
 #include <cerrno>
 #include <chrono>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -31,6 +33,7 @@
 
 #include "exit_codes.hpp"
 #include "library.hpp"
+#include "validators.hpp"
 
 namespace tsep::cli {
 namespace {
@@ -42,6 +45,9 @@ using Clock = std::chrono::steady_clock;
 struct UsageError {
   std::string message;
 };
+
+// The signal that asks the batch to stop (Ctrl-C, SIGTERM, SIGHUP), 0 while none came.
+volatile std::sig_atomic_t g_stop = 0;
 
 std::string lower(std::string s) {
   std::transform(s.begin(), s.end(), s.begin(),
@@ -69,9 +75,14 @@ bool has_wildcard(const std::string& s) { return s.find_first_of("*?[") != std::
 // is reported by its check, exit 66).
 std::vector<std::string> collect_files(const std::vector<std::string>& inputs) {
   std::vector<std::string> out;
-  std::set<std::string> seen;
+  std::set<std::string> seen, lists;  // by their canonical paths: ./a.json is a.json
+  auto canonical = [](const std::string& f) {
+    std::error_code ec;
+    const fs::path p = fs::weakly_canonical(f, ec);
+    return ec ? f : p.string();
+  };
   auto add = [&](const std::string& f) {
-    if (seen.insert(f).second) out.push_back(f);
+    if (seen.insert(canonical(f)).second) out.push_back(f);
   };
   std::vector<std::string> pending(inputs.rbegin(), inputs.rend());
   while (!pending.empty()) {
@@ -79,6 +90,7 @@ std::vector<std::string> collect_files(const std::vector<std::string>& inputs) {
     pending.pop_back();
     std::error_code ec;
     if (!in.empty() && in[0] == '@') {
+      if (!lists.insert(canonical(in.substr(1))).second) continue;  // a list that names itself
       std::ifstream list(in.substr(1));
       if (!list) throw UsageError{"cannot read the list file " + in.substr(1)};
       std::vector<std::string> lines;
@@ -100,11 +112,14 @@ std::vector<std::string> collect_files(const std::vector<std::string>& inputs) {
       std::sort(found.begin(), found.end());
       for (const std::string& f : found) add(f);
     } else if (has_wildcard(in) && !fs::exists(in, ec)) {
+      // Its matches as inputs of their own: a folder it matches gives its files.
       glob_t g{};
+      std::vector<std::string> matches;
       if (::glob(in.c_str(), 0, nullptr, &g) == 0) {
-        for (std::size_t k = 0; k < g.gl_pathc; ++k) add(g.gl_pathv[k]);
+        for (std::size_t k = 0; k < g.gl_pathc; ++k) matches.push_back(g.gl_pathv[k]);
       }
       globfree(&g);
+      pending.insert(pending.end(), matches.rbegin(), matches.rend());
     } else {
       add(in);
     }
@@ -126,7 +141,7 @@ std::vector<std::string> check_arguments(const BatchCommandOptions& o, const std
   if (o.time_limit > 0) a.insert(a.end(), {"--time-limit", number(o.time_limit)});
   if (o.max_memory > 0) a.insert(a.end(), {"--max-memory", number(o.max_memory)});
   if (o.tolerance >= 0) a.insert(a.end(), {"--tolerance", number(o.tolerance)});
-  if (o.max_cells > 0) a.insert(a.end(), {"--max-cells", number(o.max_cells)});
+  if (o.max_cells > 0) a.insert(a.end(), {"--max-cells", std::to_string(o.max_cells)});
   if (o.max_groups > 0) a.insert(a.end(), {"--max-groups", std::to_string(o.max_groups)});
   if (o.deflection > 0 && cad_suffix(file)) {
     a.insert(a.end(), {"--deflection", number(o.deflection)});
@@ -134,8 +149,8 @@ std::vector<std::string> check_arguments(const BatchCommandOptions& o, const std
   return a;
 }
 
-// The program each file runs: TSEP_BATCH_COMMAND when set (a wrapper, another tsep), else this
-// very executable.
+// The program each file runs: TSEP_BATCH_COMMAND when set (a wrapper, another tsep; a name
+// without a slash is looked up in PATH), else this very executable.
 std::string child_program() {
   if (const char* env = std::getenv("TSEP_BATCH_COMMAND"); env != nullptr && *env != '\0') {
     return env;
@@ -160,9 +175,13 @@ void set_nonblocking(int fd) { ::fcntl(fd, F_SETFL, ::fcntl(fd, F_GETFL) | O_NON
 // process group of its own (so that a kill reaches whatever it starts).
 Running start_child(const std::string& program, const std::vector<std::string>& args,
                     const std::string& file, double max_memory_mb) {
+  // Close-on-exec: no child inherits another's pipes or the results file (dup2 clears the flag
+  // on the child's own stdout and stderr).
   int out[2], err[2];
-  if (::pipe(out) != 0) throw std::runtime_error(std::string("pipe: ") + std::strerror(errno));
-  if (::pipe(err) != 0) {
+  if (::pipe2(out, O_CLOEXEC) != 0) {
+    throw std::runtime_error(std::string("pipe: ") + std::strerror(errno));
+  }
+  if (::pipe2(err, O_CLOEXEC) != 0) {
     ::close(out[0]);
     ::close(out[1]);
     throw std::runtime_error(std::string("pipe: ") + std::strerror(errno));
@@ -171,12 +190,27 @@ Running start_child(const std::string& program, const std::vector<std::string>& 
   argv.push_back(const_cast<char*>(program.c_str()));
   for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
   argv.push_back(nullptr);
+  const pid_t parent = ::getpid();
   const pid_t pid = ::fork();
-  if (pid < 0) throw std::runtime_error(std::string("fork: ") + std::strerror(errno));
+  if (pid < 0) {
+    const int e = errno;
+    for (const int fd : {out[0], out[1], err[0], err[1]}) ::close(fd);
+    throw std::runtime_error(std::string("fork: ") + std::strerror(e));
+  }
   if (pid == 0) {
     ::setpgid(0, 0);
+    // Killed with the batch, however it ends (kill -9 included); and if it ended already.
+    ::prctl(PR_SET_PDEATHSIG, SIGKILL);
+    if (::getppid() != parent) ::_exit(kInternal);
+    ::signal(SIGPIPE, SIG_DFL);
+    ::signal(SIGINT, SIG_DFL);
+    ::signal(SIGTERM, SIG_DFL);
+    ::signal(SIGHUP, SIG_DFL);
     const int null = ::open("/dev/null", O_RDONLY);
-    if (null >= 0) ::dup2(null, STDIN_FILENO);
+    if (null >= 0) {
+      ::dup2(null, STDIN_FILENO);
+      ::close(null);
+    }
     ::dup2(out[1], STDOUT_FILENO);
     ::dup2(err[1], STDERR_FILENO);
     ::close(out[0]);
@@ -186,12 +220,14 @@ Running start_child(const std::string& program, const std::vector<std::string>& 
     if (max_memory_mb > 0) {
       // A backstop under the check's own --max-memory, which it tests where it tests the time:
       // an address space of four times the limit (at least 4 GB more) ends a runaway allocation.
-      const double mb = std::max(4 * max_memory_mb, max_memory_mb + 4096);
-      rlimit r{};
-      r.rlim_cur = r.rlim_max = static_cast<rlim_t>(mb * 1024 * 1024);
-      ::setrlimit(RLIMIT_AS, &r);
+      const double bytes = std::max(4 * max_memory_mb, max_memory_mb + 4096) * 1024 * 1024;
+      if (bytes < 1e18) {  // beyond: no limit
+        rlimit r{};
+        r.rlim_cur = r.rlim_max = static_cast<rlim_t>(bytes);
+        ::setrlimit(RLIMIT_AS, &r);
+      }
     }
-    ::execv(program.c_str(), argv.data());
+    ::execvp(program.c_str(), argv.data());
     std::fprintf(stderr, "tsep: error: cannot run %s: %s\n", program.c_str(), std::strerror(errno));
     ::_exit(kInternal);
   }
@@ -278,8 +314,9 @@ json finished_line(const Running& r, int status, const rusage& usage, double sec
   line["exit_code"] = code;
   if (code == kSeparable || code == kNotSeparable || code == kUndecided) {
     json doc = json::parse(r.out_text, nullptr, false);
-    if (!doc.is_discarded() && doc.is_object() && doc.value("schema", "") == "tsep-result") {
-      line["verdict"] = doc.value("verdict", json());
+    if (!doc.is_discarded() && doc.is_object() && doc.contains("schema") &&
+        doc["schema"] == "tsep-result") {
+      line["verdict"] = doc.contains("verdict") ? doc["verdict"] : json();
       line["result"] = std::move(doc);
       return line;
     }
@@ -412,24 +449,24 @@ CLI::App* setup_batch(CLI::App& app, BatchCommandOptions& options) {
       ->type_name("N");
   cmd->add_option("--time-limit", options.time_limit,
                   "Per file, passed to check: undecided after SECONDS (0: none)")
-      ->check(CLI::NonNegativeNumber)
+      ->check(finite_number(false))
       ->type_name("SECONDS")
       ->capture_default_str();
   cmd->add_option("--max-memory", options.max_memory,
                   "Per file, passed to check: undecided above MB of resident memory (0: none)")
-      ->check(CLI::NonNegativeNumber)
+      ->check(finite_number(false))
       ->type_name("MB");
   cmd->add_option("--kill-after", options.kill_after,
                   "Per file: kill its process after SECONDS, status timeout (default: the time "
                   "limit plus a quarter, at least 10 s more; 0: never)")
-      ->check(CLI::NonNegativeNumber)
+      ->check(finite_number(false))
       ->type_name("SECONDS");
   cmd->add_flag("--restart", options.restart, "Truncate the output instead of resuming it");
   cmd->add_option("--query", options.query, "Passed to check (default: its default, disassemble)")
       ->check(CLI::IsMember({"single", "oneshot", "sequence", "disassemble", "expand", "overlap"}))
       ->type_name("QUERY");
   cmd->add_option("--tolerance", options.tolerance, "Passed to check")
-      ->check(CLI::Range(0.0, 1e30))
+      ->check(finite_number(false, true))
       ->type_name("T");
   cmd->add_option("--max-cells", options.max_cells, "Passed to check")
       ->check(CLI::NonNegativeNumber)
@@ -439,7 +476,7 @@ CLI::App* setup_batch(CLI::App& app, BatchCommandOptions& options) {
       ->type_name("N");
   cmd->add_option("--deflection", options.deflection,
                   "Passed to check for STEP and BREP files (by suffix)")
-      ->check(CLI::PositiveNumber)
+      ->check(finite_number(true))
       ->type_name("MM");
   return cmd;
 }
@@ -463,7 +500,7 @@ int run_batch(const BatchCommandOptions& options) {
   if (to_file && !options.restart) done = files_done(options.output, ends_in_newline, bad_lines);
   std::FILE* out = stdout;
   if (to_file) {
-    out = std::fopen(options.output.c_str(), options.restart ? "w" : "a");
+    out = std::fopen(options.output.c_str(), options.restart ? "we" : "ae");  // e: close-on-exec
     if (out == nullptr) {
       print_error(options.output + ": cannot be written: " + std::strerror(errno));
       return kNoInput;
@@ -491,9 +528,14 @@ int run_batch(const BatchCommandOptions& options) {
                                     : 0.0);
   const std::string program = child_program();
   const bool progress = isatty(STDERR_FILENO) == 1;
-  // A file's process that outlives a killed batch would run on: SIGPIPE on a closed stdout is
-  // not ours to die of either (the write error is reported).
+  // SIGPIPE on a closed stdout is reported as a write error, not died of; Ctrl-C, SIGTERM and
+  // SIGHUP stop the batch after its running files' processes are killed and reaped (those
+  // files have no line, so a resumed batch checks them).
   ::signal(SIGPIPE, SIG_IGN);
+  struct sigaction stop {};
+  stop.sa_handler = [](int s) { g_stop = s; };
+  sigemptyset(&stop.sa_mask);
+  for (const int sig : {SIGINT, SIGTERM, SIGHUP}) ::sigaction(sig, &stop, nullptr);
 
   Tally tally;
   std::vector<Running> running;
@@ -501,78 +543,112 @@ int run_batch(const BatchCommandOptions& options) {
   int finished = 0;
   const auto t0 = Clock::now();
   auto last_progress = Clock::now() - std::chrono::seconds(10);
-  bool write_failed = false;
-  while (next < todo.size() || !running.empty()) {
-    while (next < todo.size() && static_cast<int>(running.size()) < jobs) {
-      try {
-        running.push_back(start_child(program, check_arguments(options, todo[next]), todo[next],
-                                      options.max_memory));
-      } catch (const std::exception& e) {
-        print_error(std::string("batch: ") + e.what());
-        for (Running& r : running) ::kill(-r.pid, SIGKILL);
-        return kInternal;
-      }
-      ++next;
-    }
-    std::vector<pollfd> fds;
-    for (const Running& r : running) {
-      if (r.out >= 0) fds.push_back({r.out, POLLIN, 0});
-      if (r.err >= 0) fds.push_back({r.err, POLLIN, 0});
-    }
-    if (!fds.empty()) ::poll(fds.data(), fds.size(), 100);
-    const auto now = Clock::now();
-    for (std::size_t k = 0; k < running.size();) {
-      Running& r = running[k];
-      drain(r.out, r.out_text);
-      drain(r.err, r.err_text);
-      const double seconds = std::chrono::duration<double>(now - r.start).count();
-      if (!r.killed && kill_after > 0 && seconds > kill_after) {
-        ::kill(-r.pid, SIGKILL);
-        r.killed = true;
-      }
-      int status = 0;
-      rusage usage{};
-      // Reaped once both pipes are at their end (the child has exited, or closed them: then
-      // wait for it), or when killed (its pipes may be held by what it started).
-      if ((r.out >= 0 || r.err >= 0) && !r.killed) {
-        ++k;
-        continue;
-      }
-      const pid_t w = ::wait4(r.pid, &status, r.killed ? WNOHANG : 0, &usage);
-      if (w == 0) {
-        ++k;
-        continue;
-      }
+  int result = -1;  // set when the batch stops early
+  auto kill_all = [&] {
+    for (Running& r : running) {
+      ::kill(-r.pid, SIGKILL);
       if (r.out >= 0) ::close(r.out);
       if (r.err >= 0) ::close(r.err);
-      const json line = finished_line(r, status, usage, seconds);
-      tally.add(line);
-      if (!write_failed) {
-        const std::string text = line.dump() + "\n";
+      int status = 0;
+      while (::waitpid(r.pid, &status, 0) < 0 && errno == EINTR) {
+      }
+    }
+    running.clear();
+  };
+  try {
+    while ((next < todo.size() || !running.empty()) && result < 0) {
+      while (next < todo.size() && static_cast<int>(running.size()) < jobs && g_stop == 0) {
+        running.push_back(start_child(program, check_arguments(options, todo[next]), todo[next],
+                                      options.max_memory));
+        ++next;
+      }
+      if (g_stop != 0) {
+        kill_all();
+        print_error(std::string("batch: stopped by ") +
+                    (g_stop == SIGINT    ? "SIGINT"
+                     : g_stop == SIGTERM ? "SIGTERM"
+                                         : "SIGHUP") +
+                    "; " + std::to_string(finished) + " of " + std::to_string(todo.size()) +
+                    " files checked (run it again to go on)");
+        result = 128 + g_stop;
+        break;
+      }
+      std::vector<pollfd> fds;
+      for (const Running& r : running) {
+        if (r.out >= 0) fds.push_back({r.out, POLLIN, 0});
+        if (r.err >= 0) fds.push_back({r.err, POLLIN, 0});
+      }
+      // Also a pause when no pipe is open: processes that closed theirs are waited for below.
+      ::poll(fds.empty() ? nullptr : fds.data(), fds.size(), fds.empty() ? 20 : 100);
+      const auto now = Clock::now();
+      for (std::size_t k = 0; k < running.size();) {
+        Running& r = running[k];
+        drain(r.out, r.out_text);
+        drain(r.err, r.err_text);
+        const double seconds = std::chrono::duration<double>(now - r.start).count();
+        if (!r.killed && kill_after > 0 && seconds > kill_after) {
+          ::kill(-r.pid, SIGKILL);
+          r.killed = true;
+        }
+        // Reaped when it has exited (never waited for: a process that closed its pipes and
+        // runs on is still killed at its time); its output is complete once both pipes are at
+        // their end, or when it was killed (what it started may hold them).
+        if ((r.out >= 0 || r.err >= 0) && !r.killed) {
+          ++k;
+          continue;
+        }
+        int status = 0;
+        rusage usage{};
+        const pid_t w = ::wait4(r.pid, &status, WNOHANG, &usage);
+        if (w == 0 || (w < 0 && errno == EINTR)) {
+          ++k;
+          continue;
+        }
+        if (r.out >= 0) ::close(r.out);
+        if (r.err >= 0) ::close(r.err);
+        r.out = r.err = -1;
+        json line = finished_line(r, status, usage, seconds);
+        if (w < 0) {  // lost (SIGCHLD ignored by whoever started the batch): no exit status
+          line["status"] = "internal_error";
+          line["exit_code"] = nullptr;
+          line["verdict"] = nullptr;
+          line["result"] = nullptr;
+          line["error"] =
+              std::string("the exit status of the check was lost: ") + std::strerror(errno);
+        }
+        tally.add(line);
+        // Invalid UTF-8 (a file name, a message) is replaced, never a reason to stop.
+        const std::string text = line.dump(-1, ' ', false, json::error_handler_t::replace) + "\n";
+        ++finished;
+        running.erase(running.begin() + static_cast<std::ptrdiff_t>(k));
         if (std::fwrite(text.data(), 1, text.size(), out) != text.size() || std::fflush(out) != 0) {
           print_error("batch: the results cannot be written: " + std::string(std::strerror(errno)));
-          write_failed = true;
+          kill_all();
+          result = kNoInput;
+          break;
         }
       }
-      ++finished;
-      running.erase(running.begin() + static_cast<std::ptrdiff_t>(k));
+      if (progress && (now - last_progress > std::chrono::milliseconds(500) ||
+                       (next == todo.size() && running.empty()))) {
+        last_progress = now;
+        const int failed = finished - (tally.status.count("ok") ? tally.status["ok"] : 0);
+        std::fprintf(stderr, "\r[%d/%zu] %zu running, %d not checked, %.0f s   ", finished,
+                     todo.size(), running.size(), failed,
+                     std::chrono::duration<double>(now - t0).count());
+        std::fflush(stderr);
+      }
     }
-    if (progress && (now - last_progress > std::chrono::milliseconds(500) ||
-                     (next == todo.size() && running.empty()))) {
-      last_progress = now;
-      const int failed = finished - (tally.status.count("ok") ? tally.status["ok"] : 0);
-      std::fprintf(stderr, "\r[%d/%zu] %zu running, %d not checked, %.0f s   ", finished,
-                   todo.size(), running.size(), failed,
-                   std::chrono::duration<double>(now - t0).count());
-      std::fflush(stderr);
-    }
+  } catch (const std::exception& e) {
+    kill_all();
+    print_error(std::string("batch: ") + e.what());
+    result = kInternal;
   }
   if (progress) std::fputc('\n', stderr);
   if (to_file) std::fclose(out);
   const double wall = std::chrono::duration<double>(Clock::now() - t0).count();
   const std::string summary = summary_text(tally, finished, skipped, wall, jobs);
   std::fputs(summary.c_str(), to_file ? stdout : stderr);
-  if (write_failed) return kNoInput;
+  if (result >= 0) return result;
   return tally.failures.empty() ? 0 : 1;
 }
 

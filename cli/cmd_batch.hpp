@@ -20,7 +20,7 @@ struct BatchCommandOptions {
   // Passed to every `tsep check` (empty: its default).
   std::string query;
   double tolerance = -1.0;
-  double max_cells = 0.0;
+  long long max_cells = 0;
   int max_groups = 0;
   double deflection = 0.0;  // only for STEP and BREP files (by suffix)
 };

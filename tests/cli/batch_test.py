@@ -17,10 +17,12 @@
 import json
 import os
 import shutil
+import signal
 import stat
 import subprocess
 import sys
 import tempfile
+import time
 
 TSEP = sys.argv[1]
 SRC = sys.argv[2]
@@ -51,6 +53,33 @@ def run(args, env=None, cwd=None):
 def lines_of(path):
     with open(path) as f:
         return [json.loads(line) for line in f if line.strip()]
+
+
+def alive(pid_file):
+    """Whether the process whose id the file holds still runs 5 s on (no file: never started):
+    a SIGKILL takes a moment to end a process."""
+    for _ in range(50):
+        if not running(pid_file):
+            return False
+        time.sleep(0.1)
+    return True
+
+
+def running(pid_file):
+    try:
+        pid = int(open(pid_file).read())
+    except (OSError, ValueError):
+        return False
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    # A zombie is dead: reaped by init sooner or later.
+    try:
+        with open(f"/proc/{pid}/stat") as f:
+            return f.read().split()[2] != "Z"
+    except OSError:
+        return False
 
 
 def without_timings(doc):
@@ -155,12 +184,28 @@ with tempfile.TemporaryDirectory() as tmp:
           f"--time-limit passed to check: undecided, time_limit ({line['verdict']})")
     check(line["result"]["query"] == "expand", "--query passed to check")
 
+    # ---- the other options reach the check too ----------------------------------------------
+    overlapping = os.path.join(tmp, "overlapping.json")
+    with open(overlapping, "w") as f:
+        json.dump({"format": "tsep-assembly", "version": 1, "dimension": 2, "parts": [
+            {"name": "table", "fixed": True, "boxes": [[0, 0, 10, 1]]},
+            {"name": "block", "boxes": [[2, 0.75, 4, 3]]}]}, f)  # 0.25 into the table
+    line = json.loads(run(["batch", overlapping]).stdout)
+    check(line["status"] == "bad_input", "an overlap of 0.25 is bad input at tolerance 0")
+    line = json.loads(run(["batch", overlapping, "--tolerance", "0.5", "--query", "single"]).stdout)
+    check(line["status"] == "ok" and line["verdict"] == "separable",
+          f"--tolerance passed to check: within it, a contact ({line['status']})")
+    line = json.loads(run(["batch", slow, "--max-cells", "3", "--query", "expand",
+                           "--time-limit", "0"]).stdout)
+    check(line["verdict"] == "undecided" and line["result"]["reason"] == "cell_limit",
+          f"--max-cells passed to check: cell_limit ({line['result'] and line['result']['reason']})")
+
     # ---- timeouts, crashes and garbage: a wrapper as the command of each file -------------
     wrapper = os.path.join(tmp, "wrapper.sh")
     with open(wrapper, "w") as f:
         f.write("#!/bin/sh\n"
                 "case \"$2\" in\n"
-                "  *sleep*) exec sleep 60 ;;\n"
+                "  *sleep*) sleep 60 & echo $! > \"$2.pid\"; wait ;;\n"
                 "  *crash*) kill -SEGV $$ ;;\n"
                 "  *garbage*) echo 'not a result'; exit 0 ;;\n"
                 "esac\n"
@@ -180,6 +225,8 @@ with tempfile.TemporaryDirectory() as tmp:
         check(by["sleep.json"]["status"] == "timeout" and by["sleep.json"]["signal"] == "SIGKILL"
               and by["sleep.json"]["seconds"] < 20,
               f"killed for its time: timeout ({by['sleep.json']})")
+        check(not alive(os.path.join(odd, "sleep.json.pid")),
+              "what the file's process started is killed with it (its process group)")
         check(by["crash.json"]["status"] == "crashed" and by["crash.json"]["signal"] == "SIGSEGV",
               f"a signal: crashed, SIGSEGV ({by['crash.json']})")
         check(by["garbage.json"]["status"] == "internal_error" and
@@ -188,6 +235,27 @@ with tempfile.TemporaryDirectory() as tmp:
         check(by["fine.json"]["status"] == "ok" and by["fine.json"]["verdict"] == "separable",
               "the others are checked")
     check(p.returncode == 1, f"exit 1 when a file was not checked (got {p.returncode})")
+
+    # ---- Ctrl-C: the running checks are killed, their files have no line -----------------
+    calm = os.path.join(tmp, "calm")
+    os.makedirs(calm)
+    for name in ("sleep_1.json", "sleep_2.json"):
+        shutil.copy(os.path.join(EX2, "block_on_table.json"), os.path.join(calm, name))
+    out3 = os.path.join(tmp, "calm.jsonl")
+    e = dict(os.environ, TSEP_BATCH_COMMAND=wrapper)
+    proc = subprocess.Popen([TSEP, "batch", calm, "-o", out3, "-j", "2", "--kill-after", "0"],
+                            env=e, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    pids = [os.path.join(calm, n + ".pid") for n in ("sleep_1.json", "sleep_2.json")]
+    for _ in range(100):
+        if all(os.path.exists(p) and open(p).read().strip() for p in pids):
+            break
+        time.sleep(0.1)
+    proc.send_signal(signal.SIGINT)
+    o, err = proc.communicate(timeout=60)
+    check(proc.returncode == 130 and "stopped by SIGINT" in err,
+          f"SIGINT: exit 130, said so ({proc.returncode}: {err.strip()})")
+    check(not any(alive(p) for p in pids), "the running checks and what they started are killed")
+    check(not os.path.exists(out3) or lines_of(out3) == [], "no line for a file not finished")
 
     # ---- jobs do not change the lines ----------------------------------------------------
     one, two = os.path.join(tmp, "j1.jsonl"), os.path.join(tmp, "j2.jsonl")
@@ -212,7 +280,10 @@ with tempfile.TemporaryDirectory() as tmp:
             (["batch", data, "-o", os.path.join(tmp, "no", "dir", "r.jsonl")], 66,
              "cannot be written"),
             (["batch", data, "--query", "bogus"], 64, "bogus"),
-            (["batch", data, "-j", "0"], 64, "jobs")):
+            (["batch", data, "-j", "0"], 64, "jobs"),
+            (["batch", data, "--time-limit", "inf"], 64, "finite"),
+            (["batch", data, "--max-cells", "1.5"], 64, "max-cells"),
+            (["batch", data, "--tolerance", "nan"], 64, "finite")):
         p = run(args)
         check(p.returncode == code and needle in p.stderr and p.stdout == "",
               f"{' '.join(args[1:]) or 'no input'}: exit {code} naming {needle!r} "
