@@ -297,6 +297,12 @@ TEST(ConvexPieces3, ZeroAreaTrianglesOfAClosedMeshAreRemoved) {
     insert_sliver(twice.mesh, b, a, insert_sliver(twice.mesh, a, b));
     EXPECT_EQ(total_volume(convex_pieces_3d(twice)), volume);
   }
+  // Messages about a repaired mesh say that its numbering is the repaired one.
+  Part crossing = cube_mesh("lid");
+  insert_sliver(crossing.mesh, crossing.mesh.triangles[0][0], crossing.mesh.triangles[0][1]);
+  crossing.mesh.vertices[6] = {1, 1, -0.5};
+  expect_bad_mesh(crossing,
+                  "part \"lid\" (its zero-area triangles removed): the mesh intersects itself");
   // A needle (brl-cad_test.brep's solid 2 snapped flat): every triangle has zero area, and the
   // message says so rather than naming one of them.
   Part sheet = cube_mesh("sheet");

@@ -192,8 +192,10 @@ TEST(PairSpace3Tolerance, RationalNormBoundsHoldAtEveryMagnitude) {
       } else {
         mpq_div_2exp(scale.get_mpq_t(), scale.get_mpq_t(), static_cast<mp_bitcnt_t>(-e));
       }
-      // An entry 2^-1100 below the others too: subnormal or zero in any double guess.
-      const QPoint3 a{base.x * scale, base.y * scale, base.z * scale + scale / Q(7)};
+      // Plus 2^-1100 of the scale on z: zero in the double guess, but not in the exact square.
+      Q tiny = scale;
+      mpq_div_2exp(tiny.get_mpq_t(), tiny.get_mpq_t(), 1100);
+      const QPoint3 a{base.x * scale, base.y * scale, base.z * scale + tiny};
       const Q up = norm_up_3d_q(a), down = norm_down_3d_q(a);
       EXPECT_GE(up * up, dot3(a, a)) << e;
       EXPECT_LE(down * down, dot3(a, a)) << e;

@@ -135,8 +135,9 @@ Q norm_bound_3d(const QPoint3& a, bool up) {
     any = true;
   }
   if (!any) return Q(0);
-  // The largest entry lands in [1/4, 4): its square and the root are far inside the doubles, and
-  // entries 2^-1074 below it become subnormal or 0 in the guess only, not in the exact square.
+  // The largest entry lands within a factor 2 of 1: its square and the root are far inside the
+  // doubles, and entries 2^-1074 below it become subnormal or 0 in the guess only, not in the
+  // exact square.
   const QPoint3 s{times_power_of_two(a.x, -e), times_power_of_two(a.y, -e),
                   times_power_of_two(a.z, -e)};
   const double guess = std::hypot(to_double(s.x), to_double(s.y), to_double(s.z));

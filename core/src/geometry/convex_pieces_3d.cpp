@@ -458,9 +458,11 @@ Mesh3 without_zero_area_triangles(const Mesh3& mesh) {
 // numbering, when there are several and each encloses a positive volume: a union of closed
 // solids (a rigid sub-assembly, several shells in one file part), which may touch or overlap as
 // boxes and pieces may. Otherwise (one component, or one of negative volume: the inner shell of
-// a cavity, which belongs with the shell around it) the mesh whole.
-std::vector<Mesh3> solids_of(const Mesh3& input) {
+// a cavity, which belongs with the shell around it) the mesh whole. All of it after
+// without_zero_area_triangles; *repaired says whether that changed the mesh.
+std::vector<Mesh3> solids_of(const Mesh3& input, bool* repaired) {
   const Mesh3 mesh = without_zero_area_triangles(input);
+  *repaired = mesh.triangles != input.triangles;
   const std::vector<Mesh3> out = mesh_components_3d(mesh);
   if (out.size() < 2) return {mesh};
   for (const Vec3& v : mesh.vertices) {
@@ -479,16 +481,24 @@ std::vector<Mesh3> solids_of(const Mesh3& input) {
   return out;
 }
 
+// The name of solid k of n in messages: its triangles and vertices are numbered in it, and when
+// zero-area triangles were removed, in the mesh without them.
+std::string solid_name(const std::string& part, std::size_t k, std::size_t n, bool repaired) {
+  std::string name = "part \"" + part + "\"";
+  if (n > 1) name += " (solid " + std::to_string(k + 1) + ")";
+  if (repaired) name += " (its zero-area triangles removed)";
+  return name;
+}
+
 }  // namespace
 
 void validate_part_3d(const Part& part) {
   if (part.kind != GeometryKind::kMesh) return;
-  const std::vector<Mesh3> solids = solids_of(part.mesh);
+  bool repaired = false;
+  const std::vector<Mesh3> solids = solids_of(part.mesh, &repaired);
   for (std::size_t k = 0; k < solids.size(); ++k) {
-    const std::string name = "part \"" + part.name + "\"" +
-                             (solids.size() > 1 ? " (solid " + std::to_string(k + 1) + ")" : "");
     Q volume;
-    validated_mesh(solids[k], name, volume);
+    validated_mesh(solids[k], solid_name(part.name, k, solids.size(), repaired), volume);
   }
 }
 
@@ -508,11 +518,11 @@ std::vector<ConvexPolyhedron3> convex_pieces_3d(const Part& part,
   };
   switch (part.kind) {
     case GeometryKind::kMesh: {
-      const std::vector<Mesh3> solids = solids_of(part.mesh);
+      bool repaired = false;
+      const std::vector<Mesh3> solids = solids_of(part.mesh, &repaired);
       for (std::size_t k = 0; k < solids.size(); ++k) {
-        std::vector<ConvexPolyhedron3> pieces = mesh_pieces(
-            solids[k], solids.size() > 1 ? name + " (solid " + std::to_string(k + 1) + ")" : name,
-            tick);
+        std::vector<ConvexPolyhedron3> pieces =
+            mesh_pieces(solids[k], solid_name(part.name, k, solids.size(), repaired), tick);
         for (ConvexPolyhedron3& p : pieces) out.push_back(std::move(p));
       }
       break;

@@ -185,7 +185,7 @@ Assembly read_cad_assembly(const std::string& path, const std::string& format,
   }
   src.model = std::shared_ptr<const void>(held, held.get());
   // The meshes are checked first (cheap; the overlap check below and the convex pieces are
-  // not): a tessellation that is not a closed, manifold, non-self-intersecting surface is
+  // not): a tessellation that is not a closed, oriented, non-self-intersecting surface is
   // reported with the solid's name and the deflection it was made with.
   for (const Part& p : a.parts) {
     auto hint = [&](const std::exception& e) {
