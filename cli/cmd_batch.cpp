@@ -69,6 +69,27 @@ bool cad_suffix(const std::string& file) {
 
 bool has_wildcard(const std::string& s) { return s.find_first_of("*?[") != std::string::npos; }
 
+// A JSON file of a folder that says it is another tsep document (a plan, a cell, a result):
+// its top-level "format" or "schema", among the first 4 KB, names one that is not an assembly.
+bool other_tsep_document(const fs::path& p) {
+  if (lower(p.extension().string()) != ".json") return false;
+  std::ifstream in(p, std::ios::binary);
+  std::string head(4096, '\0');
+  in.read(head.data(), static_cast<std::streamsize>(head.size()));
+  head.resize(static_cast<std::size_t>(in.gcount()));
+  for (const char* key : {"\"format\"", "\"schema\""}) {
+    const std::size_t k = head.find(key);
+    if (k == std::string::npos) continue;
+    const std::size_t q = head.find('"', head.find(':', k) + 1);
+    if (q == std::string::npos) continue;
+    const std::size_t e = head.find('"', q + 1);
+    if (e == std::string::npos) continue;
+    const std::string value = head.substr(q + 1, e - q - 1);
+    if (value.rfind("tsep-", 0) == 0 && value != "tsep-assembly") return true;
+  }
+  return false;
+}
+
 // The files of the inputs, in order, each once: a folder gives its readable files (recursively,
 // sorted), "@LIST" the lines of LIST (blank lines and lines starting with # skipped), a pattern
 // that names no file its glob(3) matches; anything else is a file, given as it is (a missing one
@@ -106,7 +127,8 @@ std::vector<std::string> collect_files(const std::vector<std::string>& inputs) {
                it(in, fs::directory_options::skip_permission_denied, ec),
            end;
            !ec && it != end; it.increment(ec)) {
-        if (it->is_regular_file(ec) && readable_suffix(it->path()))
+        if (it->is_regular_file(ec) && readable_suffix(it->path()) &&
+            !other_tsep_document(it->path()))
           found.push_back(it->path().string());
       }
       std::sort(found.begin(), found.end());

@@ -104,6 +104,10 @@ with tempfile.TemporaryDirectory() as tmp:
         f.write('{"format": "tsep-assembly", "version": 1, "dimension": 2, "parts": [')
     with open(os.path.join(data, "notes.txt"), "w") as f:
         f.write("not a file tsep reads: the folder scan skips it\n")
+    with open(os.path.join(data, "sub", "a.plan.json"), "w") as f:
+        json.dump({"format": "tsep-plan", "version": 1, "steps": []}, f)  # skipped too
+    with open(os.path.join(data, "sub", "c.result.json"), "w") as f:
+        json.dump({"schema": "tsep-result", "schema_version": 1}, f)  # and so is a result
     out = os.path.join(tmp, "results.jsonl")
 
     # ---- a folder --------------------------------------------------------------------------
