@@ -1465,6 +1465,7 @@ TEST(AssemblyQuery, MagnitudesBeyond1e30AreBadInput) {
     QueryResultPtr r = run_query(a.get(), q);
     ASSERT_NE(r, nullptr) << q;
     EXPECT_EQ(int_of(tsep_result_verdict, r.get()), TSEP_VERDICT_SEPARABLE) << q;
+    EXPECT_EQ(int_of(tsep_result_verified, r.get()), 1) << q;  // its plan passed the exact check
     if (q == TSEP_QUERY_SINGLE) {
       const std::vector<double> v = velocity_of(r.get(), 1);
       ASSERT_EQ(v.size(), 2u);
@@ -1491,6 +1492,7 @@ TEST(AssemblyQuery, MagnitudesBeyond1e30AreBadInput) {
   QueryResultPtr wide = run_query(a.get(), TSEP_QUERY_SINGLE);
   ASSERT_NE(wide, nullptr);
   EXPECT_EQ(int_of(tsep_result_verdict, wide.get()), TSEP_VERDICT_SEPARABLE);
+  EXPECT_EQ(int_of(tsep_result_verified, wide.get()), 1);
 }
 
 TEST(AssemblyQuery, TinyAndUnitCoordinatesInOnePiece) {
@@ -1543,6 +1545,15 @@ TEST(AssemblyQuery, TinyAndUnitCoordinatesInOnePiece) {
     QueryResultPtr r = run_query(a.get(), o);
     ASSERT_NE(r, nullptr) << q;
     EXPECT_EQ(int_of(tsep_result_verdict, r.get()), TSEP_VERDICT_SEPARABLE) << q;
+    EXPECT_EQ(int_of(tsep_result_verified, r.get()), 1) << q;
+    // The wedge moves, and never down into the table.
+    int32_t steps = 0, part = -1;
+    ASSERT_EQ(tsep_result_step_count(&steps, r.get()), TSEP_OK);
+    ASSERT_GE(steps, 1) << q;
+    double t[3] = {0, 0, 0};
+    ASSERT_EQ(tsep_result_step_move(&part, t, 3, r.get(), 0, 0), TSEP_OK);
+    EXPECT_EQ(part, 1) << q;
+    EXPECT_GE(t[2], 0.0) << q;
   }
 }
 
