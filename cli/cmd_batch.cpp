@@ -285,25 +285,10 @@ void drain(int& fd, std::string& into) {
   }
 }
 
-const char* signal_name(int s) {
-  switch (s) {
-    case SIGSEGV:
-      return "SIGSEGV";
-    case SIGABRT:
-      return "SIGABRT";
-    case SIGKILL:
-      return "SIGKILL";
-    case SIGBUS:
-      return "SIGBUS";
-    case SIGFPE:
-      return "SIGFPE";
-    case SIGILL:
-      return "SIGILL";
-    case SIGTERM:
-      return "SIGTERM";
-    default:
-      return nullptr;
-  }
+// "SIGSEGV", ... (glibc's abbreviations); empty for a number it does not know.
+std::string signal_name(int s) {
+  const char* abbrev = ::sigabbrev_np(s);
+  return abbrev != nullptr ? std::string("SIG") + abbrev : std::string();
 }
 
 std::string last_line(std::string text) {
@@ -324,12 +309,12 @@ json finished_line(const Running& r, int status, const rusage& usage, double sec
   line["max_rss_mb"] = std::round(static_cast<double>(usage.ru_maxrss) / 1024.0 * 10) / 10;
   if (WIFSIGNALED(status)) {
     const int s = WTERMSIG(status);
-    const char* name = signal_name(s);
-    line["signal"] = name != nullptr ? json(name) : json(s);
+    const std::string name = signal_name(s);
+    line["signal"] = !name.empty() ? json(name) : json(s);
     line["status"] = r.killed ? "timeout" : "crashed";
     line["error"] = r.killed ? "killed after the batch's time for one file (--kill-after)"
                              : std::string("the check ended on signal ") +
-                                   (name != nullptr ? name : std::to_string(s));
+                                   (!name.empty() ? name : std::to_string(s));
     return line;
   }
   const int code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
@@ -586,11 +571,8 @@ int run_batch(const BatchCommandOptions& options) {
       }
       if (g_stop != 0) {
         kill_all();
-        print_error(std::string("batch: stopped by ") +
-                    (g_stop == SIGINT    ? "SIGINT"
-                     : g_stop == SIGTERM ? "SIGTERM"
-                                         : "SIGHUP") +
-                    "; " + std::to_string(finished) + " of " + std::to_string(todo.size()) +
+        print_error("batch: stopped by " + signal_name(g_stop) + "; " + std::to_string(finished) +
+                    " of " + std::to_string(todo.size()) +
                     " files checked (run it again to go on)");
         result = 128 + g_stop;
         break;
